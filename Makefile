@@ -1,0 +1,45 @@
+# rotorlab: one-command set-up, tests and book build on a machine with Python 3.11 and make.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+# Compiled numba kernels are cached inside the project (ignored by git), so the
+# compile time is paid once per machine.
+export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
+# rotorlab's sweep cache, shared by the tests, the book and live sessions.
+export ROTORLAB_CACHE_DIR ?= $(CURDIR)/.rotorlab_cache
+export MPLBACKEND := Agg
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+
+.PHONY: all setup test book lab bench clean
+
+all: test book
+
+$(STAMP): environment.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r environment.txt
+	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+## make test: the unit tests and nbval on every notebook of the book
+test: $(STAMP)
+	$(PY) -m pytest tests book --nbval-lax -p no:cacheprovider
+
+## make book: build the HTML book into _build/html, failing on any warning
+book: $(STAMP)
+	$(VENV)/bin/jupyter-book build . -W -n --keep-going
+
+## make lab: run the book's notebooks live in JupyterLab
+lab: $(STAMP)
+	$(VENV)/bin/jupyter lab book
+
+## make bench: the solver benchmark (see benchmarks/newmark.py)
+bench: $(STAMP)
+	$(PY) benchmarks/newmark.py
+
+clean:
+	rm -rf _build .numba_cache .rotorlab_cache

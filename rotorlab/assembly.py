@@ -1,0 +1,357 @@
+"""Assembly of the rotor-bearing system: global ``M, K, G, C`` and the DOF map.
+
+The global vector holds, in order, the four DOFs ``x, y, theta_x, theta_y`` of
+each shaft node (node 1 first), then ``x, y`` of each bearing outer ring. For
+the paper's rotor that is 6 x 4 + 2 x 2 = 28 DOFs, in the order of the paper's
+gravity vector.
+
+Damping: ``C = alpha M_r + beta K_s`` (Rayleigh) on the shaft and discs, plus
+the dampers of the bearings and ring supports. ``alpha`` and ``beta`` are fitted
+to ``damping_ratios = (xi_1, xi_2)`` at the first two *distinct* undamped
+natural frequencies of a linear reference system (the paper does not say which;
+NOTES item 5). ``damping_basis`` chooses it:
+
+``"supports"`` (default)
+    the shaft and discs at rest on the linear stiffness that holds each bearing
+    node: a linear bearing's stiffness, or, where the bearing sits in an outer
+    ring, the ring's support stiffness (contact taken as rigid, ring mass left out);
+``(omega_1, omega_2)``
+    two frequencies in rad/s given directly.
+
+Examples
+--------
+>>> import rotorlab as rl
+>>> rotor = rl.paper_rotor("table3")
+>>> rotor.n_dof
+28
+>>> rotor.dofs.index("disc1", "y"), rotor.dofs.index("ring2", "y")
+(5, 27)
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from scipy import linalg
+
+from . import _checks
+from .bearing import BallBearing
+from .elements import BearingRing, Disc, LinearBearing, ShaftElement
+
+NODE_DIRECTIONS = ("x", "y", "theta_x", "theta_y")
+RING_DIRECTIONS = ("x", "y")
+
+
+class DofMap:
+    """Names to indices: ``(part, direction) -> global DOF``.
+
+    Parts are ``"node1"`` ... ``"nodeN"``, the discs (``"disc1"``...), the
+    bearings (``"bearing1"``..., the shaft node at each bearing) and the outer
+    rings (``"ring1"``...). Directions are ``"x", "y", "theta_x", "theta_y"``
+    (rings: ``"x", "y"`` only).
+    """
+
+    def __init__(self, n_nodes: int, part_nodes: dict, ring_names: list):
+        self.n_nodes = n_nodes
+        self._parts = {f"node{i}": ("node", i) for i in range(1, n_nodes + 1)}
+        for name, node in part_nodes.items():
+            self._parts[name] = ("node", node)
+        for k, name in enumerate(ring_names):
+            self._parts[name] = ("ring", k)
+        self.n_dof = 4 * n_nodes + 2 * len(ring_names)
+
+    @property
+    def parts(self) -> list:
+        """All part names."""
+        return list(self._parts)
+
+    def node_of(self, part: str) -> int:
+        """Shaft node (1-based) of a node-type part."""
+        kind, i = self._lookup(part)
+        if kind != "node":
+            raise ValueError(f"part {part!r} is an outer ring, not a shaft node")
+        return i
+
+    def _lookup(self, part):
+        if part not in self._parts:
+            raise ValueError(f"part must be one of {self.parts}, got {part!r}")
+        return self._parts[part]
+
+    def index(self, part: str, direction: str) -> int:
+        """Global index of ``direction`` of ``part``."""
+        kind, i = self._lookup(part)
+        if kind == "node":
+            _checks.choice("direction", direction, NODE_DIRECTIONS)
+            return 4 * (i - 1) + NODE_DIRECTIONS.index(direction)
+        _checks.choice("direction", direction, RING_DIRECTIONS)
+        return 4 * self.n_nodes + 2 * i + RING_DIRECTIONS.index(direction)
+
+    def indices(self, part: str) -> np.ndarray:
+        """All global indices of ``part`` (4 for a node, 2 for a ring)."""
+        kind, _ = self._lookup(part)
+        dirs = NODE_DIRECTIONS if kind == "node" else RING_DIRECTIONS
+        return np.array([self.index(part, d) for d in dirs])
+
+    def label(self, k: int) -> str:
+        """Human-readable name of global DOF ``k``, e.g. ``'node2.y'``."""
+        if k < 4 * self.n_nodes:
+            return f"node{k // 4 + 1}.{NODE_DIRECTIONS[k % 4]}"
+        r = k - 4 * self.n_nodes
+        ring = [p for p, v in self._parts.items() if v == ("ring", r // 2)][0]
+        return f"{ring}.{RING_DIRECTIONS[r % 2]}"
+
+
+def rayleigh_coefficients(omega_1: float, omega_2: float, xi_1: float, xi_2: float):
+    """``alpha, beta`` of ``C = alpha M + beta K`` giving ``xi_i`` at ``omega_i`` (rad/s).
+
+    Solves ``xi_i = alpha / (2 omega_i) + beta omega_i / 2`` for ``i = 1, 2``.
+
+    Examples
+    --------
+    >>> a, b = rayleigh_coefficients(100.0, 300.0, 0.02, 0.04)
+    >>> round(a / 200 + b * 100 / 2, 12), round(a / 600 + b * 300 / 2, 12)
+    (0.02, 0.04)
+    """
+    w1 = _checks.positive("omega_1", omega_1, "rad/s")
+    w2 = _checks.positive("omega_2", omega_2, "rad/s")
+    if abs(w2 - w1) <= 1e-12 * w2:
+        raise ValueError("omega_1 and omega_2 must differ to fit Rayleigh damping")
+    alpha = 2.0 * w1 * w2 * (xi_1 * w2 - xi_2 * w1) / (w2**2 - w1**2)
+    beta = 2.0 * (xi_2 * w2 - xi_1 * w1) / (w2**2 - w1**2)
+    return alpha, beta
+
+
+def distinct_frequencies(omegas, rtol: float = 1e-6) -> np.ndarray:
+    """Merge the degenerate pairs (x and y planes) of a sorted list of frequencies."""
+    out = []
+    for w in np.sort(np.asarray(omegas)):
+        if not out or w > out[-1] * (1.0 + rtol) + 1e-9:
+            out.append(w)
+    return np.array(out)
+
+
+@dataclass(frozen=True)
+class Rotor:
+    """The rotor-bearing system: shaft elements, discs, bearings and outer rings.
+
+    Build one with :func:`rotorlab.paper_rotor` or directly. The global matrices
+    are computed once and exposed as attributes ``M, K, G, C`` (``K`` includes the
+    linear bearings and ring supports, ``K_shaft`` is the shaft alone).
+
+    Parameters
+    ----------
+    elements : tuple of ShaftElement
+        From node 1 along ``+z``.
+    discs : tuple of Disc
+    linear_bearings : tuple of LinearBearing
+    rings : tuple of BearingRing
+    ball_bearings : tuple of BallBearing
+    damping_ratios : (float, float)
+        ``xi_1, xi_2`` of the Rayleigh fit, each in ``[0, 1)``.
+    damping_basis : "supports" or (float, float)
+        Linear system whose first two distinct frequencies fix the fit (see module docs).
+    gravity : float
+        ``g``, m/s^2 (>= 0); acts along ``-y``.
+    shaft_weight : bool
+        Include the shaft's own weight (the paper does not).
+    yaw_rate : float
+        Default yaw rate ``omega_y`` of the maneuver, rad/s.
+    name : str
+    """
+
+    elements: tuple
+    discs: tuple = ()
+    linear_bearings: tuple = ()
+    rings: tuple = ()
+    ball_bearings: tuple = ()
+    damping_ratios: tuple = (0.02, 0.04)
+    damping_basis: object = "supports"
+    gravity: float = 9.8
+    shaft_weight: bool = False
+    yaw_rate: float = 0.05
+    name: str = "rotor"
+    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    # ------------------------------------------------------------------ setup
+    def __post_init__(self):
+        if len(self.elements) < 1:
+            raise ValueError("elements must hold at least one ShaftElement")
+        for e in self.elements:
+            if not isinstance(e, ShaftElement):
+                raise ValueError(f"elements must be ShaftElement instances, got {type(e).__name__}")
+        n_nodes = len(self.elements) + 1
+        xi = tuple(self.damping_ratios)
+        if len(xi) != 2:
+            raise ValueError("damping_ratios must be a pair (xi_1, xi_2)")
+        for k, v in enumerate(xi, 1):
+            _checks.in_range(f"damping_ratios[{k - 1}] (xi_{k})", v, 0.0, 1.0, high_open=True)
+        object.__setattr__(self, "damping_ratios", xi)
+        _checks.non_negative("gravity", self.gravity, "m/s^2")
+        _checks.finite("yaw_rate", self.yaw_rate)
+        if isinstance(self.damping_basis, str):
+            _checks.choice("damping_basis", self.damping_basis, {"supports"})
+        else:
+            w = tuple(self.damping_basis)
+            if len(w) != 2:
+                raise ValueError("damping_basis must be 'supports' or a pair (omega_1, omega_2) in rad/s")
+            for k, v in enumerate(w, 1):
+                _checks.positive(f"damping_basis[{k - 1}] (omega_{k})", v, "rad/s")
+            object.__setattr__(self, "damping_basis", w)
+
+        # names, in order along the shaft
+        discs = tuple(replace(d, name=d.name or f"disc{k}") for k, d in
+                      enumerate(sorted(self.discs, key=lambda d: d.node), 1))
+        rings = tuple(replace(r, name=r.name or f"ring{k}") for k, r in
+                      enumerate(sorted(self.rings, key=lambda r: r.node), 1))
+        bearings = sorted(list(self.linear_bearings) + list(self.ball_bearings), key=lambda b: b.node)
+        named = {id(b): b.name or f"bearing{k}" for k, b in enumerate(bearings, 1)}
+        lin = tuple(replace(b, name=named[id(b)]) for b in self.linear_bearings)
+        ball = tuple(replace(b, name=named[id(b)]) for b in self.ball_bearings)
+        for part in list(discs) + list(rings) + list(lin) + list(ball):
+            if not 1 <= part.node <= n_nodes:
+                raise ValueError(f"{part.name}.node must lie in [1, {n_nodes}], got {part.node}")
+        ring_names = [r.name for r in rings]
+        for b in list(lin) + list(ball):
+            if isinstance(b, BallBearing) and b.ring not in ring_names:
+                raise ValueError(f"{b.name}.ring must name one of {ring_names}, got {b.ring!r}")
+            if isinstance(b, LinearBearing) and b.ring is not None and b.ring not in ring_names:
+                raise ValueError(f"{b.name}.ring must be None or one of {ring_names}, got {b.ring!r}")
+        object.__setattr__(self, "discs", discs)
+        object.__setattr__(self, "rings", rings)
+        object.__setattr__(self, "linear_bearings", lin)
+        object.__setattr__(self, "ball_bearings", ball)
+        part_nodes = {d.name: d.node for d in discs}
+        part_nodes.update({b.name: b.node for b in list(lin) + list(ball)})
+        object.__setattr__(self, "dofs", DofMap(n_nodes, part_nodes, ring_names))
+        self._assemble()
+
+    # -------------------------------------------------------------- geometry
+    @property
+    def n_nodes(self) -> int:
+        return len(self.elements) + 1
+
+    @property
+    def n_dof(self) -> int:
+        return self.dofs.n_dof
+
+    @property
+    def node_positions(self) -> np.ndarray:
+        """Axial position ``z`` of each node, m."""
+        return np.concatenate([[0.0], np.cumsum([e.length for e in self.elements])])
+
+    def ring(self, name: str) -> BearingRing:
+        return {r.name: r for r in self.rings}[name]
+
+    def with_changes(self, **changes) -> "Rotor":
+        """A copy with some fields replaced (matrices are re-assembled)."""
+        return replace(self, **changes)
+
+    # -------------------------------------------------------------- assembly
+    def _assemble(self):
+        n = self.n_dof
+        M_r = np.zeros((n, n))   # shaft + discs
+        K_s = np.zeros((n, n))   # shaft bending only
+        G = np.zeros((n, n))
+        for k, el in enumerate(self.elements):
+            idx = np.arange(4 * k, 4 * k + 8)
+            M_r[np.ix_(idx, idx)] += el.M()
+            K_s[np.ix_(idx, idx)] += el.K()
+            G[np.ix_(idx, idx)] += el.G()
+        for d in self.discs:
+            idx = self.dofs.indices(d.name)
+            M_r[np.ix_(idx, idx)] += d.M()
+            G[np.ix_(idx, idx)] += d.G()
+
+        M = M_r.copy()
+        K_sup = np.zeros((n, n))  # linear bearings and ring supports
+        C_sup = np.zeros((n, n))
+        for r in self.rings:
+            idx = self.dofs.indices(r.name)
+            M[np.ix_(idx, idx)] += r.M()
+            K_sup[np.ix_(idx, idx)] += r.K()
+            C_sup[np.ix_(idx, idx)] += r.C()
+        for b in self.linear_bearings:
+            for direction in ("x", "y"):
+                i = self.dofs.index(b.name, direction)
+                if b.ring is None:
+                    K_sup[i, i] += b.stiffness
+                    C_sup[i, i] += b.damping
+                else:
+                    j = self.dofs.index(b.ring, direction)
+                    pair = np.ix_([i, j], [i, j])
+                    K_sup[pair] += b.K()
+                    C_sup[pair] += b.C()
+
+        alpha, beta, fit = self._rayleigh(M_r, K_s)
+        object.__setattr__(self, "M", M)
+        object.__setattr__(self, "M_rotor", M_r)
+        object.__setattr__(self, "K_shaft", K_s)
+        object.__setattr__(self, "K", K_s + K_sup)
+        object.__setattr__(self, "G", G)
+        object.__setattr__(self, "rayleigh_alpha", alpha)
+        object.__setattr__(self, "rayleigh_beta", beta)
+        object.__setattr__(self, "damping_fit_frequencies", fit)
+        object.__setattr__(self, "C", alpha * M_r + beta * K_s + C_sup)
+
+    def support_stiffness_matrix(self) -> np.ndarray:
+        """Stiffness that holds each bearing node to ground in the ``"supports"`` basis.
+
+        A linear bearing to ground contributes its stiffness; a bearing sitting in
+        an outer ring contributes the ring's support stiffness (rigid contact).
+        Only the shaft-node DOFs are used; ring DOFs stay zero.
+        """
+        n = self.n_dof
+        K = np.zeros((n, n))
+        for b in list(self.linear_bearings) + list(self.ball_bearings):
+            ring = getattr(b, "ring", None)
+            if ring is None:
+                k = b.stiffness
+            else:
+                k_ring = self.ring(ring).support_stiffness
+                k = k_ring if isinstance(b, BallBearing) else 1.0 / (1.0 / k_ring + 1.0 / b.stiffness)
+            for direction in ("x", "y"):
+                i = self.dofs.index(b.name, direction)
+                K[i, i] += k
+        return K
+
+    def _rayleigh(self, M_r, K_s):
+        xi1, xi2 = self.damping_ratios
+        if isinstance(self.damping_basis, tuple):
+            w1, w2 = self.damping_basis
+        else:
+            nn = 4 * self.n_nodes
+            K_fit = (K_s + self.support_stiffness_matrix())[:nn, :nn]
+            if not np.any(np.diag(K_fit) - np.diag(K_s)[:nn]):
+                raise ValueError("damping_basis 'supports' needs at least one bearing; "
+                                 "give damping_basis=(omega_1, omega_2) instead")
+            w2_all = linalg.eigh(K_fit, M_r[:nn, :nn], eigvals_only=True)
+            w = distinct_frequencies(np.sqrt(np.clip(w2_all, 0.0, None)))
+            w = w[w > 1e-6]
+            w1, w2 = w[0], w[1]
+        if xi1 == 0.0 and xi2 == 0.0:
+            return 0.0, 0.0, (w1, w2)
+        a, b = rayleigh_coefficients(w1, w2, xi1, xi2)
+        return a, b, (float(w1), float(w2))
+
+    # ---------------------------------------------------------- speed parts
+    def damping_matrix(self, speed: float) -> np.ndarray:
+        """``C - Omega G``: the velocity matrix of the linear rotor at spin speed ``speed`` (rad/s)."""
+        return self.C - speed * self.G
+
+    def gravity_vector(self) -> np.ndarray:
+        """Gravity load: ``-m g`` on the ``y`` DOFs of the discs and rings (and shaft, if enabled)."""
+        f = np.zeros(self.n_dof)
+        g = self.gravity
+        for d in self.discs:
+            f[self.dofs.index(d.name, "y")] -= d.mass * g
+        for r in self.rings:
+            f[self.dofs.index(r.name, "y")] -= r.mass * g
+        if self.shaft_weight:
+            # consistent nodal loads of a uniform distributed weight q = rho A g
+            for k, el in enumerate(self.elements):
+                q = el.density * el.area * g
+                L = el.length
+                fe = -q * np.array([L / 2, -L**2 / 12, L / 2, L**2 / 12])  # on [y_A, tx_A, y_B, tx_B]
+                idx = 4 * k + np.array([1, 2, 5, 6])
+                f[idx] += fe
+        return f

@@ -1,0 +1,158 @@
+"""Symbolic derivation of the Rayleigh-beam shaft element (sympy).
+
+The book's beam chapter shows this module; :mod:`rotorlab.elements` holds the
+closed-form numeric matrices that the solvers use, and the tests check that the
+two agree entry by entry.
+
+Conventions (the paper's): the shaft runs along ``z``; each node carries
+``x, y, theta_x, theta_y``. Small rotations follow the right-hand rule, so the
+slopes of the deflection curves are
+
+.. math::  \\theta_y = \\partial x / \\partial z, \\qquad \\theta_x = -\\partial y / \\partial z .
+
+The element degrees of freedom are ordered
+``[x_A, y_A, theta_xA, theta_yA, x_B, y_B, theta_xB, theta_yB]``.
+
+Energies of a spinning Rayleigh beam (spin speed :math:`\\Omega` about ``+z``)::
+
+    T = 1/2 rho A  int (x'^2 + y'^2) dz                    -> M_T
+      + 1/2 rho I  int (theta_x'^2 + theta_y'^2) dz        -> M_R
+      + Omega rho I_p int theta_x' theta_y dz               -> G
+    U = 1/2 E I    int (x''^2 + y''^2) dz                   -> K
+
+(dots are time derivatives, written ``'`` above for plain text). Lagrange's
+equations give ``M q'' - Omega G q' + K q = f`` with ``M = M_T + M_R`` and the
+gyroscopic matrix in the paper's sign convention ``G = A^T - A``, where
+``T_gyro = Omega q'^T A q``.
+
+Examples
+--------
+>>> from rotorlab.beam_derivation import element_matrices_symbolic
+>>> mats = element_matrices_symbolic()
+>>> sorted(mats)
+['G', 'K', 'M_R', 'M_T']
+>>> mats["K"][0, 0]
+12*E*I/l**3
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+#: Symbols used in the derivation: coordinate, element length and section data.
+z, l = sp.symbols("z l", positive=True)
+rho, E, A, I, I_p = sp.symbols("rho E A I I_p", positive=True)
+
+
+def hermite_shape_functions():
+    """Return the four cubic Hermite shape functions ``(N1, N2, N3, N4)`` on ``[0, l]``.
+
+    ``N1, N3`` interpolate the end displacements and ``N2, N4`` the end slopes.
+
+    Examples
+    --------
+    >>> N1, N2, N3, N4 = hermite_shape_functions()
+    >>> [N.subs(z, 0) for N in (N1, N2, N3, N4)]
+    [1, 0, 0, 0]
+    """
+    xi = z / l
+    N1 = 1 - 3 * xi**2 + 2 * xi**3
+    N2 = l * (xi - 2 * xi**2 + xi**3)
+    N3 = 3 * xi**2 - 2 * xi**3
+    N4 = l * (-(xi**2) + xi**3)
+    return N1, N2, N3, N4
+
+
+def interpolation_rows():
+    """Rows that map the 8 element DOFs to ``x(z)``, ``y(z)``, ``theta_x(z)``, ``theta_y(z)``.
+
+    Returns
+    -------
+    dict of sympy.Matrix
+        Each value is a 1 x 8 row; e.g. ``x(z) = rows["x"] * q``.
+    """
+    N1, N2, N3, N4 = hermite_shape_functions()
+    # x-z plane: x = N1 x_A + N2 theta_yA + N3 x_B + N4 theta_yB   (theta_y = dx/dz)
+    Nx = sp.Matrix([[N1, 0, 0, N2, N3, 0, 0, N4]])
+    # y-z plane: y = N1 y_A - N2 theta_xA + N3 y_B - N4 theta_xB   (theta_x = -dy/dz)
+    Ny = sp.Matrix([[0, N1, -N2, 0, 0, N3, -N4, 0]])
+    return {
+        "x": Nx,
+        "y": Ny,
+        "theta_x": -Ny.diff(z),
+        "theta_y": Nx.diff(z),
+    }
+
+
+def _integrate(expr_matrix):
+    return expr_matrix.applyfunc(lambda e: sp.factor(sp.integrate(sp.expand(e), (z, 0, l))))
+
+
+@lru_cache(maxsize=None)
+def element_matrices_symbolic():
+    """Derive ``M_T``, ``M_R``, ``K`` and ``G`` of the Rayleigh-beam element.
+
+    Returns
+    -------
+    dict of sympy.Matrix
+        ``M_T = rho A int Nx^T Nx + Ny^T Ny``, ``M_R = rho I int (...)`` of the
+        slopes, ``K = E I int`` of the curvatures, and the gyroscopic ``G``
+        (paper's sign: the equation of motion reads ``M q'' - Omega G q' + K q``).
+        Symbols: ``rho, E, A, I, I_p, l`` from this module.
+    """
+    r = interpolation_rows()
+    Nx, Ny, Tx, Ty = r["x"], r["y"], r["theta_x"], r["theta_y"]
+    M_T = rho * A * _integrate(Nx.T * Nx + Ny.T * Ny)
+    M_R = rho * I * _integrate(Tx.T * Tx + Ty.T * Ty)
+    K = E * I * _integrate(Nx.diff(z, 2).T * Nx.diff(z, 2) + Ny.diff(z, 2).T * Ny.diff(z, 2))
+    # T_gyro = Omega * rho I_p int theta_x' theta_y dz = Omega q'^T A_g q
+    A_g = rho * I_p * _integrate(Tx.T * Ty)
+    G = (A_g.T - A_g).applyfunc(sp.factor)
+    return {"M_T": M_T.applyfunc(sp.factor), "M_R": M_R.applyfunc(sp.factor),
+            "K": K.applyfunc(sp.factor), "G": G}
+
+
+def element_matrices_numeric(length, area, second_moment, polar_moment, density, youngs_modulus):
+    """Evaluate the symbolic element matrices for numbers (slow; for tests and the book).
+
+    Parameters
+    ----------
+    length, area, second_moment, polar_moment, density, youngs_modulus : float
+        Element length (m), cross-section area (m^2), diametral and polar second
+        moments of area (m^4), density (kg/m^3) and Young's modulus (Pa).
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        The 8 x 8 matrices ``M_T, M_R, K, G``.
+    """
+    import numpy as np
+
+    values = {l: length, A: area, I: second_moment, I_p: polar_moment, rho: density, E: youngs_modulus}
+    mats = element_matrices_symbolic()
+    return {k: np.array(v.subs(values).evalf(), dtype=float) for k, v in mats.items()}
+
+
+def rigid_disc_gyroscopic_symbolic():
+    """Gyroscopic matrix of a rigid disc on ``[theta_x, theta_y]``, from its kinetic energy.
+
+    The spin-axis angular velocity of a disc tilted by ``theta_x`` then
+    ``theta_y`` is ``Omega + theta_x' theta_y`` to second order, so
+    ``T = 1/2 J_d (theta_x'^2 + theta_y'^2) + J_p Omega theta_x' theta_y + const``.
+
+    Returns
+    -------
+    sympy.Matrix
+        ``[[0, -J_p], [J_p, 0]]`` in the paper's sign convention.
+
+    Examples
+    --------
+    >>> rigid_disc_gyroscopic_symbolic()
+    Matrix([
+    [  0, -J_p],
+    [J_p,    0]])
+    """
+    J_p = sp.Symbol("J_p", positive=True)
+    A_g = sp.Matrix([[0, J_p], [0, 0]])  # T_gyro = Omega [tx', ty'] A_g [tx, ty]^T
+    return A_g.T - A_g
