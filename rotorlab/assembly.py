@@ -246,6 +246,52 @@ class Rotor:
         """A copy with some fields replaced (matrices are re-assembled)."""
         return replace(self, **changes)
 
+    #: Parameters that :meth:`with_parameter` can change, and the parts they live in.
+    PARAMETERS = {
+        "contact_stiffness": "ball_bearings", "clearance": "ball_bearings", "n_balls": "ball_bearings",
+        "inner_race_radius": "ball_bearings", "outer_race_radius": "ball_bearings",
+        "ring_mass": "rings", "support_stiffness": "supports", "support_damping": "supports",
+        "eccentricity": "discs", "damping_ratios": "rotor", "gravity": "rotor", "yaw_rate": "rotor",
+    }
+
+    def with_parameter(self, name: str, value) -> "Rotor":
+        """A copy with one named model parameter set on every part that has it.
+
+        This is what parameter sweeps use: ``"contact_stiffness"``, ``"clearance"``,
+        ``"n_balls"``, ``"inner_race_radius"``, ``"outer_race_radius"`` (all ball
+        bearings), ``"ring_mass"`` (all rings), ``"support_stiffness"``,
+        ``"support_damping"`` (ring supports, or linear bearings where there are no
+        rings), ``"eccentricity"`` (all discs), ``"damping_ratios"``, ``"gravity"``,
+        ``"yaw_rate"``.
+
+        Examples
+        --------
+        >>> import rotorlab as rl
+        >>> r = rl.paper_rotor("table3").with_parameter("n_balls", 12)
+        >>> [b.n_balls for b in r.ball_bearings]
+        [12, 12]
+        """
+        _checks.choice("name", name, set(self.PARAMETERS))
+        where = self.PARAMETERS[name]
+        if where == "ball_bearings":
+            if not self.ball_bearings:
+                raise ValueError(f"{name} needs a rotor with ball bearings (this one has none)")
+            return replace(self, ball_bearings=tuple(replace(b, **{name: value}) for b in self.ball_bearings))
+        if where == "rings":
+            if not self.rings:
+                raise ValueError("ring_mass needs a rotor with bearing outer rings (this one has none)")
+            return replace(self, rings=tuple(replace(r, mass=value) for r in self.rings))
+        if where == "supports":
+            field_name = name.replace("support_", "")
+            if self.rings:
+                key = "support_" + field_name
+                return replace(self, rings=tuple(replace(r, **{key: value}) for r in self.rings))
+            return replace(self, linear_bearings=tuple(
+                replace(b, **{field_name: value}) for b in self.linear_bearings))
+        if where == "discs":
+            return replace(self, discs=tuple(replace(d, eccentricity=value) for d in self.discs))
+        return replace(self, **{name: value})
+
     # -------------------------------------------------------------- assembly
     def _assemble(self):
         n = self.n_dof
