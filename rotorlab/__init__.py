@@ -15,3 +15,6 @@ from .elements import BearingRing, Disc, LinearBearing, ShaftElement
 from .presets import paper_rotor, preset_parameters
 
 __version__ = "0.1.0"
+from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, critical_speeds, modal,
+                    unbalance_response)
+from . import plotting
