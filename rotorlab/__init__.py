@@ -6,15 +6,32 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.bearing` - the Hertzian ball bearing
 - :mod:`rotorlab.assembly` - the global matrices and the DOF map
 - :mod:`rotorlab.presets` - the paper's rotors
+- :mod:`rotorlab.maneuver_derivation`, :mod:`rotorlab.loads` - unbalance, gravity and maneuver loads
+- :mod:`rotorlab.equilibrium` - static equilibrium on the ball bearings
+- :mod:`rotorlab.newmark`, :mod:`rotorlab.newmark_fast`, :mod:`rotorlab.simulate` - Newmark-beta time integration
+- :mod:`rotorlab.response` - the time response and the state to continue from
 - :mod:`rotorlab.modal` - modal analysis, Campbell diagram, critical speeds, unbalance response
 - :mod:`rotorlab.plotting` - matplotlib figures
+- :mod:`rotorlab.classify`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
+- :mod:`rotorlab.sweeps`, :mod:`rotorlab.cache` - bifurcation sweeps, parallel and cached
+- :mod:`rotorlab.plotting_nonlinear` - figures of the nonlinear instruments
 """
 from .assembly import DofMap, Rotor, rayleigh_coefficients
 from .bearing import BallBearing
 from .elements import BearingRing, Disc, LinearBearing, ShaftElement
 from .presets import paper_rotor, preset_parameters
+from .loads import (EquationsOfMotion, equations_of_motion, flight_speed, maneuver_load, maneuver_matrices,
+                    unbalance_vectors)
+from .response import State, TimeResponse
+from .equilibrium import ConvergenceError, Equilibrium, static_equilibrium
+from .simulate import min_steps_per_rev, simulate
 
 __version__ = "0.1.0"
 from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, critical_speeds, modal,
                     unbalance_response)
 from . import plotting
+from .chaos import largest_lyapunov, neighbour_divergence, rotor_lyapunov, zero_one_test
+from .classify import MotionClass, classify_motion, classify_response
+from .spectrum import Spectrum, amplitude_spectrum, orbit, spectrum, waterfall
+from .sweeps import Bifurcation, RegionTable, bifurcation
+from .cache import Cache

@@ -7,11 +7,20 @@ paper's printed formula lost its parentheses). With ``x, y`` the shaft-minus-rin
 displacement, ball ``j`` is compressed by
 ``delta_j = x cos theta_j + y sin theta_j - delta_0`` and carries the Hertz force
 ``K_b delta_j^1.5`` only while ``delta_j > 0``.
+
+The module gives the law three ways: :func:`hertz_contact_force` and
+:func:`hertz_contact_tangent` (readable numpy, the reference), and
+:func:`contact_kernel_row` (numba, force and analytic tangent stiffness together,
+for the time integrator). The tests check them against each other, against
+finite differences and against a hand-worked radial case.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
 
 from . import _checks
 
@@ -89,3 +98,160 @@ class BallBearing:
         """Ball angles ``theta_j`` (rad) at time ``t`` for shaft speed ``speed``."""
         base = cage_angle0 + self.cage_speed(speed) * t
         return [base + 2.0 * math.pi * j / self.n_balls for j in range(self.n_balls)]
+
+    # ------------------------------------------------------------ contact law
+    def force(self, x: float, y: float, t: float = 0.0, speed: float = 0.0, cage_angle0: float = 0.0):
+        """Contact force on the shaft, N, for shaft-minus-ring displacement ``(x, y)``, m.
+
+        The ring carries the equal and opposite force. See :func:`hertz_contact_force`.
+
+        Examples
+        --------
+        >>> b = BallBearing(1, "ring1", 9, 5e9, 5e-5, 0.0201, 0.0439)
+        >>> [abs(float(f)) for f in b.force(0.0, 0.0)]   # inside the clearance
+        [0.0, 0.0]
+        """
+        angles = self.ball_angles(t, speed, cage_angle0)
+        return hertz_contact_force(x, y, angles, self.contact_stiffness, self.clearance)
+
+    def tangent_stiffness(self, x: float, y: float, t: float = 0.0, speed: float = 0.0,
+                          cage_angle0: float = 0.0) -> np.ndarray:
+        """Tangent stiffness ``-dF/d(x, y)``, 2 x 2, N/m (see :func:`hertz_contact_tangent`)."""
+        angles = self.ball_angles(t, speed, cage_angle0)
+        return hertz_contact_tangent(x, y, angles, self.contact_stiffness, self.clearance)
+
+
+def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
+    """Hertz contact force of a ball bearing on the shaft (reference, plain numpy).
+
+    Ball ``j`` at angle ``theta_j`` is compressed by
+    ``delta_j = x cos theta_j + y sin theta_j - clearance`` and pushes back with
+    ``contact_stiffness * delta_j^1.5`` only while ``delta_j > 0``::
+
+        F = -K_b sum_j delta_j^1.5 H(delta_j) [cos theta_j, sin theta_j]
+
+    Parameters
+    ----------
+    x, y : float
+        Shaft node minus outer ring displacement, m.
+    ball_angles : array_like
+        ``theta_j``, rad.
+    contact_stiffness : float
+        ``K_b``, N/m^1.5.
+    clearance : float
+        Radial clearance ``delta_0``, m.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        ``[F_x, F_y]`` on the shaft, N.
+
+    Examples
+    --------
+    >>> f = hertz_contact_force(1.5e-5, 0.0, [0.0, np.pi], 1e9, 1e-5)   # ball 1 compressed 5 um
+    >>> round(float(f[0]), 6), abs(round(float(f[1]), 6))
+    (-11.18034, 0.0)
+    """
+    theta = np.asarray(ball_angles, dtype=float)
+    cos, sin = np.cos(theta), np.sin(theta)
+    delta = x * cos + y * sin - clearance
+    load = contact_stiffness * np.where(delta > 0.0, delta, 0.0) ** 1.5
+    return -np.array([np.sum(load * cos), np.sum(load * sin)])
+
+
+def hertz_contact_tangent(x, y, ball_angles, contact_stiffness, clearance):
+    """Analytic tangent stiffness ``-dF/d(x, y)`` of :func:`hertz_contact_force`, N/m.
+
+    ``K_t = 1.5 K_b sum_j delta_j^0.5 H(delta_j) [c_j, s_j]^T [c_j, s_j]`` with
+    ``c_j, s_j = cos, sin theta_j``: symmetric and positive semi-definite.
+
+    Examples
+    --------
+    >>> np.round(hertz_contact_tangent(1.5e-5, 0.0, [0.0, np.pi], 1e9, 1e-5), 2)
+    array([[3354101.97,       0.  ],
+           [      0.  ,       0.  ]])
+    """
+    theta = np.asarray(ball_angles, dtype=float)
+    cos, sin = np.cos(theta), np.sin(theta)
+    delta = x * cos + y * sin - clearance
+    k = 1.5 * contact_stiffness * np.sqrt(np.where(delta > 0.0, delta, 0.0))
+    return np.array([[np.sum(k * cos * cos), np.sum(k * cos * sin)],
+                     [np.sum(k * cos * sin), np.sum(k * sin * sin)]])
+
+
+def hertz_contact(x, y, ball_angles, contact_stiffness, clearance):
+    """Force (on the shaft) and tangent stiffness together: ``(F, K_t)``, as the two functions above.
+
+    Examples
+    --------
+    >>> F, Kt = hertz_contact(1.5e-5, 0.0, [0.0, np.pi], 1e9, 1e-5)
+    >>> round(float(F[0]), 6), round(float(Kt[0, 0]), 2)
+    (-11.18034, 3354101.97)
+    """
+    theta = np.asarray(ball_angles, dtype=float)
+    cos, sin = np.cos(theta), np.sin(theta)
+    delta = np.maximum(x * cos + y * sin - clearance, 0.0)
+    root = np.sqrt(delta)
+    load = contact_stiffness * delta * root
+    k = 1.5 * contact_stiffness * root
+    force = -np.array([load @ cos, load @ sin])
+    kc, ks = k * cos, k * sin
+    tangent = np.array([[kc @ cos, kc @ sin], [kc @ sin, ks @ sin]])
+    return force, tangent
+
+
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def contact_kernel_row(x, y, cos_balls, sin_balls, row, n_balls, contact_stiffness, clearance):
+    """Compiled contact force and tangent stiffness of one ball bearing (numba).
+
+    Same law as :func:`hertz_contact_force` and :func:`hertz_contact_tangent`,
+    with the balls' ``cos theta_j, sin theta_j`` given in row ``row`` of the 2-D
+    arrays ``cos_balls, sin_balls`` (the time integrator keeps one row per bearing
+    and advances it by a rotation recurrence). Only the first ``n_balls`` entries
+    are read. Reassociation and contraction are allowed (about twice as fast);
+    ``nnan`` is not, so that a NaN still shows.
+
+    Returns
+    -------
+    tuple of float
+        ``(F_x, F_y, k_xx, k_xy, k_yy)``: force on the shaft (N) and tangent
+        stiffness ``-dF/d(x, y)`` (N/m).
+    """
+    fx = 0.0
+    fy = 0.0
+    kxx = 0.0
+    kxy = 0.0
+    kyy = 0.0
+    for j in range(n_balls):
+        c = cos_balls[row, j]
+        s = sin_balls[row, j]
+        delta = x * c + y * s - clearance
+        if delta > 0.0:
+            root = math.sqrt(delta)
+            load = contact_stiffness * delta * root
+            fx -= load * c
+            fy -= load * s
+            k = 1.5 * contact_stiffness * root
+            kxx += k * c * c
+            kxy += k * c * s
+            kyy += k * s * s
+    return fx, fy, kxx, kxy, kyy
+
+
+@njit(cache=True)
+def contact_kernel(x, y, cos_balls, sin_balls, n_balls, contact_stiffness, clearance):
+    """:func:`contact_kernel_row` for one bearing whose balls are given as 1-D arrays.
+
+    Returns ``(F_x, F_y, k_xx, k_xy, k_yy)``.
+
+    Examples
+    --------
+    >>> th = np.array([0.0, np.pi])
+    >>> f = contact_kernel(1.5e-5, 0.0, np.cos(th), np.sin(th), 2, 1e9, 1e-5)
+    >>> round(f[0], 6), round(f[2], 2)
+    (-11.18034, 3354101.97)
+    """
+    n = cos_balls.shape[0]
+    return contact_kernel_row(x, y, np.ascontiguousarray(cos_balls).reshape((1, n)),
+                              np.ascontiguousarray(sin_balls).reshape((1, n)), 0, n_balls,
+                              contact_stiffness, clearance)

@@ -11,8 +11,11 @@ natural frequency is ``omega_d`` (reported in Hz), the damping ratio
 ``-Re(lambda)/|lambda|``. A mode whirls *forward* (FW) when its orbits turn
 the same way as the spin (from ``+x`` towards ``+y``), *backward* (BW) otherwise.
 
-A rotor with ball bearings has no linear model of its own; modal analysis of it
-needs the linearised contact (the bearing module provides it) and is not done here.
+A rotor with ball bearings has no linear model of its own. For it, each
+bearing's Hertz contact is replaced by its tangent stiffness at the static
+equilibrium under gravity and the maneuver load, averaged over one ball pitch
+of cage angles (:func:`contact_linearization`): the small-vibration model about
+the loaded position.
 
 Examples
 --------
@@ -32,11 +35,60 @@ from scipy import linalg, optimize
 from . import _checks
 
 
-def _linear_matrices(rotor):
-    if rotor.ball_bearings:
-        raise ValueError("modal analysis needs a linear rotor: this rotor has ball bearings "
-                         "(use a linearised-bearing model, e.g. paper_rotor('table1'))")
-    return rotor.M, rotor.K
+def contact_linearization(rotor, H: float = 0.0, speed: float = 0.0, n_angles: int = 8) -> np.ndarray:
+    """Tangent stiffness of the ball bearings about the static equilibrium, averaged over the cage angle.
+
+    The contact stiffness changes as the balls pass (varying compliance); the
+    average over ``n_angles`` cage angles spread over one ball pitch
+    ``2 pi / N_b`` is the time-invariant stiffness that a small vibration about
+    the loaded position feels on average.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    H : float
+        Maneuver load factor (shifts the loaded position, and so the stiffness).
+    speed : float
+        Spin speed, rad/s (the maneuver's gyroscopic moment depends on it).
+    n_angles : int
+        Cage angles averaged over (>= 1).
+
+    Returns
+    -------
+    ndarray, shape (n_dof, n_dof)
+        ``-d f_contact / d q``, N/m; zero for a rotor without ball bearings.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> K_c = contact_linearization(rl.paper_rotor("table3"))
+    >>> bool(K_c[1, 1] > K_c[0, 0] > 0)   # gravity loads the lower balls: stiffer vertically
+    True
+    """
+    from .equilibrium import static_equilibrium
+    from .loads import equations_of_motion
+
+    n = rotor.n_dof
+    if not rotor.ball_bearings:
+        return np.zeros((n, n))
+    n_angles = _checks.integer("n_angles", n_angles, minimum=1)
+    pitch = 2 * np.pi / min(b.n_balls for b in rotor.ball_bearings)
+    eom = equations_of_motion(rotor, speed, H)
+    K_c = np.zeros((n, n))
+    for angle in np.arange(n_angles) * pitch / n_angles:
+        eq = static_equilibrium(rotor, H=H, speed=speed, cage_angle=angle)
+        K_c += eom.contact_tangent(eq.q, 0.0, angle)
+    return K_c / n_angles
+
+
+def _linear_matrices(rotor, H=0.0, speed=0.0):
+    if not rotor.ball_bearings:
+        return rotor.M, rotor.K
+    # without a maneuver the loaded position does not depend on speed
+    key = ("contact_linearization", float(H), float(speed) if H else 0.0)
+    if key not in rotor._cache:
+        rotor._cache[key] = rotor.K + contact_linearization(rotor, H=H, speed=key[2])
+    return rotor.M, rotor._cache[key]
 
 
 @dataclass
@@ -110,13 +162,15 @@ def _normalise(rotor, vecs):
     return out
 
 
-def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: float = 0.95) -> ModalResult:
+def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: float = 0.95,
+          H: float = 0.0) -> ModalResult:
     """Modes of the linear rotor spinning at ``speed``.
 
     Parameters
     ----------
     rotor : Rotor
-        A linear rotor (no ball bearings), e.g. ``paper_rotor("table1")``.
+        The rotor; ball bearings are linearised about the static equilibrium
+        (see :func:`contact_linearization`).
     speed : float
         Spin speed ``Omega``, rad/s (>= 0).
     n_modes : int, optional
@@ -126,6 +180,8 @@ def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: flo
         finite-element modes are overdamped by the stiffness-proportional
         damping; with gyroscopic coupling their real eigenvalues pair up with
         tiny imaginary parts, which are not vibration modes.
+    H : float, optional
+        Maneuver load factor of the loaded position (ball-bearing rotors only).
 
     Returns
     -------
@@ -139,7 +195,7 @@ def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: flo
     ['BW', 'FW']
     """
     speed = _checks.non_negative("speed", speed, "rad/s")
-    M, K = _linear_matrices(rotor)
+    M, K = _linear_matrices(rotor, H=H, speed=speed)
     Cv = rotor.damping_matrix(speed)
     n = M.shape[0]
     Minv = linalg.inv(M)

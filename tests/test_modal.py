@@ -186,5 +186,34 @@ def test_modal_bad_input():
         rl.campbell(rotor, [0.0, 10.0, 5.0])
     with pytest.raises(ValueError, match="speeds"):
         rl.unbalance_response(rotor, [0.0, 10.0])
-    with pytest.raises(ValueError, match="ball bearings"):
-        rl.modal(rl.paper_rotor("table3"), 100.0)
+    with pytest.raises(ValueError, match="n_modes"):
+        rl.modal(rotor, 100.0, n_modes=0)
+
+
+def test_contact_linearization_is_the_tangent_of_the_static_load_path():
+    """Adding a little gravity moves the equilibrium by (K + K_c)^-1 df: the linearised stiffness
+    is the derivative of the nonlinear static solution (one cage angle, so nothing is averaged)."""
+    from rotorlab.equilibrium import static_equilibrium
+    from rotorlab.modal import contact_linearization
+
+    rotor = rl.paper_rotor("table3")
+    K_c = contact_linearization(rotor, n_angles=1)
+    g, dg = rotor.gravity, 1e-3
+    q0 = static_equilibrium(rotor).q
+    q1 = static_equilibrium(rotor.with_parameter("gravity", g + dg)).q
+    df = rotor.gravity_vector() * dg / g
+    predicted = linalg.solve(rotor.K + K_c, df)
+    np.testing.assert_allclose(q1 - q0, predicted, rtol=1e-3, atol=1e-6 * np.abs(predicted).max())
+
+
+def test_loaded_bearings_are_stiffer_vertically_and_lift_the_first_mode():
+    from rotorlab.modal import contact_linearization
+
+    rotor = rl.paper_rotor("table3")
+    K_c = contact_linearization(rotor)
+    i, j = rotor.dofs.index("bearing1", "x"), rotor.dofs.index("bearing1", "y")
+    assert K_c[j, j] > K_c[i, i] > 0
+    # the contact is in series with the ring support, so the rotor is softer than on rigid contacts
+    f_contact = rl.modal(rotor, 0.0).frequencies_hz[0]
+    f_rigid = rl.modal(rl.paper_rotor("table1", support_stiffness=2.5e7), 0.0).frequencies_hz[0]
+    assert f_contact < f_rigid

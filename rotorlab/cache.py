@@ -1,0 +1,240 @@
+"""On-disk cache of computed arrays: one ``.npz`` file plus one ``.json`` file per entry, never pickle.
+
+An entry is keyed by the SHA-256 of a canonical JSON description of *every* input
+that affects it, together with ``rotorlab.__version__`` and a fingerprint of
+rotorlab's source files (all modules except the presentation-only ``plotting*``
+and ``widgets*``), so that a change of model, solver or instrument code can never
+return stale numbers. Inputs are described exactly: floats by their shortest
+round-trip decimal form, arrays by the hash of their bytes, dataclasses (such as
+:class:`rotorlab.Rotor`) field by field, functions by their module and name.
+
+Directory: the ``directory`` argument, else the environment variable
+``ROTORLAB_CACHE_DIR`` (the Makefile sets it to ``.rotorlab_cache`` in the
+project), else ``~/.cache/rotorlab``.
+
+An entry is written atomically (temporary file, then rename; the JSON last), and
+checked when read: format, key, the hash of the stored inputs, the SHA-256 of
+the ``.npz`` bytes, and the names, dtypes and shapes of its arrays. A corrupt or
+mismatched entry is reported with a :class:`CacheWarning`, deleted, and treated
+as missing, so the caller recomputes it.
+
+Examples
+--------
+>>> import tempfile, numpy as np
+>>> c = Cache(tempfile.mkdtemp(), namespace="demo")
+>>> key = c.key({"speed": 1000.0, "values": np.arange(3.0)})
+>>> c.load(key) is None
+True
+>>> c.save(key, {"x": np.ones(3)}, meta={"note": "demo"})
+>>> arrays, meta = c.load(key)
+>>> arrays["x"].tolist(), meta["note"]
+([1.0, 1.0, 1.0], 'demo')
+"""
+from __future__ import annotations
+
+import dataclasses
+import functools
+import hashlib
+import json
+import math
+import os
+import tempfile
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+#: Version of the on-disk layout.
+FORMAT = 1
+
+
+class CacheWarning(UserWarning):
+    """A cache entry was unreadable or did not match its key, and will be recomputed."""
+
+
+def default_directory() -> Path:
+    """``$ROTORLAB_CACHE_DIR`` if set, else ``~/.cache/rotorlab``."""
+    env = os.environ.get("ROTORLAB_CACHE_DIR")
+    return Path(env).expanduser() if env else Path.home() / ".cache" / "rotorlab"
+
+
+def canonical(obj):
+    """A JSON-serialisable description of ``obj`` that identifies it exactly.
+
+    Raises
+    ------
+    ValueError
+        For objects it cannot describe faithfully (so that nothing is cached under
+        an ambiguous key).
+    """
+    if obj is None or isinstance(obj, (bool, str)):
+        return obj
+    if isinstance(obj, (int, np.integer)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        x = float(obj)
+        return x if math.isfinite(x) else {"__float__": repr(x)}
+    if isinstance(obj, np.ndarray):
+        a = np.ascontiguousarray(obj)
+        if a.dtype == object:
+            raise ValueError("cannot key an object array")
+        return {"__array__": hashlib.sha256(a.tobytes()).hexdigest(), "dtype": a.dtype.str,
+                "shape": list(a.shape)}
+    if isinstance(obj, (list, tuple)):
+        return [canonical(x) for x in obj]
+    if isinstance(obj, dict):
+        return {str(k): canonical(v) for k, v in sorted(obj.items(), key=lambda kv: str(kv[0]))}
+    if isinstance(obj, Path):
+        return str(obj)
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        out = {"__class__": f"{type(obj).__module__}.{type(obj).__qualname__}"}
+        for f in dataclasses.fields(obj):
+            if f.compare:
+                out[f.name] = canonical(getattr(obj, f.name))
+        return out
+    if callable(obj) and hasattr(obj, "__qualname__"):
+        return {"__callable__": f"{getattr(obj, '__module__', '?')}.{obj.__qualname__}"}
+    raise ValueError(f"cannot build a cache key from an object of type {type(obj).__name__}")
+
+
+@functools.lru_cache(maxsize=1)
+def code_fingerprint() -> str:
+    """SHA-256 of rotorlab's source files, presentation modules (``plotting*``, ``widgets*``) excluded."""
+    h = hashlib.sha256()
+    for path in sorted(Path(__file__).parent.glob("*.py")):
+        if path.name.startswith(("plotting", "widgets")):
+            continue
+        h.update(path.name.encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def _dumps(obj) -> str:
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False)
+
+
+def _sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _atomic_write(path: Path, write):
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+class Cache:
+    """A directory of cache entries for one kind of result (``namespace``).
+
+    Parameters
+    ----------
+    directory : str or Path, optional
+        Root directory (see the module docs for the default).
+    namespace : str
+        Subdirectory, e.g. ``"bifurcation"``.
+    """
+
+    def __init__(self, directory=None, namespace: str = "bifurcation"):
+        if not isinstance(namespace, str) or not namespace or "/" in namespace or namespace.startswith("."):
+            raise ValueError(f"namespace must be a plain directory name, got {namespace!r}")
+        self.root = Path(directory).expanduser() if directory is not None else default_directory()
+        self.namespace = namespace
+        self.directory = self.root / namespace
+
+    def __repr__(self):
+        return f"Cache({str(self.root)!r}, namespace={self.namespace!r})"
+
+    def payload(self, inputs: dict) -> dict:
+        """What the key hashes: the inputs, rotorlab's version and code fingerprint, the format."""
+        import rotorlab
+
+        return {"format": FORMAT, "namespace": self.namespace, "version": rotorlab.__version__,
+                "code": code_fingerprint(), "inputs": canonical(inputs)}
+
+    def key(self, inputs: dict) -> str:
+        """Hex SHA-256 key of ``inputs`` (a dict of everything the entry depends on)."""
+        return hashlib.sha256(_dumps(self.payload(inputs)).encode()).hexdigest()
+
+    def paths(self, key: str):
+        """``(npz_path, json_path)`` of an entry."""
+        return self.directory / f"{key}.npz", self.directory / f"{key}.json"
+
+    def __contains__(self, key: str) -> bool:
+        return all(p.exists() for p in self.paths(key))
+
+    def save(self, key: str, arrays: dict, meta: dict = None, inputs: dict = None):
+        """Store ``arrays`` (name -> numeric ndarray) and ``meta`` (plain JSON) under ``key``.
+
+        ``inputs``, when given, is stored too and must hash to ``key``.
+        """
+        payload = self.payload(inputs) if inputs is not None else None
+        if payload is not None and hashlib.sha256(_dumps(payload).encode()).hexdigest() != key:
+            raise ValueError("inputs do not hash to key")
+        arrays = {str(k): np.asarray(v) for k, v in arrays.items()}
+        for k, a in arrays.items():
+            if a.dtype == object:
+                raise ValueError(f"array {k!r} has dtype object; the cache stores numeric arrays only")
+        self.directory.mkdir(parents=True, exist_ok=True)
+        npz, js = self.paths(key)
+        _atomic_write(npz, lambda f: np.savez(f, **arrays))
+        record = {"format": FORMAT, "key": key, "payload": payload, "npz_sha256": _sha256_file(npz),
+                  "arrays": {k: [a.dtype.str, list(a.shape)] for k, a in arrays.items()},
+                  "meta": meta if meta is not None else {}}
+        text = _dumps(record).encode()
+        _atomic_write(js, lambda f: f.write(text))
+
+    def load(self, key: str):
+        """``(arrays, meta)`` of a valid entry, else ``None`` (a bad entry is warned about and deleted)."""
+        npz, js = self.paths(key)
+        if not js.exists():
+            return None
+        try:
+            record = json.loads(js.read_text())
+            if record.get("format") != FORMAT or record.get("key") != key:
+                raise ValueError("format or key does not match")
+            payload = record.get("payload")
+            if payload is not None and hashlib.sha256(_dumps(payload).encode()).hexdigest() != key:
+                raise ValueError("stored inputs do not hash to the key")
+            if not npz.exists() or _sha256_file(npz) != record["npz_sha256"]:
+                raise ValueError("array file missing or its checksum does not match")
+            with np.load(npz, allow_pickle=False) as data:
+                arrays = {k: np.array(data[k]) for k in data.files}
+            expected = record["arrays"]
+            if set(arrays) != set(expected) or any(
+                    [arrays[k].dtype.str, list(arrays[k].shape)] != expected[k] for k in arrays):
+                raise ValueError("array names, dtypes or shapes do not match the metadata")
+            return arrays, record["meta"]
+        except Exception as exc:  # noqa: BLE001 - any failure means: recompute
+            warnings.warn(f"cache entry {key[:12]} in {self.directory} is unusable ({exc}); recomputing",
+                          CacheWarning, stacklevel=2)
+            self.delete(key)
+            return None
+
+    def delete(self, key: str):
+        """Remove an entry (missing files are ignored)."""
+        for p in self.paths(key):
+            try:
+                p.unlink()
+            except FileNotFoundError:
+                pass
+
+    def clear(self) -> int:
+        """Remove every entry of this namespace; returns how many were removed."""
+        n = 0
+        if self.directory.exists():
+            for p in self.directory.glob("*.json"):
+                self.delete(p.stem)
+                n += 1
+            for p in self.directory.glob("*.npz"):
+                p.unlink()
+        return n

@@ -1,0 +1,451 @@
+"""Motion classification from strobe (Poincare) samples, and for rotor responses.
+
+:func:`classify_motion` is generic: it takes ``(n, d)`` samples of any sampled flow
+and returns a :class:`MotionClass` whose ``kind`` is one of
+
+``"periodic"``
+    the samples repeat with a period of ``period`` samples, within a tolerance
+    ``rtol * scale`` where ``scale`` is the size of the motion (not the spread of
+    the samples, which is zero for period-1 motion). The number of distinct points
+    (clusters at the same tolerance) must not grow as the sample grows. A sample
+    still settling onto a periodic orbit (the maxima of the recurrence error over
+    eight consecutive groups of samples decrease strictly, at least twofold, to
+    within ten tolerances) is periodic with ``settling=True``; one whose error is
+    still larger is ``"indeterminate"``: lengthen ``discard``.
+``"quasi-periodic"``
+    no period, and the points behave like an invariant circle: nearest neighbours
+    stay nearest neighbours and do not separate (see
+    :func:`rotorlab.chaos.neighbour_divergence`).
+``"chaotic"``
+    nearest neighbours do not stay nearest neighbours (they separate, or the
+    projection of a high-dimensional attractor mixes them) *and* the 0-1 test
+    agrees (K > 0.5).
+``"indeterminate"``
+    too few samples, still settling, or the tests disagree: neighbours mix while
+    the 0-1 test says regular (a torus of higher dimension, or weak chaos), or a
+    long series whose 0-1 test says chaos while the neighbours stay together.
+
+These verdicts read a sample of, typically, 100 points. For the rotor, whose
+state has 56 dimensions, a projection can mislead (a 2-torus may look chaotic,
+weak chaos quasi-periodic); ``classify_response(..., lyapunov=True)`` settles
+non-periodic verdicts with the largest Lyapunov exponent.
+
+The 0-1 test alone is not trusted on short series: with 100 samples a smooth
+quasi-periodic section can score K near 1. Below ``zero_one_min_samples`` samples
+it can only confirm chaos, not overrule a regular neighbour test.
+
+:func:`classify_response` is the rotor-level version. It sets ``scale`` to the
+orbit's radius and adds the kind ``"vc-quasi-periodic"``: the rotor's
+varying-compliance frequency ``N_b omega_cage`` is in general incommensurate with
+the rotation, so a response that is entrained by both forcing phases is a
+two-frequency torus under once-per-revolution sampling. Such a response is a
+function of the two forcing phases only, so its Poincare points are a smooth
+function of the VC phase ``2 pi frac(k N_b R_i / (R_i + R_o))`` at revolution
+``k`` (equivalently, its spectrum holds only lines ``m f_r + n f_vc``). A
+self-excited quasi-periodic or chaotic response is not; :func:`phase_residual`
+measures the difference. ``period = p > 1`` marks a torus whose points are
+functions of the VC phase on each of ``p`` interleaved branches (a period-p
+response modulated by the VC).
+
+Examples
+--------
+>>> import numpy as np
+>>> k = np.arange(120)
+>>> classify_motion(np.c_[np.cos(np.pi * k), 0 * k]).label       # alternates: period 2
+'period-2'
+>>> classify_motion(np.c_[np.cos(2.4 * k), np.sin(2.4 * k)]).kind
+'quasi-periodic'
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+
+import numpy as np
+
+from . import _checks
+from .chaos import neighbour_divergence, rotor_lyapunov, zero_one_test
+
+KINDS = ("periodic", "quasi-periodic", "vc-quasi-periodic", "chaotic", "indeterminate")
+
+
+@dataclass(frozen=True)
+class MotionClass:
+    """The verdict of :func:`classify_motion` or :func:`classify_response`, with its evidence.
+
+    Attributes
+    ----------
+    kind : str
+        One of :data:`KINDS`.
+    period : int or None
+        Period in samples (revolutions) for periodic motion; branches of a VC torus.
+    n_samples : int
+    scale, tolerance : float
+        Size of the motion used, and the clustering tolerance ``rtol * scale``.
+    n_clusters : int
+        Distinct points at that tolerance.
+    cluster_counts : tuple of int
+        Distinct points in the first quarter, first half and all of the sample.
+    zero_one : float or None
+        K of the 0-1 test (non-periodic samples only).
+    divergence, neighbour_rank : float or None
+        Nearest-neighbour separation rate per sample and neighbour rank after the
+        horizon (non-periodic samples only).
+    vc_ratio, phase_residual : float or None
+        VC frequency in orders of ``f_r`` and the phase-function residual (rotor only).
+    lyapunov : float or None
+        Largest Lyapunov exponent per revolution, when computed (rotor only).
+    settling : bool
+        Periodic, but still converging: the recurrence error decays over the sample.
+    reason : str
+        One sentence on why.
+    """
+
+    kind: str
+    period: int = None
+    n_samples: int = 0
+    scale: float = 0.0
+    tolerance: float = 0.0
+    n_clusters: int = 0
+    cluster_counts: tuple = ()
+    zero_one: float = None
+    divergence: float = None
+    neighbour_rank: float = None
+    vc_ratio: float = None
+    phase_residual: float = None
+    lyapunov: float = None
+    settling: bool = False
+    reason: str = ""
+
+    @property
+    def label(self) -> str:
+        """Short name: ``"period-2"``, ``"quasi-periodic"``, ``"vc-quasi-periodic"``, ..."""
+        if self.kind == "periodic":
+            return f"period-{self.period}"
+        if self.kind == "vc-quasi-periodic" and self.period and self.period > 1:
+            return f"vc-quasi-periodic, period-{self.period}"
+        return self.kind
+
+    def to_dict(self) -> dict:
+        """Plain-JSON form (for the sweep cache)."""
+        d = asdict(self)
+        d["cluster_counts"] = list(self.cluster_counts)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "MotionClass":
+        d = dict(d)
+        d["cluster_counts"] = tuple(d.get("cluster_counts", ()))
+        return cls(**d)
+
+
+def _cluster_births(s, tol):
+    """Indices of the samples that open a new greedy cluster of radius ``tol``, in order."""
+    reps = np.empty_like(s)
+    births = []
+    for i, point in enumerate(s):
+        if not births or np.min(np.sum((reps[:len(births)] - point) ** 2, axis=1)) > tol * tol:
+            reps[len(births)] = point
+            births.append(i)
+    return np.array(births)
+
+
+def count_clusters(samples, tolerance: float) -> int:
+    """Number of distinct points: greedy clusters of radius ``tolerance`` (Euclidean).
+
+    Greedy clustering in sample order, so the count of any first ``k`` samples is the
+    number of clusters opened among them.
+    """
+    return int(_cluster_births(np.asarray(samples, dtype=float), tolerance).size)
+
+
+def _decays(err):
+    """The recurrence error dies out: its maxima over eight (four for short samples)
+    consecutive groups decrease strictly, by at least 2x (3x) overall."""
+    groups, ratio = (8, 2.0) if err.size >= 32 else (4, 3.0)
+    if err.size < 2 * groups:
+        return False
+    top = [np.max(q) for q in np.array_split(err, groups)]
+    return all(a > b for a, b in zip(top, top[1:])) and top[0] > ratio * top[-1]
+
+
+def _periodicity(s, tol, max_period):
+    """``(p, status)`` for the smallest p whose recurrence error ``e_i = |s[i + p] - s[i]|``
+    is within ``tol`` with a stable count of distinct points (``"settled"``), or decays
+    to within ``10 tol`` (``"settling"``), or decays but is still large (``"unsettled"``);
+    ``(None, "")`` if there is no such p."""
+    n = s.shape[0]
+    for p in range(1, max_period + 1):
+        err = np.linalg.norm(s[p:] - s[:-p], axis=1)
+        if np.max(err) <= tol and not np.any(_cluster_births(s, tol) >= n // 2):
+            return p, "settled"
+        if _decays(err):
+            return p, "settling" if np.max(err[-max(err.size // 8, 1):]) <= 10.0 * tol else "unsettled"
+    return None, ""
+
+
+def _principal_series(s):
+    c = s - np.mean(s, axis=0)
+    if s.shape[1] == 1:
+        return c[:, 0]
+    _, _, vt = np.linalg.svd(c, full_matrices=False)
+    return c @ vt[0]
+
+
+def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period: int = None,
+                    min_samples: int = 16, horizon: int = 4, zero_one_min_samples: int = 500) -> MotionClass:
+    """Classify strobe samples as periodic (with period n), quasi-periodic, chaotic or indeterminate.
+
+    Parameters
+    ----------
+    samples : array_like, shape (n, d) or (n,)
+        Consecutive strobe points (e.g. ``resp.poincare("disc1")``), transient removed.
+    scale : float, optional
+        Size of the motion (e.g. the orbit radius), > 0. Default: inferred from the
+        samples as the largest of their norms and their distances from their mean,
+        so that a period-1 sample (zero spread) still has a size.
+    rtol : float
+        Tolerance relative to ``scale`` for "the same point" (default 1e-3), in (0, 1).
+    max_period : int, optional
+        Longest period searched; default ``n // 3`` (a period must repeat three times).
+    min_samples : int
+        Fewer samples give ``"indeterminate"`` (>= horizon + 8).
+    horizon : int
+        Samples over which neighbour pairs are followed (see
+        :func:`rotorlab.chaos.neighbour_divergence`).
+    zero_one_min_samples : int
+        From this many samples on, a 0-1 test saying chaos (K > 0.5) overrules a
+        regular neighbour test (the verdict becomes indeterminate).
+
+    Returns
+    -------
+    MotionClass
+
+    Examples
+    --------
+    >>> m = classify_motion(np.tile([[1.0, 0.0], [0.5, 0.2], [0.2, -0.3]], (40, 1)))
+    >>> m.kind, m.period, m.n_clusters
+    ('periodic', 3, 3)
+    """
+    s = _checks.finite_array("samples", samples)
+    s = s[:, None] if s.ndim == 1 else s
+    if s.ndim != 2 or s.shape[1] < 1:
+        raise ValueError(f"samples must be an (n, d) array, got shape {s.shape}")
+    rtol = _checks.in_range("rtol", rtol, 0.0, 1.0, low_open=True, high_open=True)
+    horizon = _checks.integer("horizon", horizon, minimum=2)
+    min_samples = _checks.integer("min_samples", min_samples, minimum=horizon + 8)
+    n = s.shape[0]
+    centred = np.linalg.norm(s - np.mean(s, axis=0), axis=1) if n else np.zeros(0)
+    if scale is None:
+        scale = float(max(np.max(np.linalg.norm(s, axis=1), initial=0.0), np.max(centred, initial=0.0)))
+    else:
+        scale = _checks.positive("scale", scale)
+    tol = rtol * scale
+    base = dict(n_samples=n, scale=scale, tolerance=tol)
+    if n < min_samples:
+        return MotionClass("indeterminate", reason=f"too few samples ({n} < {min_samples})", **base)
+    if scale == 0.0:
+        return MotionClass("periodic", 1, n_clusters=1, cluster_counts=(1, 1, 1),
+                           reason="all samples are zero", **base)
+    max_period = n // 3 if max_period is None else _checks.integer("max_period", max_period, 1, n // 2)
+
+    period, status = _periodicity(s, tol, max_period)
+    births = _cluster_births(s, tol)
+    counts = tuple(int(np.sum(births < k)) for k in (max(n // 4, 1), max(n // 2, 1), n))
+    base.update(n_clusters=counts[-1], cluster_counts=counts)
+    if status == "settled":
+        return MotionClass("periodic", period, reason=f"samples repeat every {period} within {rtol:g} "
+                           "of the motion's size; the count of distinct points is stable", **base)
+    if status == "settling":
+        return MotionClass("periodic", period, settling=True, reason=f"the samples settle onto a period-{period} "
+                           "orbit (the recurrence error decays to within 10 tolerances)", **base)
+    if status == "unsettled":
+        return MotionClass("indeterminate", reason=f"still settling: the recurrence error at {period} decays "
+                           "but is large at the end of the sample; lengthen discard", **base)
+
+    K = zero_one_test(_principal_series(s)).K
+    try:
+        nd = neighbour_divergence(s, horizon=horizon, floor=1e-9 * scale)
+    except ValueError:
+        return MotionClass("indeterminate", zero_one=K, reason="too few distinct neighbour pairs", **base)
+    base.update(zero_one=K, divergence=nd.rate, neighbour_rank=nd.rank)
+    regular = nd.rank <= 2 and abs(nd.rate) < 0.1
+    if regular:
+        if K > 0.5 and n >= zero_one_min_samples:
+            return MotionClass("indeterminate", reason=f"neighbours stay together but the 0-1 test gives "
+                               f"K = {K:.2f} on {n} samples", **base)
+        return MotionClass("quasi-periodic", reason="no period; neighbours stay together (invariant circle)",
+                           **base)
+    if K > 0.5:
+        return MotionClass("chaotic", reason=f"neighbours do not stay together (rank {nd.rank:g}, "
+                           f"separation rate {nd.rate:.2f} per sample); 0-1 test K = {K:.2f}", **base)
+    return MotionClass("indeterminate", reason=f"neighbours mix (rank {nd.rank:g}, separation rate "
+                       f"{nd.rate:.2f} per sample) but the 0-1 test gives K = {K:.2f}: a torus of higher "
+                       "dimension, or weak chaos", **base)
+
+
+def phase_residual(samples, ratio: float, period: int = 1) -> float:
+    """How far the samples are from a smooth function of the phase ``frac(ratio * k)``.
+
+    Sample ``k`` of ``period`` interleaved branches is put at phase ``frac(ratio * k)``;
+    within each branch the points are sorted by phase and each is predicted by
+    linear interpolation between its two neighbours in phase. The result is the
+    median prediction error over the largest distance of a sample from the mean:
+    ~0 when the samples are a smooth function of the phase (a torus forced at the
+    two frequencies), of order 0.3 for a cloud (self-excited or chaotic motion).
+
+    Examples
+    --------
+    >>> k = np.arange(200)
+    >>> torus = np.c_[np.cos(2 * np.pi * 2.8266 * k), 0.3 * np.sin(4 * np.pi * 2.8266 * k)]
+    >>> phase_residual(torus, 2.8266) < 0.01, phase_residual(torus, 2.7) > 0.1
+    (True, True)
+    """
+    s = _checks.finite_array("samples", samples)
+    s = s[:, None] if s.ndim == 1 else s
+    ratio = _checks.finite("ratio", ratio)
+    period = _checks.integer("period", period, minimum=1)
+    spread = np.max(np.linalg.norm(s - np.mean(s, axis=0), axis=1))
+    if spread == 0.0:
+        return 0.0
+    errors = []
+    for r in range(period):
+        k = np.arange(r, s.shape[0], period)
+        if k.size < 5:
+            raise ValueError(f"samples must hold at least 5 points per branch, got {k.size}")
+        phase = np.mod(ratio * k, 1.0)
+        order = np.argsort(phase, kind="stable")
+        ph, x = phase[order], s[k[order]]
+        ph_prev, ph_next = np.roll(ph, 1), np.roll(ph, -1)
+        ph_prev[0] -= 1.0
+        ph_next[-1] += 1.0
+        span = ph_next - ph_prev
+        w = np.where(span > 0.0, (ph - ph_prev) / np.where(span > 0.0, span, 1.0), 0.5)
+        predicted = np.roll(x, 1, axis=0) * (1.0 - w)[:, None] + np.roll(x, -1, axis=0) * w[:, None]
+        errors.append(np.linalg.norm(x - predicted, axis=1))
+    return float(np.median(np.concatenate(errors)) / spread)
+
+
+def vc_ratios(rotor) -> list:
+    """Distinct VC frequencies of the rotor's ball bearings, in orders of ``f_r``."""
+    ratios = sorted({round(float(b.vc_ratio()), 12) for b in getattr(rotor, "ball_bearings", ())})
+    return ratios
+
+
+def orbit_radius(resp, part: str, directions=("x", "y")) -> float:
+    """Largest distance of the continuous record of ``part`` from its mean, m."""
+    r = np.stack([np.asarray(resp.displacement(part, d)) for d in directions], axis=1)
+    return float(np.max(np.linalg.norm(r - np.mean(r, axis=0), axis=1)))
+
+
+def response_samples(resp, part: str, directions=("x", "y"), velocities: bool = True) -> np.ndarray:
+    """Once-per-revolution samples of ``part``: displacements, then velocities / speed (m).
+
+    With velocities the section is a state-space section of the part (4-D for
+    ``x, y``), so that nearest neighbours are true neighbours more often than in
+    the 2-D displacement projection.
+    """
+    q = resp.poincare(part, directions=tuple(directions))
+    if not velocities:
+        return q
+    v = resp.poincare(part, directions=tuple(directions), quantity="velocity") / resp.speed
+    return np.hstack([q, v])
+
+
+def classify_response(resp, part: str, directions=("x", "y"), scale: float = None, rtol: float = 1e-3,
+                      velocities: bool = True, vc: bool = True, max_vc_period: int = 2,
+                      vc_tolerance: float = 0.05, lyapunov: bool = False, lyapunov_revolutions: int = 100,
+                      lyapunov_margin: float = 0.005, **kw) -> MotionClass:
+    """Classify the motion of one part of a rotor response, VC quasi-periodicity included.
+
+    Parameters
+    ----------
+    resp : TimeResponse
+        From :func:`rotorlab.simulate` (transient already discarded).
+    part : str
+        A recorded part.
+    directions : sequence of str
+        Coordinates of the Poincare points.
+    velocities : bool
+        Add the velocities (divided by the speed) to the samples (:func:`response_samples`).
+    scale : float, optional
+        Size of the motion; default the orbit radius of the continuous record
+        (:func:`orbit_radius`).
+    rtol : float
+        As :func:`classify_motion`.
+    vc : bool
+        Test non-periodic motion for a torus forced by the rotation and the VC.
+    max_vc_period : int
+        Largest number of interleaved branches of such a torus (>= 1).
+    vc_tolerance : float
+        Largest :func:`phase_residual` of a VC torus.
+    lyapunov : bool
+        For motion that is neither periodic nor a VC torus, also compute the largest
+        Lyapunov exponent from ``resp.final_state`` (:func:`rotorlab.rotor_lyapunov`,
+        ``lyapunov_revolutions`` revolutions; about as costly as the response itself). An
+        exponent above ``lyapunov_margin`` per revolution makes the verdict chaotic, one
+        below ``-lyapunov_margin`` quasi-periodic (an attracting torus); in between, the
+        sample-based verdict stands.
+    **kw
+        Passed to :func:`classify_motion`.
+
+    Returns
+    -------
+    MotionClass
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> resp = rl.simulate(rl.paper_rotor("table1", eccentricity=2e-5), 800.0, revolutions=80,
+    ...                    discard=40, record=["disc1"])
+    >>> rl.classify_response(resp, "disc1").label
+    'period-1'
+    """
+    samples = response_samples(resp, part, directions, velocities)
+    if scale is None:
+        scale = orbit_radius(resp, part, directions) or None
+    motion = classify_motion(samples, scale=scale, rtol=rtol, **kw)
+    if motion.kind == "periodic" and vc and motion.period > max_vc_period:
+        # A long "period" p can be a VC torus seen through aliasing: when p f_vc / f_r is
+        # close to an integer (9 * 20.1 / 64 ~ 65/23 for the paper's bearing) the strobe
+        # nearly repeats every p revolutions.
+        aliased = _vc_torus(motion, samples, vc_ratios(resp.rotor), max_vc_period, vc_tolerance)
+        if aliased.kind == "vc-quasi-periodic":
+            return replace(aliased, reason=aliased.reason + f"; it nearly repeats every {motion.period} "
+                           f"revolutions only because {motion.period} f_vc / f_r is close to an integer")
+        return motion
+    if motion.kind == "periodic" or motion.n_samples < 16:
+        return motion
+    if vc:
+        motion = _vc_torus(motion, samples, vc_ratios(resp.rotor), max_vc_period, vc_tolerance)
+    if lyapunov and motion.kind != "vc-quasi-periodic":
+        margin = _checks.positive("lyapunov_margin", lyapunov_margin)
+        est = rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, revolutions=lyapunov_revolutions, discard=1,
+                             steps_per_rev=resp.steps_per_rev, initial_state=resp.final_state,
+                             solver=resp.solver, yaw_rate=resp.yaw_rate)
+        lam = est.exponent * 2.0 * np.pi / resp.speed
+        motion = replace(motion, lyapunov=lam)
+        if lam > margin:
+            motion = replace(motion, kind="chaotic", reason=f"largest Lyapunov exponent {lam:.3f} per revolution")
+        elif lam < -margin:
+            motion = replace(motion, kind="quasi-periodic",
+                             reason=f"no period; largest Lyapunov exponent {lam:.3f} per revolution (attracting)")
+    return motion
+
+
+def _vc_torus(motion, samples, ratios, max_vc_period, vc_tolerance):
+    """``motion`` turned VC quasi-periodic if the samples are a smooth function of the VC phase."""
+    max_vc_period = _checks.integer("max_vc_period", max_vc_period, minimum=1)
+    if len(ratios) != 1:
+        return motion
+    best = None
+    for p in range(1, max_vc_period + 1):
+        if samples.shape[0] < 5 * p:
+            break
+        res = phase_residual(samples, ratios[0], p)
+        best = res if best is None else min(best, res)
+        if res <= vc_tolerance:
+            return replace(motion, kind="vc-quasi-periodic", period=p, vc_ratio=ratios[0], phase_residual=res,
+                           reason=f"a smooth function of the VC phase (residual {res:.3f}) on {p} "
+                                  f"branch{'es' if p > 1 else ''}: a torus forced at f_r and "
+                                  f"f_vc = {ratios[0]:.4f} f_r")
+    return replace(motion, vc_ratio=ratios[0], phase_residual=best)

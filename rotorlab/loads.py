@@ -1,0 +1,301 @@
+"""Loads on the rotor and the assembled equations of motion that the solvers integrate.
+
+The equation of motion of the nonlinear rotor, in the paper's sign, is
+
+.. math::  M \\ddot q + (C + C_b - \\Omega G) \\dot q + (K + K_b) q
+           = F_{unbalance}(t) + F_{bearing}(q, t) + F_h + F_{gravity} .
+
+* **Unbalance** of each disc: ``m e Omega^2 [cos(Omega t + phase), sin(Omega t + phase)]``.
+* **Gravity**: :meth:`rotorlab.assembly.Rotor.gravity_vector` (discs and rings, the
+  shaft's own weight if ``rotor.shaft_weight``).
+* **Maneuver** (horizontal yaw, derived in :mod:`rotorlab.maneuver_derivation`):
+  the base flies at ``V`` along ``+z`` and yaws at ``omega_y`` about ``+y``, with
+  the load factor ``H = omega_y V / g`` given and ``V = H g / omega_y``. On each
+  disc and ring (and on the shaft if asked)::
+
+      F_h:  -m H g on x;   -J_p Omega omega_y on theta_x (discs)
+      K_b:  -m omega_y^2 on x;   (J_d - J_p) omega_y^2 on theta_x (discs)
+      C_b:  0 (the Coriolis force of lateral motion is axial)
+
+  **Sign of H**: for ``H > 0`` the lateral inertial load points along ``-x``
+  (away from the turn centre, which lies at ``+x`` when ``omega_y > 0`` and
+  ``V > 0``); ``H < 0`` loads ``+x``. The load ``-m H g`` does not depend on the
+  sign of ``omega_y``; the gyroscopic moment does.
+* **Bearing contacts**: :func:`rotorlab.bearing.hertz_contact_force` between each
+  ball bearing's shaft node and its ring, equal and opposite on the two.
+
+Examples
+--------
+>>> import rotorlab as rl
+>>> rotor = rl.paper_rotor("table3")
+>>> F_h = maneuver_load(rotor, H=1.0, speed=1000.0)
+>>> float(F_h[rotor.dofs.index("disc1", "x")]), float(F_h[rotor.dofs.index("disc2", "theta_x")])
+(-147.0, -20.0)
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _checks
+from .bearing import hertz_contact
+from .elements import XZ, YZ, _FLIP, _planar
+
+
+def flight_speed(H: float, yaw_rate: float, gravity: float) -> float:
+    """Flight speed ``V = H g / omega_y`` (m/s) of the steady turn with load factor ``H``.
+
+    ``H = 0`` gives ``V = 0`` for any yaw rate; ``H != 0`` needs ``yaw_rate != 0``.
+
+    Examples
+    --------
+    >>> round(flight_speed(0.5, 0.05, 9.8), 6)
+    98.0
+    """
+    H = _checks.finite("H", H)
+    yaw_rate = _checks.finite("yaw_rate", yaw_rate)
+    if H == 0.0:
+        return 0.0
+    if yaw_rate == 0.0:
+        raise ValueError("yaw_rate must be non-zero when H != 0 (the flight speed is V = H g / yaw_rate)")
+    return H * _checks.non_negative("gravity", gravity, "m/s^2") / yaw_rate
+
+
+def _yaw(rotor, yaw_rate):
+    return rotor.yaw_rate if yaw_rate is None else _checks.finite("yaw_rate", yaw_rate)
+
+
+def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
+                  on_shaft: bool = False) -> np.ndarray:
+    """Maneuver load vector ``F_h`` (N, N m) of a horizontal yaw with load factor ``H``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    H : float
+        Load factor ``omega_y V / g`` (lateral acceleration in g); see the module's sign convention.
+    speed : float
+        Spin speed ``Omega``, rad/s (the gyroscopic moment ``J_p Omega omega_y``).
+    yaw_rate : float, optional
+        ``omega_y``, rad/s; default ``rotor.yaw_rate``.
+    on_shaft : bool
+        Also load the shaft elements (consistent nodal loads). The paper does not.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> r = rl.paper_rotor("table3")
+    >>> round(float(maneuver_load(r, 0.4)[r.dofs.index("ring1", "x")]), 6)   # -m_b H g
+    -7.84
+    """
+    w = _yaw(rotor, yaw_rate)
+    V = flight_speed(H, w, rotor.gravity)
+    speed = _checks.finite("speed", speed)
+    f = np.zeros(rotor.n_dof)
+    a = V * w                       # = H g, the turn's centripetal acceleration
+    for d in rotor.discs:
+        f[rotor.dofs.index(d.name, "x")] -= d.mass * a
+        f[rotor.dofs.index(d.name, "theta_x")] -= d.polar_inertia * speed * w
+    for r in rotor.rings:
+        f[rotor.dofs.index(r.name, "x")] -= r.mass * a
+    if on_shaft:
+        for k, el in enumerate(rotor.elements):
+            L = el.length
+            fe = np.zeros(8)
+            fe[XZ] = -el.density * el.area * a * np.array([L / 2, L**2 / 12, L / 2, -L**2 / 12])
+            fe[[1, 5]] = -el.density * el.polar_moment * speed * w * np.array([1.0, -1.0])
+            f[4 * k:4 * k + 8] += fe
+    return f
+
+
+def maneuver_matrices(rotor, yaw_rate: float = None, on_shaft: bool = False):
+    """Velocity and stiffness matrices ``(C_b, K_b)`` of the yawing base.
+
+    ``K_b = -m omega_y^2`` on the ``x`` DOF of each disc and ring, ``(J_d - J_p)
+    omega_y^2`` on each disc's ``theta_x``; ``C_b = 0`` (see the module notes).
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> r = rl.paper_rotor("table3")
+    >>> C_b, K_b = maneuver_matrices(r)
+    >>> float(abs(C_b).max()), round(float(K_b[r.dofs.index("disc1", "x")].sum()), 6)
+    (0.0, -0.0375)
+    """
+    w = _yaw(rotor, yaw_rate)
+    n = rotor.n_dof
+    C_b = np.zeros((n, n))
+    K_b = np.zeros((n, n))
+    for d in rotor.discs:
+        i = rotor.dofs.index(d.name, "x")
+        K_b[i, i] -= d.mass * w**2
+        j = rotor.dofs.index(d.name, "theta_x")
+        K_b[j, j] += (d.diametral_inertia - d.polar_inertia) * w**2
+    for r in rotor.rings:
+        i = rotor.dofs.index(r.name, "x")
+        K_b[i, i] -= r.mass * w**2
+    if on_shaft:
+        for k, el in enumerate(rotor.elements):
+            nn, dd, _ = _planar(el.length)
+            ke = np.zeros((8, 8))
+            ke[np.ix_(XZ, XZ)] = -el.density * el.area * w**2 * nn
+            ke[np.ix_(YZ, YZ)] = (el.density * (el.second_moment - el.polar_moment) * w**2
+                                  * (_FLIP @ dd @ _FLIP))
+            K_b[4 * k:4 * k + 8, 4 * k:4 * k + 8] += ke
+    return C_b, K_b
+
+
+def unbalance_vectors(rotor, speed: float):
+    """Cosine and sine parts of the unbalance load: ``f(t) = u_c cos(Omega t) + u_s sin(Omega t)``.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> r = rl.paper_rotor("table3")
+    >>> u_c, u_s = unbalance_vectors(r, 1000.0)
+    >>> float(u_c[r.dofs.index("disc1", "x")]), float(u_s[r.dofs.index("disc1", "y")])   # m e Omega^2
+    (300.0, 300.0)
+    """
+    speed = _checks.finite("speed", speed)
+    u_c = np.zeros(rotor.n_dof)
+    u_s = np.zeros(rotor.n_dof)
+    for d in rotor.discs:
+        a = d.mass * d.eccentricity * speed**2
+        c, s = np.cos(d.phase), np.sin(d.phase)
+        ix, iy = rotor.dofs.index(d.name, "x"), rotor.dofs.index(d.name, "y")
+        # cos(W t + p) = cos p cos W t - sin p sin W t ; sin(W t + p) = sin p cos W t + cos p sin W t
+        u_c[ix] += a * c
+        u_s[ix] -= a * s
+        u_c[iy] += a * s
+        u_s[iy] += a * c
+    return u_c, u_s
+
+
+@dataclass(frozen=True)
+class BearingContact:
+    """Numbers of one ball bearing as the solvers see it.
+
+    ``shaft`` and ``ring`` are the global indices ``(x, y)`` of the shaft node and
+    the outer ring (``y`` follows ``x``); ``cage_speed`` is in rad/s at the
+    equations' spin speed.
+    """
+
+    name: str
+    shaft: tuple
+    ring: tuple
+    n_balls: int
+    contact_stiffness: float
+    clearance: float
+    cage_speed: float
+
+    def __post_init__(self):
+        if self.shaft[1] != self.shaft[0] + 1 or self.ring[1] != self.ring[0] + 1:
+            raise ValueError("shaft and ring must be consecutive (x, y) index pairs")
+
+    def ball_angles(self, t: float, cage_angle0: float = 0.0) -> np.ndarray:
+        """``theta_j = cage_angle0 + omega_cage t + 2 pi j / N_b``, rad."""
+        return cage_angle0 + self.cage_speed * t + 2.0 * np.pi * np.arange(self.n_balls) / self.n_balls
+
+
+@dataclass(frozen=True)
+class EquationsOfMotion:
+    """``M a + C v + K q = f_static + u_c cos(Omega t) + u_s sin(Omega t) + f_contact(q, t)``.
+
+    Built by :func:`equations_of_motion`. ``C`` already holds ``C + C_b - Omega G``
+    and ``K`` holds ``K + K_b``; ``f_static`` is gravity plus the maneuver load.
+    """
+
+    rotor: object
+    speed: float
+    H: float
+    yaw_rate: float
+    flight_speed: float
+    M: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+    f_static: np.ndarray
+    unbalance_cos: np.ndarray
+    unbalance_sin: np.ndarray
+    contacts: tuple
+
+    @property
+    def n_dof(self) -> int:
+        return self.M.shape[0]
+
+    def external_force(self, t: float) -> np.ndarray:
+        """Gravity, maneuver and unbalance load at time ``t``, N."""
+        w = self.speed * t
+        return self.f_static + np.cos(w) * self.unbalance_cos + np.sin(w) * self.unbalance_sin
+
+    def _cages(self, cage_angle0):
+        return np.broadcast_to(np.asarray(cage_angle0, dtype=float), (len(self.contacts),))
+
+    def contact_force(self, q: np.ndarray, t: float, cage_angle0=0.0) -> np.ndarray:
+        """Ball-bearing forces on every DOF (shaft nodes and rings), N."""
+        return self.contact(q, t, cage_angle0)[0]
+
+    def contact_tangent(self, q: np.ndarray, t: float, cage_angle0=0.0) -> np.ndarray:
+        """Tangent stiffness ``-d f_contact / d q`` of the ball bearings, n x n, N/m."""
+        return self.contact(q, t, cage_angle0)[1]
+
+    def contact(self, q: np.ndarray, t: float, cage_angle0=0.0):
+        """Contact forces and their tangent stiffness together: ``(f_contact, K_contact)``.
+
+        ``cage_angle0`` is the angle of ball 1 at ``t = 0`` (one per bearing, or one for all).
+        """
+        f = np.zeros(self.n_dof)
+        Kt = np.zeros((self.n_dof, self.n_dof))
+        for b, cage in zip(self.contacts, self._cages(cage_angle0)):
+            s = slice(b.shaft[0], b.shaft[0] + 2)      # (x, y) of the shaft node
+            r = slice(b.ring[0], b.ring[0] + 2)        # (x, y) of the ring
+            x, y = q[s] - q[r]
+            force, kt = hertz_contact(x, y, b.ball_angles(t, cage), b.contact_stiffness, b.clearance)
+            f[s] += force
+            f[r] -= force
+            Kt[s, s] += kt
+            Kt[r, r] += kt
+            Kt[s, r] -= kt
+            Kt[r, s] -= kt
+        return f, Kt
+
+
+def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = None,
+                        maneuver_on_shaft: bool = False) -> EquationsOfMotion:
+    """Assemble the matrices and loads of the rotor at spin speed ``speed`` and load factor ``H``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    speed : float
+        Spin speed ``Omega``, rad/s (>= 0; 0 gives the static problem).
+    H : float
+        Maneuver load factor (see the module's sign convention).
+    yaw_rate : float, optional
+        ``omega_y``, rad/s; default ``rotor.yaw_rate``.
+    maneuver_on_shaft : bool
+        Apply the maneuver terms to the shaft elements too (default off, as the paper).
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> eom = equations_of_motion(rl.paper_rotor("table3"), speed=1000.0, H=0.4)
+    >>> eom.n_dof, len(eom.contacts), round(eom.flight_speed, 3)
+    (28, 2, 78.4)
+    """
+    speed = _checks.non_negative("speed", speed, "rad/s")
+    H = _checks.finite("H", H)
+    w = _yaw(rotor, yaw_rate)
+    V = flight_speed(H, w, rotor.gravity)
+    C_b, K_b = maneuver_matrices(rotor, w, maneuver_on_shaft)
+    u_c, u_s = unbalance_vectors(rotor, speed)
+    contacts = tuple(
+        BearingContact(b.name, (rotor.dofs.index(b.name, "x"), rotor.dofs.index(b.name, "y")),
+                       (rotor.dofs.index(b.ring, "x"), rotor.dofs.index(b.ring, "y")),
+                       b.n_balls, float(b.contact_stiffness), float(b.clearance), b.cage_speed(speed))
+        for b in rotor.ball_bearings)
+    return EquationsOfMotion(
+        rotor=rotor, speed=speed, H=H, yaw_rate=w, flight_speed=V,
+        M=rotor.M.copy(), C=rotor.damping_matrix(speed) + C_b, K=rotor.K + K_b,
+        f_static=rotor.gravity_vector() + maneuver_load(rotor, H, speed, w, maneuver_on_shaft),
+        unbalance_cos=u_c, unbalance_sin=u_s, contacts=contacts)

@@ -1,0 +1,418 @@
+"""Fast Newmark-beta: the same steps as :mod:`rotorlab.newmark`, rearranged and compiled with numba.
+
+What makes it fast (each measured in ``benchmarks/newmark.py``):
+
+1. **The linear part is factored once per run.** Written in the new acceleration,
+   a Newmark step reads ``S a_{n+1} = f(t_{n+1}) + P F(u) - C v~ - K q~`` with
+   ``S = M + gamma dt C + beta dt^2 K``. ``S`` does not change, so the run
+   precomputes ``S^-1 [K | C]`` (one stacked ``n x 2n`` matrix-vector product per
+   step), ``S^-1`` times the static load and the two unbalance columns, and
+   ``W = S^-1 P``.
+2. **Newton runs on the bearings only.** The contact forces depend only on the
+   shaft-minus-ring displacements ``u = D q`` (2 per bearing, 4 for the paper's
+   rotor; ``P = D^T`` spreads a force on the shaft and its reaction on the ring).
+   With ``a_lin = S^-1 (f - C v~ - K q~)`` the step is the small nonlinear system
+
+       u = u~ + beta dt^2 (D a_lin + D W F(u)),   Jacobian  I + beta dt^2 (D W) K_c(u),
+
+   a 4 x 4 solve per iteration; the full acceleration follows as ``a_lin + W F``.
+   This is the Schur complement of the full Newton system onto the contact DOFs,
+   so it converges to the same root.
+3. **No trigonometry in the loop.** The ball angles advance by a rotation
+   recurrence ``(c, s) <- (c cos h - s sin h, s cos h + c sin h)``, reset exactly
+   from the time once per revolution; the unbalance phase ``Omega t`` comes from a
+   one-revolution table (``Omega dt = 2 pi / steps_per_rev`` exactly).
+4. **No allocation in the step loop**, contiguous arrays, the matrix-vector
+   product ordered column by column so that it vectorises, and compiled kernels
+   cached on disk (``@njit(cache=True)``; ``NUMBA_CACHE_DIR`` is set by the Makefile).
+
+Examples
+--------
+>>> import numpy as np
+>>> from rotorlab.newmark import oscillator_equations, RecordPlan
+>>> eom = oscillator_equations(mass=1.0, damping=0.0, stiffness=1.0)
+>>> plan = RecordPlan(n_steps=100, start=0, decimate=1, steps_per_rev=100, first_rev=0)
+>>> out = newmark_fast(eom, np.array([1.0]), np.array([0.0]), 0.0, 2 * np.pi / 100, plan)
+>>> round(float(out.q[0]), 6)
+0.999998
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .bearing import contact_kernel_row
+from .equilibrium import ConvergenceError
+from .newmark import (NEWTON_MAX_ITER, NEWTON_RTOL, NewmarkOutput, RecordPlan, check_newmark_parameters,
+                      initial_acceleration)
+
+
+@njit(cache=True, inline="always")
+def _eliminate(J, r, x, m):
+    """Solve ``J x = r`` (``m x m``, destroys ``J`` and ``r``) by Gaussian elimination.
+
+    ``J = I + beta dt^2 W K_c`` is close to the identity, so the elimination runs
+    without pivoting unless a pivot is not clearly non-zero.
+    """
+    for k in range(m):
+        if abs(J[k, k]) < 1e-3:                    # not expected: J = I + small
+            p = k
+            big = abs(J[k, k])
+            for i in range(k + 1, m):
+                if abs(J[i, k]) > big:
+                    big = abs(J[i, k])
+                    p = i
+            for j in range(m):
+                J[k, j], J[p, j] = J[p, j], J[k, j]
+            r[k], r[p] = r[p], r[k]
+        inv = 1.0 / J[k, k]
+        for i in range(k + 1, m):
+            f = J[i, k] * inv
+            for j in range(k + 1, m):
+                J[i, j] -= f * J[k, j]
+            r[i] -= f * r[k]
+    for k in range(m - 1, -1, -1):
+        acc = r[k]
+        for j in range(k + 1, m):
+            acc -= J[k, j] * x[j]
+        x[k] = acc / J[k, k]
+
+
+@njit(cache=True)
+def _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, t):
+    """Exact ball angles ``cage0 + omega_cage t + 2 pi j / N_b`` (once per revolution)."""
+    for k in range(n_balls.shape[0]):
+        base = cage0[k] + cage_speed[k] * t
+        for j in range(n_balls[k]):
+            th = base + 2.0 * math.pi * j / n_balls[k]
+            cos_b[k, j] = math.cos(th)
+            sin_b[k, j] = math.sin(th)
+
+
+@njit(cache=True)
+def _rotate_balls(cos_b, sin_b, n_balls, rot_c, rot_s):
+    """Advance every ball by one step: ``(c, s) <- (c cos h - s sin h, s cos h + c sin h)``."""
+    for k in range(n_balls.shape[0]):
+        cr = rot_c[k]
+        sr = rot_s[k]
+        for j in range(n_balls[k]):
+            c0 = cos_b[k, j]
+            s0 = sin_b[k, j]
+            cos_b[k, j] = c0 * cr - s0 * sr
+            sin_b[k, j] = s0 * cr + c0 * sr
+
+
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def _linear_part(al, A, x, g, uc, us, cw, sw):
+    """``al = g + cw uc + sw us - A x`` with ``x = [q~; v~]``: the stacked ``n x 2n`` product.
+
+    Seven rows at a time share each load of ``x`` (28 = 4 x 7 for the paper's
+    rotor). Only reassociation and contraction are allowed (not ``nnan``), so
+    that the finiteness checks stay meaningful.
+    """
+    n = al.shape[0]
+    m = x.shape[0]
+    i = 0
+    while i + 7 <= n:
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        a3 = 0.0
+        a4 = 0.0
+        a5 = 0.0
+        a6 = 0.0
+        for j in range(m):
+            xj = x[j]
+            a0 += A[i, j] * xj
+            a1 += A[i + 1, j] * xj
+            a2 += A[i + 2, j] * xj
+            a3 += A[i + 3, j] * xj
+            a4 += A[i + 4, j] * xj
+            a5 += A[i + 5, j] * xj
+            a6 += A[i + 6, j] * xj
+        al[i] = a0
+        al[i + 1] = a1
+        al[i + 2] = a2
+        al[i + 3] = a3
+        al[i + 4] = a4
+        al[i + 5] = a5
+        al[i + 6] = a6
+        i += 7
+    while i < n:
+        acc = 0.0
+        for j in range(m):
+            acc += A[i, j] * x[j]
+        al[i] = acc
+        i += 1
+    for i in range(n):
+        al[i] = g[i] + cw * uc[i] + sw * us[i] - al[i]
+
+
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def _predict(q, v, a, x, dt, h1, h2):
+    """Newmark predictor into ``x = [q~; v~]``: ``q~ = q + dt v + h1 a``, ``v~ = v + h2 a``."""
+    n = q.shape[0]
+    for i in range(n):
+        x[i] = q[i] + dt * v[i] + h1 * a[i]
+        x[n + i] = v[i] + h2 * a[i]
+
+
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def _correct(q, v, a, x, al, bdt2, gdt):
+    """Newmark corrector with the new acceleration ``al``; returns ``sum(q)`` (a finiteness probe)."""
+    n = q.shape[0]
+    total = 0.0
+    for i in range(n):
+        a[i] = al[i]
+        q[i] = x[i] + bdt2 * al[i]
+        v[i] = x[n + i] + gdt * al[i]
+        total += q[i]
+    return total
+
+
+@njit(cache=True)
+def _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance):
+    """Contact forces ``F`` and tangents ``Kt`` (``k_xx, k_xy, k_yy`` per bearing) at ``u``."""
+    for k in range(n_balls.shape[0]):
+        fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k, n_balls[k],
+                                                   stiffness[k], clearance[k])
+        F[2 * k] = fx
+        F[2 * k + 1] = fy
+        Kt[k, 0] = kxx
+        Kt[k, 1] = kxy
+        Kt[k, 2] = kyy
+
+
+@njit(cache=True, inline="always")
+def _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls, stiffness, clearance, bdt2, tol,
+            max_iter, m):
+    """Newton on the bearings' relative displacements: ``u = u~ + beta dt^2 (D a_lin + Wuu F(u))``.
+
+    On entry ``F`` holds the previous step's forces and ``F_old`` the ones
+    before; on exit ``F`` holds the forces at the solution. Returns
+    ``(status, iterations, residual)``, status 0 (converged), 1 (no convergence
+    in ``max_iter``) or 2 (not finite).
+    """
+    nb = m // 2
+    # first guess: contact forces extrapolated linearly from the last two steps
+    for r_ in range(m):
+        acc = alu[r_]
+        for c in range(m):
+            acc += Wuu[r_, c] * (2.0 * F[c] - F_old[c])
+        u[r_] = ut[r_] + bdt2 * acc
+    for c in range(m):
+        F_old[c] = F[c]
+    it = 0
+    while True:
+        it += 1
+        _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance)
+        # residual R = u~ + beta dt^2 (D a_lin + Wuu F(u)) - u
+        resid = 0.0
+        for r_ in range(m):
+            acc = alu[r_]
+            for c in range(m):
+                acc += Wuu[r_, c] * F[c]
+            R[r_] = ut[r_] + bdt2 * acc - u[r_]
+            resid = max(resid, abs(R[r_]))
+        if resid <= tol:
+            return 0, it, resid
+        if not resid <= 1e300:            # NaN or inf
+            return 2, it, resid
+        if it >= max_iter:
+            return 1, it, resid
+        # Jacobian I + beta dt^2 Wuu Kt (dF/du = -Kt, in 2 x 2 blocks)
+        for r_ in range(m):
+            for k in range(nb):
+                w0 = Wuu[r_, 2 * k]
+                w1 = Wuu[r_, 2 * k + 1]
+                J[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
+                J[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
+            J[r_, r_] += 1.0
+        _eliminate(J, R, du, m)
+        for r_ in range(m):
+            u[r_] += du[r_]
+
+
+@njit(cache=True)
+def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance,
+                   cage0, cage_speed, cos_tab, sin_tab, dt, beta, gamma, n_steps, steps_per_rev,
+                   rec_dofs, start, decimate, first_rev, q_rec, v_rec, q_rev, v_rev, newton_rtol,
+                   max_iter):
+    """Integrate in place; returns ``(status, step, residual, newton_max, newton_total)``.
+
+    ``status`` is 0 on success, 1 if Newton did not converge, 2 if the state is
+    not finite. Array shapes: ``A (n, 2n)`` (``S^-1 [K | C]``), ``W (m, n)``
+    (``W[k] = S^-1 P e_k``), ``Wuu (m, m)``, ``shaft, ring (n_b, 2)``, ``m = 2 n_b``.
+    """
+    n = q.shape[0]
+    nb = n_balls.shape[0]
+    m = 2 * nb
+    bdt2 = beta * dt * dt
+    h1 = dt * dt * (0.5 - beta)
+    h2 = dt * (1.0 - gamma)
+    gdt = gamma * dt
+    max_balls = 1
+    for k in range(nb):
+        max_balls = max(max_balls, n_balls[k])
+    # work arrays, allocated once
+    x = np.empty(2 * n)          # [q~; v~]
+    al = np.empty(n)
+    ut = np.empty(m)
+    alu = np.empty(m)
+    u = np.empty(m)
+    F = np.zeros(m)
+    F_old = np.zeros(m)
+    Kt = np.zeros((max(nb, 1), 3))
+    R = np.empty(m)
+    du = np.empty(m)
+    J = np.empty((m, m))
+    cos_b = np.empty((max(nb, 1), max_balls))
+    sin_b = np.empty((max(nb, 1), max_balls))
+    rot_c = np.empty(max(nb, 1))
+    rot_s = np.empty(max(nb, 1))
+    for k in range(nb):
+        rot_c[k] = math.cos(cage_speed[k] * dt)
+        rot_s[k] = math.sin(cage_speed[k] * dt)
+    # contact forces of the initial state: the start of the Newton guesses
+    _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, 0.0)
+    for k in range(nb):
+        for d in range(2):
+            u[2 * k + d] = q[shaft[k, d]] - q[ring[k, d]]
+    _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance)
+    for c in range(m):
+        F_old[c] = F[c]
+    clr = 0.0
+    for k in range(nb):
+        clr = max(clr, clearance[k])
+    n_rec_dofs = rec_dofs.shape[0]
+    newton_max = 0
+    newton_total = 0
+    phase = 0                   # step % steps_per_rev
+    rev = 0                     # step // steps_per_rev
+    countdown = start           # steps until the next continuous sample
+    row = 0
+
+    for step in range(n_steps):
+        # ---- record the state after `step` steps
+        if countdown == 0:
+            for c in range(n_rec_dofs):
+                q_rec[row, c] = q[rec_dofs[c]]
+                v_rec[row, c] = v[rec_dofs[c]]
+            row += 1
+            countdown = decimate
+        countdown -= 1
+        if phase == 0 and rev >= first_rev:
+            for c in range(n_rec_dofs):
+                q_rev[rev - first_rev, c] = q[rec_dofs[c]]
+                v_rev[rev - first_rev, c] = v[rec_dofs[c]]
+
+        _predict(q, v, a, x, dt, h1, h2)
+        # ---- time t_{n+1}: unbalance phase from the table, balls by rotation (exact once per rev)
+        phase += 1
+        if phase == steps_per_rev:
+            phase = 0
+            rev += 1
+            _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, (step + 1) * dt)
+        else:
+            _rotate_balls(cos_b, sin_b, n_balls, rot_c, rot_s)
+        # ---- linear part of the new acceleration: al = S^-1 (f - K q~ - C v~)
+        _linear_part(al, A, x, g, uc, us, cos_tab[phase], sin_tab[phase])
+
+        # ---- Newton on the relative displacements u of the bearings
+        if nb > 0:
+            scale = clr
+            for k in range(nb):
+                for d in range(2):
+                    r_ = 2 * k + d
+                    ut[r_] = x[shaft[k, d]] - x[ring[k, d]]
+                    alu[r_] = al[shaft[k, d]] - al[ring[k, d]]
+                    scale = max(scale, abs(ut[r_]))
+            tol = newton_rtol * max(scale, 1e-9)
+            if m == 4:             # two bearings: a copy with literal sizes, unrolled by the compiler
+                status, it, resid = _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls,
+                                            stiffness, clearance, bdt2, tol, max_iter, 4)
+            else:
+                status, it, resid = _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls,
+                                            stiffness, clearance, bdt2, tol, max_iter, m)
+            if status != 0:
+                return status, step + 1, resid, newton_max, newton_total
+            newton_max = max(newton_max, it)
+            newton_total += it
+            # full acceleration: a = a_lin + S^-1 P F
+            for c in range(m):
+                fc = F[c]
+                for i in range(n):
+                    al[i] += W[c, i] * fc
+
+        total = _correct(q, v, a, x, al, bdt2, gdt)
+        if not abs(total) <= 1e300:
+            return 2, step + 1, total, newton_max, newton_total
+    return 0, n_steps, 0.0, newton_max, newton_total
+
+
+def prepare(eom, dt: float, beta: float, gamma: float, steps_per_rev: int):
+    """The precomputed matrices of :func:`newmark_kernel` for one run (a dict of arrays)."""
+    n = eom.n_dof
+    S = eom.M + gamma * dt * eom.C + beta * dt**2 * eom.K
+    S_inv = np.linalg.inv(S)
+    nb = len(eom.contacts)
+    P = np.zeros((n, 2 * nb))           # force on the shaft, reaction on the ring
+    for k, b in enumerate(eom.contacts):
+        for d in range(2):
+            P[b.shaft[d], 2 * k + d] += 1.0
+            P[b.ring[d], 2 * k + d] -= 1.0
+    W = S_inv @ P
+    # unbalance phase Omega t_k for one revolution (the table wraps after steps_per_rev steps)
+    if eom.speed != 0.0 and abs(eom.speed * dt * steps_per_rev - 2.0 * np.pi) > 1e-9:
+        raise ValueError("dt must be one steps_per_rev-th of the rotation period 2 pi / speed "
+                         f"(got speed * dt * steps_per_rev = {eom.speed * dt * steps_per_rev!r})")
+    phase = 2.0 * np.pi * np.arange(steps_per_rev) / steps_per_rev if eom.speed != 0.0 \
+        else np.zeros(steps_per_rev)
+    return dict(
+        A=np.ascontiguousarray(S_inv @ np.hstack([eom.K, eom.C])),
+        g=S_inv @ eom.f_static, uc=S_inv @ eom.unbalance_cos, us=S_inv @ eom.unbalance_sin,
+        W=np.ascontiguousarray(W.T), Wuu=np.ascontiguousarray(P.T @ W),
+        shaft=np.array([b.shaft for b in eom.contacts], dtype=np.int64).reshape(nb, 2),
+        ring=np.array([b.ring for b in eom.contacts], dtype=np.int64).reshape(nb, 2),
+        n_balls=np.array([b.n_balls for b in eom.contacts], dtype=np.int64),
+        stiffness=np.array([b.contact_stiffness for b in eom.contacts], dtype=float),
+        clearance=np.array([b.clearance for b in eom.contacts], dtype=float),
+        cage_speed=np.array([b.cage_speed for b in eom.contacts], dtype=float),
+        cos_tab=np.cos(phase), sin_tab=np.sin(phase))
+
+
+def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: float = 0.25,
+                 gamma: float = 0.5) -> NewmarkOutput:
+    """Same interface and result as :func:`rotorlab.newmark.newmark_reference`, compiled.
+
+    The unbalance is taken as periodic with ``plan.steps_per_rev`` steps per
+    period (``eom.speed * dt = 2 pi / steps_per_rev``), which :func:`rotorlab.simulate` ensures.
+    """
+    beta, gamma = check_newmark_parameters(beta, gamma)
+    nb = len(eom.contacts)
+    p = prepare(eom, dt, beta, gamma, plan.steps_per_rev)
+    q = np.array(q0, dtype=float)
+    v = np.array(v0, dtype=float)
+    cage0 = np.broadcast_to(np.asarray(cage_angles, dtype=float), (nb,)).copy()
+    a = initial_acceleration(eom, q, v, cage0)
+    dofs = np.arange(eom.n_dof) if plan.dofs is None else np.asarray(plan.dofs, dtype=np.int64)
+    q_rec = np.empty((plan.n_record, len(dofs)))
+    v_rec = np.empty_like(q_rec)
+    q_rev = np.empty((plan.n_per_rev, len(dofs)))
+    v_rev = np.empty_like(q_rev)
+    status, step, resid, n_max, n_total = newmark_kernel(
+        q, v, a, p["A"], p["g"], p["uc"], p["us"], p["W"], p["Wuu"], p["shaft"], p["ring"],
+        p["n_balls"], p["stiffness"], p["clearance"], cage0, p["cage_speed"], p["cos_tab"], p["sin_tab"],
+        float(dt), float(beta), float(gamma), int(plan.n_steps), int(plan.steps_per_rev),
+        dofs.astype(np.int64), int(plan.start), int(plan.decimate), int(plan.first_rev),
+        q_rec, v_rec, q_rev, v_rev, NEWTON_RTOL, NEWTON_MAX_ITER)
+    if status == 1:
+        raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s) did not converge in "
+                               f"{NEWTON_MAX_ITER} Newton iterations: residual {resid:.3g} m "
+                               "(bearing displacements, condensed equation of motion)")
+    if status == 2:
+        raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s): the state is no longer "
+                               "finite (NaN or inf)")
+    return NewmarkOutput(q, v, q_rec, v_rec, q_rev, v_rev, int(n_max), n_total / max(plan.n_steps, 1))

@@ -1,0 +1,178 @@
+"""The result of a time integration: :class:`TimeResponse`, and the :class:`State` to continue from.
+
+A response keeps only what was asked for, so that long runs stay small:
+
+* the **continuous record** starts after ``discard`` revolutions and holds every
+  ``decimate``-th step, for the recorded parts only (all their directions);
+* the **once-per-revolution samples** (Poincare section) are taken at
+  ``t = k T`` (``T = 2 pi / Omega``) for ``k = discard ... revolutions - 1``,
+  whatever ``decimate`` is; with ``decimate`` dividing ``steps_per_rev`` they are
+  also points of the continuous record;
+* the **final state** at ``t = revolutions T``, exact, to continue a sweep from.
+
+Examples
+--------
+>>> import numpy as np
+>>> s = State(q=np.zeros(3), v=np.zeros(3), cage_angle=0.0)
+>>> s.q.shape, s.cage_angle
+((3,), 0.0)
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _checks
+
+
+@dataclass(frozen=True)
+class State:
+    """Displacements ``q`` (m, rad), velocities ``v`` and cage angle of the rotor at one instant.
+
+    ``cage_angle`` (rad) is the angle of ball 1 of every ball bearing, or a
+    sequence with one angle per ball bearing.
+
+    Examples
+    --------
+    >>> State(np.ones(2), np.zeros(2), 0.1).cage_angle
+    0.1
+    """
+
+    q: np.ndarray
+    v: np.ndarray
+    cage_angle: object = 0.0
+
+    def __post_init__(self):
+        q = _checks.finite_array("q", self.q, ndim=1).copy()
+        v = _checks.finite_array("v", self.v, ndim=1).copy()
+        if q.shape != v.shape:
+            raise ValueError(f"q and v must have the same shape, got {q.shape} and {v.shape}")
+        q.flags.writeable = False
+        v.flags.writeable = False
+        object.__setattr__(self, "q", q)
+        object.__setattr__(self, "v", v)
+        if np.ndim(self.cage_angle) == 0:
+            object.__setattr__(self, "cage_angle", _checks.finite("cage_angle", self.cage_angle))
+        else:
+            a = _checks.finite_array("cage_angle", self.cage_angle, ndim=1)
+            object.__setattr__(self, "cage_angle", tuple(float(x) for x in a))
+
+    def cage_angles(self, n_bearings: int) -> np.ndarray:
+        """One cage angle per ball bearing (a scalar is broadcast)."""
+        a = np.atleast_1d(np.asarray(self.cage_angle, dtype=float))
+        if a.size == 1:
+            return np.full(n_bearings, a[0])
+        if a.size != n_bearings:
+            raise ValueError(f"cage_angle must be a scalar or hold {n_bearings} angles, got {a.size}")
+        return a.copy()
+
+
+@dataclass
+class TimeResponse:
+    """Time response of the rotor at one speed and load factor (made by :func:`rotorlab.simulate`).
+
+    Attributes
+    ----------
+    t : ndarray
+        Times of the continuous record, s (from ``discard`` revolutions on).
+    speed, H, yaw_rate : float
+        Spin speed (rad/s), maneuver load factor, yaw rate (rad/s).
+    steps_per_rev, revolutions, discard, decimate : int
+    rotor : Rotor
+    parts : list of str
+        Recorded parts.
+    final_state : State
+        State at ``t = revolutions * 2 pi / speed``.
+    n_newton_max, n_newton_mean : int, float
+        Newton iterations per step (largest, mean).
+    solver : str
+    wall_time : float
+        Seconds spent in the integrator.
+    """
+
+    t: np.ndarray
+    speed: float
+    H: float
+    yaw_rate: float
+    steps_per_rev: int
+    revolutions: int
+    discard: int
+    decimate: int
+    rotor: object
+    parts: list
+    dof_indices: np.ndarray
+    q_record: np.ndarray
+    v_record: np.ndarray
+    q_per_rev: np.ndarray
+    v_per_rev: np.ndarray
+    final_state: State
+    n_newton_max: int = 0
+    n_newton_mean: float = 0.0
+    solver: str = "fast"
+    wall_time: float = 0.0
+    beta: float = 0.25
+    gamma: float = 0.5
+    _column: dict = field(default_factory=dict, repr=False)
+
+    def __post_init__(self):
+        self._column = {int(k): c for c, k in enumerate(self.dof_indices)}
+
+    # ---------------------------------------------------------------- access
+    @property
+    def period(self) -> float:
+        """Rotation period ``2 pi / speed``, s."""
+        return 2.0 * np.pi / self.speed
+
+    @property
+    def dt(self) -> float:
+        """Time step, s."""
+        return self.period / self.steps_per_rev
+
+    @property
+    def t_per_rev(self) -> np.ndarray:
+        """Times of the once-per-revolution samples, s."""
+        return self.period * np.arange(self.discard, self.revolutions)
+
+    def _col(self, part, direction):
+        k = self.rotor.dofs.index(part, direction)
+        if k not in self._column:
+            raise ValueError(f"part {part!r} was not recorded; recorded parts: {self.parts}")
+        return self._column[k]
+
+    def displacement(self, part: str, direction: str = "x") -> np.ndarray:
+        """Continuous record of one displacement (m) or rotation (rad)."""
+        return self.q_record[:, self._col(part, direction)]
+
+    def velocity(self, part: str, direction: str = "x") -> np.ndarray:
+        """Continuous record of one velocity (m/s or rad/s)."""
+        return self.v_record[:, self._col(part, direction)]
+
+    def orbit(self, part: str):
+        """``(x, y)`` of ``part`` over the continuous record, m."""
+        return self.displacement(part, "x"), self.displacement(part, "y")
+
+    def poincare(self, part: str, directions=("x", "y"), quantity: str = "displacement") -> np.ndarray:
+        """Once-per-revolution samples, shape ``(revolutions - discard, len(directions))``.
+
+        Parameters
+        ----------
+        part : str
+        directions : sequence of str
+        quantity : {"displacement", "velocity"}
+        """
+        _checks.choice("quantity", quantity, {"displacement", "velocity"})
+        data = self.q_per_rev if quantity == "displacement" else self.v_per_rev
+        return np.stack([data[:, self._col(part, d)] for d in directions], axis=1)
+
+    def strobe(self, part: str, every: int = 1, directions=("x", "y"), offset: int = 0,
+               quantity: str = "displacement") -> np.ndarray:
+        """Samples every ``every`` revolutions (``every = q`` shows period-q motion as one point)."""
+        every = _checks.integer("every", every, minimum=1)
+        offset = _checks.integer("offset", offset, minimum=0)
+        return self.poincare(part, directions, quantity)[offset::every]
+
+    def __repr__(self):
+        return (f"TimeResponse(speed={self.speed:g} rad/s, H={self.H:g}, revolutions={self.revolutions}, "
+                f"discard={self.discard}, steps_per_rev={self.steps_per_rev}, samples={len(self.t)}, "
+                f"parts={self.parts}, solver={self.solver!r})")

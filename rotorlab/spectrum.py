@@ -1,0 +1,363 @@
+"""Spectra on an axis of rotation orders, peak lists, spectrum cascades and orbits.
+
+A rotor response is read against its rotation frequency ``f_r = Omega / 2 pi``:
+the frequency axis of a :class:`Spectrum` is also available as ``order = f / f_r``,
+so that a half-frequency whirl sits at 0.5 and the varying-compliance (VC)
+frequency of the paper's bearing at ``N_b R_i / (R_i + R_o) = 2.83``.
+
+The amplitude is the single-sided amplitude of each sinusoid (a signal
+``a cos(2 pi f t)`` with ``f`` on a bin shows ``a`` at ``f``), computed with a
+periodic Hann window (or none) and corrected for the window's coherent gain.
+A record of ``n`` whole revolutions has bins at multiples of ``f_r / n``.
+
+Examples
+--------
+>>> import numpy as np
+>>> dt = 2 * np.pi / 64                       # 64 samples per revolution of f_r = 1/(2 pi)
+>>> t = np.arange(100 * 64) * dt
+>>> s = amplitude_spectrum(2e-5 * np.cos(t) + 5e-6 * np.cos(0.5 * t), dt, 1 / (2 * np.pi))
+>>> [(round(p.order, 3), round(p.amplitude * 1e6, 2)) for p in s.peaks()]
+[(0.5, 5.0), (1.0, 20.0)]
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _checks
+
+WINDOWS = ("hann", "rect")
+
+
+@dataclass(frozen=True)
+class Peak:
+    """One spectral line: ``order = frequency / f_r``, ``frequency`` in Hz, ``amplitude`` in signal units."""
+
+    order: float
+    frequency: float
+    amplitude: float
+
+
+@dataclass(frozen=True)
+class Spectrum:
+    """Single-sided amplitude spectrum of a signal, with its rotation frequency.
+
+    Attributes
+    ----------
+    frequency : ndarray
+        Bin frequencies, Hz (from 0).
+    amplitude : ndarray
+        Amplitude of each bin, signal units.
+    rotation_frequency : float
+        ``f_r``, Hz.
+    label : str
+        What was analysed (e.g. ``"disc1 x"``).
+    """
+
+    frequency: np.ndarray
+    amplitude: np.ndarray
+    rotation_frequency: float
+    label: str = ""
+
+    @property
+    def order(self) -> np.ndarray:
+        """Frequency axis in multiples of ``f_r``."""
+        return self.frequency / self.rotation_frequency
+
+    @property
+    def resolution(self) -> float:
+        """Bin spacing, Hz."""
+        return float(self.frequency[1] - self.frequency[0])
+
+    def peaks(self, threshold: float = 0.01, max_order: float = None, max_peaks: int = None) -> list:
+        """Spectral lines: local maxima at least ``threshold`` times the largest (DC excluded).
+
+        The frequency and amplitude of each line are refined by a parabola through
+        the log amplitudes of the three bins around the maximum.
+
+        Parameters
+        ----------
+        threshold : float
+            Relative level in ``(0, 1]``.
+        max_order : float, optional
+            Ignore lines above this order.
+        max_peaks : int, optional
+            Keep only the largest ones.
+
+        Returns
+        -------
+        list of Peak
+            Sorted by frequency.
+        """
+        threshold = _checks.in_range("threshold", threshold, 0.0, 1.0, low_open=True)
+        a = self.amplitude
+        if a.size < 3:
+            return []
+        top = np.max(a[1:])
+        if top == 0.0:
+            return []
+        k = np.arange(1, a.size - 1)
+        is_max = (a[k] > a[k - 1]) & (a[k] >= a[k + 1]) & (a[k] >= threshold * top)
+        peaks = []
+        for b in k[is_max]:
+            la, lb, lc = np.log(np.maximum(a[b - 1:b + 2], top * 1e-300))
+            den = la - 2.0 * lb + lc
+            delta = 0.5 * (la - lc) / den if den < 0.0 else 0.0
+            f = (b + delta) * self.resolution
+            amp = math.exp(lb - 0.25 * (la - lc) * delta)
+            if max_order is None or f / self.rotation_frequency <= max_order:
+                peaks.append(Peak(float(f / self.rotation_frequency), float(f), float(amp)))
+        if max_peaks is not None:
+            peaks = sorted(peaks, key=lambda p: -p.amplitude)[:_checks.integer("max_peaks", max_peaks, minimum=1)]
+        return sorted(peaks, key=lambda p: p.frequency)
+
+    def line_fraction(self, orders, halfwidth: int = 3, max_order: float = None) -> float:
+        """Share of the signal's power (DC excluded) within ``halfwidth`` bins of the given orders.
+
+        Parameters
+        ----------
+        orders : array_like
+            Line positions in multiples of ``f_r`` (e.g. :func:`combination_orders`).
+        halfwidth : int
+            Bins each side of a line (>= 0); 3 holds a Hann-windowed line's leakage.
+        max_order : float, optional
+            Only count power up to this order.
+        """
+        orders = _checks.finite_array("orders", orders, ndim=1)
+        halfwidth = _checks.integer("halfwidth", halfwidth, minimum=0)
+        o = self.order
+        keep = o > 0.0 if max_order is None else (o > 0.0) & (o <= max_order)
+        power = self.amplitude ** 2
+        total = np.sum(power[keep])
+        if total == 0.0 or orders.size == 0:
+            return 1.0 if total == 0.0 else 0.0
+        width = (halfwidth + 0.5) * self.resolution / self.rotation_frequency
+        near = np.min(np.abs(o[:, None] - orders[None, :]), axis=1) <= width
+        return float(np.sum(power[keep & near]) / total)
+
+    def plot(self, ax=None, max_order: float = 5.0, **kw):
+        """Amplitude against order; see :func:`rotorlab.plotting_nonlinear.plot_spectrum`."""
+        from .plotting_nonlinear import plot_spectrum
+
+        return plot_spectrum(self, ax=ax, max_order=max_order, **kw)
+
+
+def _window(name, n):
+    _checks.choice("window", name, set(WINDOWS))
+    return np.ones(n) if name == "rect" else 0.5 - 0.5 * np.cos(2.0 * np.pi * np.arange(n) / n)
+
+
+def amplitude_spectrum(signal, dt: float, rotation_frequency: float, window: str = "hann",
+                       remove_mean: bool = True, label: str = "") -> Spectrum:
+    """Windowed FFT of a uniformly sampled signal, as single-sided amplitudes.
+
+    Parameters
+    ----------
+    signal : array_like, shape (n,)
+        Samples, n >= 8. A record of whole periods of ``f_r`` puts ``f_r`` on a bin.
+    dt : float
+        Sampling interval, s (> 0).
+    rotation_frequency : float
+        ``f_r``, Hz (> 0); sets the order axis.
+    window : {"hann", "rect"}
+    remove_mean : bool
+        Subtract the mean first (the static deflection would otherwise leak).
+    label : str
+
+    Returns
+    -------
+    Spectrum
+
+    Examples
+    --------
+    >>> t = np.arange(256) / 256.0
+    >>> s = amplitude_spectrum(np.cos(2 * np.pi * 8 * t), 1 / 256.0, 4.0)
+    >>> float(s.order[np.argmax(s.amplitude)]), round(float(s.amplitude.max()), 12)
+    (2.0, 1.0)
+    """
+    x = _checks.finite_array("signal", signal, ndim=1)
+    if x.size < 8:
+        raise ValueError(f"signal must hold at least 8 samples, got {x.size}")
+    dt = _checks.positive("dt", dt, "s")
+    f_r = _checks.positive("rotation_frequency", rotation_frequency, "Hz")
+    if remove_mean:
+        x = x - np.mean(x)
+    w = _window(window, x.size)
+    X = np.fft.rfft(x * w)
+    amp = np.abs(X) / np.sum(w)
+    amp[1:] *= 2.0
+    if x.size % 2 == 0:
+        amp[-1] /= 2.0
+    return Spectrum(np.fft.rfftfreq(x.size, dt), amp, f_r, label)
+
+
+def _whole_revolutions(resp, x):
+    """The last whole revolutions of a continuous record (so that ``f_r`` is on a bin)."""
+    per_rev = resp.steps_per_rev / resp.decimate
+    if per_rev == int(per_rev) and x.size >= per_rev:
+        n = int(x.size // per_rev * per_rev)
+        return x[x.size - n:]
+    return x
+
+
+def spectrum(resp, part: str, direction: str = "x", window: str = "hann") -> Spectrum:
+    """Spectrum of one displacement of a :class:`rotorlab.TimeResponse`, on the order axis.
+
+    Parameters
+    ----------
+    resp : TimeResponse
+    part : str
+        A recorded part (``"disc1"``, ``"bearing1"``, ``"ring1"`` ...).
+    direction : str
+        ``"x"``, ``"y"`` (or a rotation of a shaft node).
+    window : {"hann", "rect"}
+
+    Returns
+    -------
+    Spectrum
+        Over the last whole revolutions of the continuous record (resolution ``f_r / n_rev``).
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> resp = rl.simulate(rl.paper_rotor("table1", eccentricity=2e-5), 600.0, revolutions=60,
+    ...                    discard=40, record=["disc1"])
+    >>> s = rl.spectrum(resp, "disc1", "x")
+    >>> round(s.peaks(threshold=0.5)[0].order, 3)
+    1.0
+    """
+    x = _whole_revolutions(resp, resp.displacement(part, direction))
+    dt = resp.dt * resp.decimate
+    return amplitude_spectrum(x, dt, resp.speed / (2.0 * math.pi), window, label=f"{part} {direction}")
+
+
+def combination_orders(ratios, max_combination: int = 2, max_order: float = 10.0) -> np.ndarray:
+    """Orders ``|m + n_1 r_1 + n_2 r_2 + ...|`` for integers ``m`` and ``|n_k| <= max_combination``.
+
+    With ``ratios = [vc_ratio]`` these are the lines of a response driven only by the
+    rotation and the varying compliance: ``m f_r + n f_vc``.
+
+    Examples
+    --------
+    >>> [round(float(o), 3) for o in combination_orders([2.8266], 1, 2.0)]
+    [0.0, 0.173, 0.827, 1.0, 1.173, 1.827, 2.0]
+    """
+    r = _checks.finite_array("ratios", ratios, ndim=1)
+    nmax = _checks.integer("max_combination", max_combination, minimum=0)
+    max_order = _checks.positive("max_order", max_order)
+    grids = np.meshgrid(*[np.arange(-nmax, nmax + 1)] * r.size, indexing="ij")
+    shifts = np.sum([g.ravel() * rk for g, rk in zip(grids, r)], axis=0) if r.size else np.zeros(1)
+    m = np.arange(-math.ceil(max_order + np.max(np.abs(shifts))) - 1,
+                  math.ceil(max_order + np.max(np.abs(shifts))) + 2)
+    o = np.abs(m[:, None] + np.asarray(shifts)[None, :]).ravel()
+    o = np.unique(np.round(o[o <= max_order], 12))
+    return o
+
+
+@dataclass(frozen=True)
+class Orbit:
+    """Axis trajectory ``(x(t), y(t))`` of one part, m."""
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    part: str
+    speed: float
+
+    @property
+    def centre(self) -> tuple:
+        """Mean position ``(x, y)``, m."""
+        return float(np.mean(self.x)), float(np.mean(self.y))
+
+    @property
+    def radius(self) -> float:
+        """Largest distance from the mean position, m: the size of the motion."""
+        cx, cy = self.centre
+        return float(np.max(np.hypot(self.x - cx, self.y - cy)))
+
+    def plot(self, ax=None, **kw):
+        """Draw the orbit; see :func:`rotorlab.plotting_nonlinear.plot_orbit`."""
+        from .plotting_nonlinear import plot_orbit
+
+        return plot_orbit(self, ax=ax, **kw)
+
+
+def orbit(resp, part: str, revolutions: int = None) -> Orbit:
+    """Axis trajectory of ``part`` over the last ``revolutions`` of the record (default all).
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> resp = rl.simulate(rl.paper_rotor("table1", eccentricity=2e-5), 600.0, revolutions=30,
+    ...                    discard=20, record=["disc1"])
+    >>> o = rl.orbit(resp, "disc1", revolutions=2)
+    >>> o.x.shape == (2 * resp.steps_per_rev,) and o.radius > 0
+    True
+    """
+    x, y = resp.displacement(part, "x"), resp.displacement(part, "y")
+    t = resp.t
+    if revolutions is not None:
+        revolutions = _checks.integer("revolutions", revolutions, minimum=1)
+        n = min(x.size, int(round(revolutions * resp.steps_per_rev / resp.decimate)))
+        x, y, t = x[-n:], y[-n:], t[-n:]
+    return Orbit(np.asarray(t), np.asarray(x), np.asarray(y), part, float(resp.speed))
+
+
+@dataclass(frozen=True)
+class Cascade:
+    """Spectrum cascade (waterfall) over a sweep: ``amplitude[i, k]`` at ``values[i]``, ``orders[k]``."""
+
+    parameter: str
+    values: np.ndarray
+    orders: np.ndarray
+    amplitude: np.ndarray
+    part: str
+    direction: str
+    label: str = field(default="")
+
+    def plot(self, ax=None, **kw):
+        """3-D waterfall; see :func:`rotorlab.plotting_nonlinear.plot_waterfall`."""
+        from .plotting_nonlinear import plot_waterfall
+
+        return plot_waterfall(self, ax=ax, **kw)
+
+
+def waterfall(source, part: str = None, direction: str = "x", values=None, parameter: str = "speed",
+              max_order: float = 5.0) -> Cascade:
+    """Spectrum cascade from a sweep, or from a list of responses.
+
+    Parameters
+    ----------
+    source : Bifurcation or sequence of TimeResponse
+        A :func:`rotorlab.bifurcation` result (its stored spectra are used), or responses.
+    part : str, optional
+        Default: the sweep's first part (required for responses).
+    direction : str
+    values : array_like, optional
+        Swept values of the responses (default their speeds).
+    parameter : str
+        Name of the swept parameter, for labels (responses only).
+    max_order : float
+        Orders kept (responses only; a sweep keeps what it stored).
+
+    Returns
+    -------
+    Cascade
+    """
+    if hasattr(source, "cascade"):
+        return source.cascade(part, direction)
+    responses = list(source)
+    if not responses:
+        raise ValueError("source must hold at least one response")
+    if part is None:
+        raise ValueError("part must be given for a list of responses")
+    max_order = _checks.positive("max_order", max_order)
+    vals = np.array([r.speed for r in responses] if values is None else values, dtype=float)
+    if vals.shape != (len(responses),):
+        raise ValueError(f"values must hold one value per response ({len(responses)})")
+    specs = [spectrum(r, part, direction) for r in responses]
+    grid = specs[0].order[specs[0].order <= max_order]
+    amp = np.array([np.interp(grid, s.order, s.amplitude) for s in specs])
+    return Cascade(parameter, vals, grid, amp, part, direction)

@@ -1,0 +1,451 @@
+"""Bifurcation sweeps: continuation over a parameter, in parallel chunks, cached, with progress.
+
+:func:`bifurcation` runs :func:`rotorlab.simulate` at each value of a parameter
+("speed", "H", or anything :meth:`rotorlab.Rotor.with_parameter` accepts) and keeps,
+per value, the Poincare points of the chosen parts and directions, their
+spectra on the order axis, the orbit radius, and the motion class
+(:func:`rotorlab.classify_response`).
+
+**Continuation and chunks.** The values, in sweep order (ascending for
+``sweep="up"``, descending for ``"down"``), are cut into consecutive chunks of
+``chunk_size`` values. The default size depends on the number of values only:
+``ceil(n / ceil(n / 10))``, i.e. chunks of at most 10. Within a chunk each value
+starts from the previous value's ``final_state``; the first value of a chunk
+starts from the static equilibrium. A chunk is therefore a pure function of its
+inputs, whichever process runs it: ``n_jobs`` only decides how many chunks run at
+once, and the result is bitwise identical for any ``n_jobs`` (the tests check
+1 against 2). Restarting at chunk boundaries may pick another of two
+coexisting attractors; use ``chunk_size=len(values)`` for one unbroken
+continuation, and ``sweep="both"`` to see hysteresis.
+
+**Classification.** Each value is classified from its once-per-revolution
+samples (:func:`rotorlab.classify_response`). ``lyapunov=True`` adds the largest
+Lyapunov exponent for the values that are neither periodic nor a VC torus; it
+settles verdicts that 100 samples of a 56-dimensional state cannot, at roughly
+twice the cost of those values.
+
+**Cache.** Each chunk is one cache entry (:mod:`rotorlab.cache`), keyed by the
+rotor, the chunk's values and every other setting. A rerun loads finished chunks;
+a sweep that was interrupted resumes with the chunks it had not finished.
+
+**Parallel back ends.** Chunks are distributed by joblib. To run on a Dask
+cluster, use joblib's dask back end around the call::
+
+    from dask.distributed import Client
+    import joblib
+    client = Client("tcp://scheduler:8786")      # or Client(processes=False) locally
+    with joblib.parallel_config(backend="dask"):
+        bif = rl.bifurcation(rotor, "speed", speeds, H=0.4)
+
+**Progress.** A tqdm bar (``tqdm.auto``: a widget in Jupyter, text elsewhere)
+counts values as chunks finish; ``progress=False`` or ``TQDM_DISABLE=1`` hides it.
+
+Examples
+--------
+>>> import numpy as np, rotorlab as rl
+>>> bif = rl.bifurcation(rl.paper_rotor("table1", eccentricity=2e-5), "speed", [400.0, 600.0],
+...                      revolutions=100, discard=60, cache=False, progress=False, n_jobs=1)
+>>> [m.label for m in bif.motion]
+['period-1', 'period-1']
+"""
+from __future__ import annotations
+
+import importlib
+import math
+import time
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _checks
+from .cache import Cache, CacheWarning
+from .classify import MotionClass, classify_response, orbit_radius
+from .spectrum import Cascade, Spectrum, spectrum
+
+
+def default_chunk_size(n_values: int) -> int:
+    """Chunk size used when none is given: at most 10, from the number of values only."""
+    n = _checks.integer("n_values", n_values, minimum=1)
+    return math.ceil(n / math.ceil(n / 10))
+
+
+def _simulator():
+    """``rotorlab.simulate.simulate``, looked up at call time (tests replace it)."""
+    return importlib.import_module("rotorlab.simulate").simulate
+
+
+def _key(part, direction=None, what="points"):
+    return f"{what}__{part}" + (f"__{direction}" if direction else "")
+
+
+def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
+    """Compute one chunk: continuation over ``values`` from the static equilibrium.
+
+    Returns ``(arrays, motions)``: the arrays to cache, and per part a list of
+    :meth:`MotionClass.to_dict` results.
+    """
+    parts, directions = settings["parts"], settings["directions"]
+    arrays = {"values": np.asarray(values, dtype=float)}
+    n_rec = settings["revolutions"] - settings["discard"]      # bins fall on multiples of f_r / n_rec
+    orders = np.arange(int(math.floor(settings["max_order"] * n_rec + 1e-9)) + 1) / n_rec
+    lists, motions, state = {}, {p: [] for p in parts}, None
+    for v in values:
+        rot = rotor if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
+        speed = v if parameter == "speed" else settings["speed"]
+        H = v if parameter == "H" else settings["H"]
+        resp = simulate(rot, speed, H=H, revolutions=settings["revolutions"], discard=settings["discard"],
+                        steps_per_rev=settings["steps_per_rev"], solver=settings["solver"],
+                        initial_state=state, record=list(parts))
+        state = resp.final_state
+        for part in parts:
+            for d in directions:
+                lists.setdefault(_key(part, d), []).append(resp.poincare(part, (d,))[:, 0])
+                s = spectrum(resp, part, d)
+                lists.setdefault(_key(part, d, "spectrum"), []).append(np.interp(orders, s.order, s.amplitude))
+            lists.setdefault(_key(part, what="radius"), []).append(orbit_radius(resp, part, directions))
+            motion = classify_response(resp, part, directions, lyapunov=settings["lyapunov"])
+            motions[part].append(motion.to_dict())
+    arrays.update({k: np.array(v) for k, v in lists.items()})
+    arrays["orders"] = orders
+    return arrays, motions
+
+
+def _run_job(simulate, rotor, parameter, settings, job):
+    return (job["index"],) + run_chunk(simulate, rotor, parameter, job["values"], settings)
+
+
+def _results(jobs, args, n_jobs):
+    """Yield ``(index, arrays, motions)`` as chunks finish (in this process if one at a time)."""
+    if n_jobs == 1 or len(jobs) <= 1:
+        yield from (_run_job(*args, job) for job in jobs)
+        return
+    import joblib
+
+    try:
+        parallel = joblib.Parallel(n_jobs=n_jobs, return_as="generator_unordered", batch_size=1)
+    except ValueError:   # a back end without generators
+        parallel = joblib.Parallel(n_jobs=n_jobs, batch_size=1)
+    yield from parallel(joblib.delayed(_run_job)(*args, job) for job in jobs)
+
+def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int = 300, discard: int = 200,
+                steps_per_rev: int = 256, speed: float = None, parts=("disc1",), directions=("x", "y"),
+                sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
+                solver: str = "fast", max_order: float = 5.0, lyapunov: bool = False) -> "Bifurcation":
+    """Bifurcation sweep over one parameter, with continuation, parallel chunks and a cache.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    parameter : str
+        ``"speed"`` (rad/s), ``"H"``, or a name of :attr:`rotorlab.Rotor.PARAMETERS`
+        (``"contact_stiffness"``, ``"clearance"``, ``"n_balls"``, ...).
+    values : array_like
+        Distinct values of the parameter (any order; they are sorted).
+    H : float
+        Maneuver load factor (when ``parameter`` is not ``"H"``).
+    revolutions, discard, steps_per_rev, solver
+        Per value, as :func:`rotorlab.simulate`; ``revolutions - discard`` Poincare points.
+    speed : float, optional
+        Fixed speed, rad/s; required unless ``parameter == "speed"``.
+    parts, directions : sequence of str
+        What to record; the motion of each part is classified from its ``directions``.
+    sweep : {"up", "down", "both"}
+        Continuation order. ``"both"`` returns the up sweep with the down sweep in ``.down``.
+    n_jobs : int
+        Processes (joblib; -1 = all cores). Does not change the result.
+    chunk_size : int, optional
+        Values per chunk (default :func:`default_chunk_size`).
+    cache : bool, str, Path or Cache
+        ``True``: the default directory (``$ROTORLAB_CACHE_DIR`` or ``~/.cache/rotorlab``);
+        a path: that directory; ``False``: no cache.
+    progress : bool
+        Show a progress bar.
+    max_order : float
+        Spectra are kept up to this order of ``f_r``.
+    lyapunov : bool
+        Settle non-periodic verdicts with the largest Lyapunov exponent (see
+        :func:`rotorlab.classify_response`; roughly doubles the cost of those values).
+
+    Returns
+    -------
+    Bifurcation
+    """
+    names = {"speed", "H"} | set(getattr(rotor, "PARAMETERS", {}))
+    _checks.choice("parameter", parameter, names)
+    vals = _checks.finite_array("values", values, ndim=1)
+    if vals.size == 0 or np.unique(vals).size != vals.size:
+        raise ValueError("values must be a non-empty sequence of distinct numbers")
+    if parameter == "speed":
+        if speed is not None:
+            raise ValueError("speed must be None when the swept parameter is 'speed'")
+        if np.any(vals <= 0):
+            raise ValueError("values of 'speed' must be > 0 rad/s")
+    elif speed is None:
+        raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
+    settings = dict(
+        H=None if parameter == "H" else _checks.finite("H", H),
+        speed=None if parameter == "speed" else _checks.positive("speed", speed, "rad/s"),
+        revolutions=_checks.integer("revolutions", revolutions, minimum=2),
+        steps_per_rev=_checks.integer("steps_per_rev", steps_per_rev, minimum=1),
+        solver=solver, parts=[str(p) for p in parts], directions=[str(d) for d in directions],
+        max_order=_checks.positive("max_order", max_order), lyapunov=bool(lyapunov))
+    settings["discard"] = _checks.integer("discard", discard, minimum=0)
+    if settings["discard"] > settings["revolutions"] - 16:
+        raise ValueError(f"discard must leave at least 16 Poincare points: 0 <= discard <= revolutions - 16 "
+                         f"(= {settings['revolutions'] - 16}), got {discard!r}")
+    if not settings["parts"] or not settings["directions"]:
+        raise ValueError("parts and directions must each name at least one entry")
+    if hasattr(rotor, "dofs"):
+        for p in settings["parts"]:
+            for d in settings["directions"]:
+                rotor.dofs.index(p, d)
+    _checks.choice("sweep", sweep, {"up", "down", "both"})
+    n_jobs = _checks.integer("n_jobs", n_jobs)
+    if n_jobs == 0:
+        raise ValueError("n_jobs must be a non-zero integer (-1 = all cores)")
+    chunk_size = default_chunk_size(vals.size) if chunk_size is None else \
+        _checks.integer("chunk_size", chunk_size, minimum=1)
+    store = cache if isinstance(cache, Cache) else Cache(None if cache is True else cache) if cache else None
+
+    simulate = _simulator()
+    directions_run = ["up", "down"] if sweep == "both" else [sweep]
+    jobs = []
+    for way in directions_run:
+        ordered = np.sort(vals) if way == "up" else np.sort(vals)[::-1]
+        for start in range(0, ordered.size, chunk_size):
+            chunk = ordered[start:start + chunk_size]
+            inputs = {"simulate": simulate, "rotor": rotor, "parameter": parameter, "values": chunk.tolist(),
+                      "settings": settings}
+            jobs.append({"index": len(jobs), "way": way, "values": chunk.tolist(), "inputs": inputs,
+                         "key": store.key(inputs) if store else None})
+
+    tic = time.perf_counter()
+    done, pending = {}, []
+    for job in jobs:
+        hit = store.load(job["key"]) if store else None
+        if hit is None:
+            pending.append(job)
+        else:
+            done[job["index"]] = (hit[0], hit[1]["motions"])
+    from tqdm.auto import tqdm
+
+    label = f"{parameter} sweep" + (f" ({sweep})" if sweep != "up" else "")
+    with tqdm(total=sum(len(j["values"]) for j in jobs), desc=label, unit="value", disable=not progress) as bar:
+        bar.update(sum(len(jobs[i]["values"]) for i in done))
+        for index, arrays, motions in _results(pending, (simulate, rotor, parameter, settings), n_jobs):
+            done[index] = (arrays, motions)
+            if store:
+                try:
+                    store.save(jobs[index]["key"], arrays, {"motions": motions}, inputs=jobs[index]["inputs"])
+                except OSError as exc:        # a read-only or full disk must not lose the sweep
+                    warnings.warn(f"could not write the cache in {store.directory}: {exc}", CacheWarning)
+            bar.update(len(jobs[index]["values"]))
+    wall = time.perf_counter() - tic
+
+    results = {}
+    for way in directions_run:
+        mine = [j["index"] for j in jobs if j["way"] == way]
+        results[way] = Bifurcation._assemble(parameter, way, [done[i] for i in mine], settings, wall,
+                                             n_computed=sum(1 for j in pending if j["way"] == way),
+                                             n_chunks=len(mine))
+    bif = results[directions_run[0]]
+    if sweep == "both":
+        bif.down = results["down"]
+    return bif
+
+@dataclass
+class Bifurcation:
+    """Result of :func:`bifurcation`, values in ascending order whatever the sweep direction.
+
+    Attributes
+    ----------
+    parameter : str
+    values : ndarray, shape (n,)
+    points : dict
+        ``points[part][direction]``: Poincare points, shape ``(n, revolutions - discard)``.
+    motions : dict
+        ``motions[part]``: one :class:`MotionClass` per value.
+    orders : ndarray
+        Order axis of the spectra (multiples of ``f_r``).
+    spectra : dict
+        ``spectra[part][direction]``: amplitudes, shape ``(n, len(orders))``.
+    radius : dict
+        ``radius[part]``: orbit radius per value, m.
+    sweep : str
+        ``"up"`` or ``"down"``.
+    settings : dict
+        Every setting of the sweep.
+    wall_time : float
+        Seconds for the whole call (cached chunks included).
+    n_computed, n_chunks : int
+        Chunks computed in this call, and in all.
+    down : Bifurcation or None
+        The down sweep, for ``sweep="both"``.
+    """
+
+    parameter: str
+    values: np.ndarray
+    points: dict
+    motions: dict
+    orders: np.ndarray
+    spectra: dict
+    radius: dict
+    sweep: str
+    settings: dict
+    wall_time: float = 0.0
+    n_computed: int = 0
+    n_chunks: int = 0
+    down: "Bifurcation" = field(default=None, repr=False)
+
+    @classmethod
+    def _assemble(cls, parameter, way, chunks, settings, wall, n_computed, n_chunks):
+        parts, directions = settings["parts"], settings["directions"]
+        values = np.concatenate([a["values"] for a, _ in chunks])
+        order = np.argsort(values, kind="stable")
+
+        def stack(name):
+            return np.concatenate([a[name] for a, _ in chunks])[order]
+
+        motions = {p: [MotionClass.from_dict(m) for _, ms in chunks for m in ms[p]] for p in parts}
+        return cls(parameter, values[order],
+                   {p: {d: stack(_key(p, d)) for d in directions} for p in parts},
+                   {p: [motions[p][i] for i in order] for p in parts}, chunks[0][0]["orders"],
+                   {p: {d: stack(_key(p, d, "spectrum")) for d in directions} for p in parts},
+                   {p: stack(_key(p, what="radius")) for p in parts}, way, dict(settings), wall,
+                   n_computed, n_chunks)
+
+    @property
+    def parts(self) -> list:
+        return list(self.settings["parts"])
+
+    @property
+    def directions(self) -> list:
+        return list(self.settings["directions"])
+
+    @property
+    def motion(self) -> list:
+        """Motion class per value, for the first part."""
+        return self.motions[self.parts[0]]
+
+    @property
+    def up(self) -> "Bifurcation":
+        return self
+
+    def labels(self, part: str = None) -> list:
+        """Motion label per value (``"period-1"``, ``"quasi-periodic"`` ...)."""
+        return [m.label for m in self.motions[self._part(part)]]
+
+    def _part(self, part):
+        return self.parts[0] if part is None else _checks.choice("part", part, set(self.parts))
+
+    def _direction(self, direction):
+        return self.directions[0] if direction is None else _checks.choice("direction", direction,
+                                                                            set(self.directions))
+
+    def spectrum_at(self, index: int, part: str = None, direction: str = None) -> Spectrum:
+        """Stored spectrum of value ``index`` (frequencies in orders: ``rotation_frequency = 1``)."""
+        p, d = self._part(part), self._direction(direction)
+        return Spectrum(self.orders, self.spectra[p][d][index], 1.0, f"{p} {d}")
+
+    def cascade(self, part: str = None, direction: str = None) -> Cascade:
+        """Spectrum cascade (waterfall data) of the sweep."""
+        p, d = self._part(part), self._direction(direction)
+        return Cascade(self.parameter, self.values, self.orders, self.spectra[p][d], p, d)
+
+    def regions(self, part: str = None, direction: str = None, threshold: float = 0.05,
+                min_share: float = 0.5) -> "RegionTable":
+        """Intervals of the parameter per kind of motion, with their frequency content (paper's Tables 4-7).
+
+        Parameters
+        ----------
+        part, direction : str, optional
+            Whose motion and spectrum (default the first ones).
+        threshold : float
+            Spectral lines below this fraction of the largest line are ignored.
+        min_share : float
+            A line belongs to an interval's content if it is present at this share of its values.
+        """
+        p, d = self._part(part), self._direction(direction)
+        min_share = _checks.in_range("min_share", min_share, 0.0, 1.0, low_open=True)
+        labels = self.labels(p)
+        rows, start = [], 0
+        for i in range(1, len(labels) + 1):
+            if i == len(labels) or labels[i] != labels[start]:
+                counts = {}
+                for k in range(start, i):
+                    for o in {round(pk.order, 2) for pk in self.spectrum_at(k, p, d).peaks(threshold)}:
+                        counts[o] = counts.get(o, 0) + 1
+                content = tuple(sorted(o for o, c in counts.items() if c >= min_share * (i - start)))
+                m = self.motions[p][start]
+                rows.append(Region(labels[start], m.kind, m.period, float(self.values[start]),
+                                   float(self.values[i - 1]), i - start, content))
+                start = i
+        return RegionTable(self.parameter, rows, self.sweep, p, d)
+
+    def coexistence(self, part: str = None, rtol: float = 0.01) -> list:
+        """Values where the up and down sweeps (``sweep="both"``) end on different attractors.
+
+        Different means: another motion label, or orbit radii differing by more than
+        ``rtol`` of the larger one.
+        """
+        if self.down is None:
+            raise ValueError("coexistence needs a sweep run with sweep='both'")
+        p = self._part(part)
+        rtol = _checks.non_negative("rtol", rtol)
+        up, down = self.labels(p), self.down.labels(p)
+        ru, rd = self.radius[p], self.down.radius[p]
+        return [float(v) for v, a, b, x, y in zip(self.values, up, down, ru, rd)
+                if a != b or abs(x - y) > rtol * max(x, y)]
+
+    def plot(self, part: str = None, direction: str = None, ax=None, **kw):
+        """Bifurcation diagram; see :func:`rotorlab.plotting_nonlinear.plot_bifurcation`."""
+        from .plotting_nonlinear import plot_bifurcation
+
+        return plot_bifurcation(self, part=self._part(part), direction=self._direction(direction), ax=ax, **kw)
+
+@dataclass(frozen=True)
+class Region:
+    """One interval ``[start, stop]`` of swept values with the same motion, and its spectral lines (orders)."""
+
+    label: str
+    kind: str
+    period: int
+    start: float
+    stop: float
+    n_values: int
+    orders: tuple
+
+def _order_text(o):
+    return "f_r" if o == 1.0 else f"{o:g} f_r"
+
+@dataclass(frozen=True)
+class RegionTable:
+    """Region table of a sweep, like the paper's Tables 4-7; prints as Markdown."""
+
+    parameter: str
+    rows: list
+    sweep: str
+    part: str
+    direction: str
+
+    def summary(self) -> dict:
+        """Label -> list of ``(start, stop)`` intervals (the layout of the paper's Tables 5-7)."""
+        out = {}
+        for r in self.rows:
+            out.setdefault(r.label, []).append((r.start, r.stop))
+        return out
+
+    def to_markdown(self) -> str:
+        lines = [f"| {self.parameter} interval | motion | frequency content |", "|---|---|---|"]
+        for r in self.rows:
+            span = f"[{r.start:g}, {r.stop:g}]" if r.start != r.stop else f"{r.start:g}"
+            lines.append(f"| {span} | {r.label} | {', '.join(_order_text(o) for o in r.orders) or '-'} |")
+        return "\n".join(lines)
+
+    def __str__(self):
+        return self.to_markdown()
+
+    def _repr_markdown_(self):
+        return (f"Motion of {self.part} ({self.direction} spectrum), {self.sweep} sweep\n\n"
+                + self.to_markdown())

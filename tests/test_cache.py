@@ -1,0 +1,134 @@
+"""The npz + JSON cache: exact round trips, keys that see every input, corrupt entries, no pickle."""
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import zipfile
+
+import numpy as np
+import pytest
+
+import rotorlab as rl
+from rotorlab import cache as cache_module
+from rotorlab.cache import Cache, CacheWarning, canonical
+
+
+def test_round_trip_is_exact(tmp_path):
+    c = Cache(tmp_path, namespace="t")
+    arrays = {"points": np.random.default_rng(0).standard_normal((4, 7)), "n": np.arange(5),
+              "empty": np.zeros((0, 3))}
+    key = c.key({"a": 1.0})
+    c.save(key, arrays, meta={"motions": [{"kind": "periodic", "period": 2}]}, inputs={"a": 1.0})
+    assert key in c
+    loaded, meta = c.load(key)
+    assert set(loaded) == set(arrays)
+    for k in arrays:
+        assert loaded[k].dtype == arrays[k].dtype and np.array_equal(loaded[k], arrays[k])
+    assert meta == {"motions": [{"kind": "periodic", "period": 2}]}
+    assert not list(tmp_path.rglob("*.tmp"))                       # atomic writes leave nothing behind
+    with np.load(c.paths(key)[0], allow_pickle=False) as data:    # plain arrays, no pickle inside
+        assert sorted(data.files) == sorted(arrays)
+
+
+def test_key_sees_every_input_and_nothing_else(tmp_path):
+    c = Cache(tmp_path)
+    base = {"speed": 1000.0, "values": np.arange(3.0), "rotor": rl.paper_rotor("table3"), "parts": ["disc1"]}
+    key = c.key(base)
+    assert c.key(dict(reversed(list(base.items())))) == key                    # order of keys: irrelevant
+    assert c.key(dict(base, rotor=rl.paper_rotor("table3"))) == key             # equal rotor: same key
+    changed = [dict(base, speed=math.nextafter(1000.0, 2000.0)),               # one ulp
+               dict(base, values=np.arange(3.0) + 1e-15),
+               dict(base, values=np.arange(3)),                                # dtype
+               dict(base, rotor=rl.paper_rotor("table3", clearance=4.9e-5)),
+               dict(base, rotor=rl.paper_rotor("table3").with_parameter("n_balls", 10)),
+               dict(base, parts=["disc2"])]
+    keys = {c.key(d) for d in changed}
+    assert key not in keys and len(keys) == len(changed)
+    assert Cache(tmp_path, namespace="other").key(base) != key
+
+
+def test_key_includes_version_and_code(tmp_path, monkeypatch):
+    c = Cache(tmp_path)
+    key = c.key({"a": 1})
+    monkeypatch.setattr(rl, "__version__", "99.0")
+    assert c.key({"a": 1}) != key
+    monkeypatch.undo()
+    fingerprint = cache_module.code_fingerprint()
+    assert len(fingerprint) == 64
+    monkeypatch.setattr(cache_module, "code_fingerprint", lambda: "an edited module")
+    assert c.key({"a": 1}) != key
+
+
+def test_canonical_descriptions():
+    assert canonical({"b": (1, 2.5), "a": np.float64(0.1)}) == {"a": 0.1, "b": [1, 2.5]}
+    assert canonical(float("nan")) == {"__float__": "nan"}
+    assert canonical(np.ones(2))["shape"] == [2]
+    assert canonical(len) == {"__callable__": "builtins.len"}
+    json.dumps(canonical(rl.paper_rotor("table3")), allow_nan=False)
+    with pytest.raises(ValueError, match="cannot build a cache key"):
+        canonical(object())
+    with pytest.raises(ValueError, match="object array"):
+        canonical(np.array([None, 1]))
+
+
+def _entry(tmp_path):
+    c = Cache(tmp_path)
+    key = c.key({"x": 1})
+    c.save(key, {"x": np.linspace(0, 1, 1000)}, inputs={"x": 1})
+    return c, key
+
+
+@pytest.mark.parametrize("damage", ["flip npz byte", "truncate npz", "garble json", "delete npz",
+                                    "array renamed", "other entry"])
+def test_damaged_entries_are_reported_deleted_and_missing(tmp_path, damage):
+    c, key = _entry(tmp_path)
+    npz, js = c.paths(key)
+    if damage == "flip npz byte":
+        b = bytearray(npz.read_bytes())
+        b[300] ^= 0x01
+        npz.write_bytes(bytes(b))
+    elif damage == "truncate npz":
+        npz.write_bytes(npz.read_bytes()[:100])
+    elif damage == "garble json":
+        js.write_text("{not json")
+    elif damage == "delete npz":
+        npz.unlink()
+    elif damage == "array renamed":                        # valid file, wrong content, checksum updated
+        with zipfile.ZipFile(npz, "w") as z:
+            z.writestr("y.npy", b"")
+        record = json.loads(js.read_text())
+        record["npz_sha256"] = cache_module._sha256_file(npz)
+        js.write_text(json.dumps(record))
+    else:                                                  # another entry's files under this key
+        other = c.key({"x": 2})
+        c.save(other, {"x": np.zeros(3)}, inputs={"x": 2})
+        shutil.copy(c.paths(other)[0], npz)
+        shutil.copy(c.paths(other)[1], js)
+    with pytest.warns(CacheWarning, match="recomputing"):
+        assert c.load(key) is None
+    assert not npz.exists() and not js.exists()
+    assert c.load(key) is None                             # now simply missing, no warning
+
+
+def test_save_rejects_object_arrays_and_mismatched_inputs(tmp_path):
+    c = Cache(tmp_path)
+    with pytest.raises(ValueError, match="numeric"):
+        c.save(c.key({}), {"bad": np.array([{"a": 1}], dtype=object)})
+    with pytest.raises(ValueError, match="hash"):
+        c.save(c.key({"x": 1}), {"x": np.ones(1)}, inputs={"x": 2})
+    with pytest.raises(ValueError, match="namespace"):
+        Cache(tmp_path, namespace="../up")
+
+
+def test_directory_from_environment_or_home(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path / "env"))
+    assert Cache().directory == tmp_path / "env" / "bifurcation"
+    monkeypatch.delenv("ROTORLAB_CACHE_DIR")
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert cache_module.default_directory() == tmp_path / "home" / ".cache" / "rotorlab"
+
+
+def test_clear(tmp_path):
+    c, key = _entry(tmp_path)
+    assert c.clear() == 1 and c.load(key) is None and not list(c.directory.iterdir())

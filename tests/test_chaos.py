@@ -1,0 +1,137 @@
+"""The 0-1 test, nearest-neighbour divergence and the two-trajectory Lyapunov exponent.
+
+Oracles: closed forms (x' = a x; the logistic map at r = 4, whose Lyapunov exponent is
+ln 2; a damped linear oscillator, whose exponent is -zeta omega_n; the linear rotor,
+whose exponent is the largest real part of its eigenvalues), and the published value
+for Ueda's attractor x'' + 0.05 x' + x^3 = 7.5 cos t, about 0.1 per unit time, with
+the trajectories integrated by scipy's solve_ivp (DOP853, rtol 1e-9).
+"""
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+from scipy import linalg
+from scipy.integrate import solve_ivp
+
+import rotorlab as rl
+from rotorlab.chaos import largest_lyapunov, neighbour_divergence, zero_one_test
+
+TWO_PI = 2 * math.pi
+
+
+def ueda_rhs(t, z, B=7.5):
+    return (z[1], -0.05 * z[1] - z[0] ** 3 + B * math.cos(t))
+
+
+def ueda_advance(z, t0, t1):
+    return solve_ivp(ueda_rhs, (t0, t1), z, method="DOP853", rtol=1e-9, atol=1e-11).y[:, -1]
+
+
+@functools.lru_cache(maxsize=None)
+def ueda_strobe(n=300, discard=50):
+    t = TWO_PI * np.arange(discard, discard + n)
+    sol = solve_ivp(ueda_rhs, (0, t[-1]), (0.0, 0.0), method="DOP853", rtol=1e-9, atol=1e-11, t_eval=t)
+    return sol.y.T
+
+
+def logistic(n, x0=0.3):
+    x = [x0]
+    for _ in range(n - 1):
+        x.append(4 * x[-1] * (1 - x[-1]))
+    return np.array(x)
+
+
+# ----------------------------------------------------------------- Lyapunov exponent
+def test_lyapunov_of_exponential_growth_and_decay():
+    for a in (0.3, -0.7):
+        est = largest_lyapunov(lambda x, ta, tb: x * math.exp(a * (tb - ta)), [1.0], 0.5, 20)
+        assert est.exponent == pytest.approx(a, abs=1e-6)
+        assert est.running.shape == (20,)
+
+
+def test_lyapunov_of_logistic_map_is_ln_2():
+    est = largest_lyapunov(lambda x, ta, tb: 4 * x * (1 - x), [0.3], 1.0, 4000, separation=1e-10,
+                           transient_intervals=10)
+    assert est.exponent == pytest.approx(math.log(2), rel=0.03)
+
+
+def test_lyapunov_of_damped_oscillator_is_minus_zeta_omega():
+    zeta, wn = 0.1, 2.0
+    A = np.array([[0.0, 1.0], [-wn * wn, -2 * zeta * wn]])
+    step = linalg.expm(A * 0.25)                               # exact flow over one interval
+    est = largest_lyapunov(lambda x, ta, tb: step @ x, [1.0, 0.0], 0.25, 400, separation=1e-6)
+    assert est.exponent == pytest.approx(-zeta * wn, rel=0.01)
+
+
+def test_ueda_attractor_lyapunov_exponent_near_published_value():
+    z0 = ueda_strobe()[-1]
+    est = largest_lyapunov(ueda_advance, z0, TWO_PI, 120, separation=1e-8, t0=0.0, transient_intervals=5)
+    assert 0.07 < est.exponent < 0.15                          # published ~0.1 per unit time
+    assert np.all(np.isfinite(est.running))
+
+
+def test_linear_rotor_lyapunov_equals_its_least_damped_eigenvalue():
+    rotor = rl.paper_rotor("table1", eccentricity=2e-5)
+    speed = 1000.0
+    n = rotor.n_dof
+    A = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-linalg.solve(rotor.M, rotor.K), -linalg.solve(rotor.M, rotor.damping_matrix(speed))]])
+    expected = np.max(linalg.eigvals(A).real)
+    est = rl.rotor_lyapunov(rotor, speed, revolutions=150, discard=20, align=60)
+    assert est.exponent == pytest.approx(expected, rel=0.03)
+
+
+def test_lyapunov_input_errors():
+    adv = lambda x, ta, tb: x                                  # noqa: E731
+    with pytest.raises(ValueError, match="advance"):
+        largest_lyapunov("not callable", [1.0], 1.0, 10)
+    with pytest.raises(ValueError, match="interval"):
+        largest_lyapunov(adv, [1.0], 0.0, 10)
+    with pytest.raises(ValueError, match="separation"):
+        largest_lyapunov(adv, [1.0], 1.0, 10, separation=-1.0)
+    with pytest.raises(ValueError, match="direction"):
+        largest_lyapunov(adv, [1.0, 2.0], 1.0, 10, direction=[0.0, 0.0])
+    with pytest.raises(ValueError, match="identical"):
+        largest_lyapunov(lambda x, ta, tb: 0 * x, [1.0], 1.0, 10)
+
+
+# ----------------------------------------------------------------- 0-1 test
+def test_zero_one_separates_chaotic_from_regular_series():
+    assert zero_one_test(logistic(2000)).K > 0.95
+    assert zero_one_test(ueda_strobe()[:, 0]).K > 0.9
+    k = np.arange(2000)
+    golden = np.cos(TWO_PI * 0.5 * (math.sqrt(5) - 1) * k)     # a circle rotation
+    assert abs(zero_one_test(golden).K) < 0.1
+    two_tone = np.cos(TWO_PI * k) + 0.5 * np.cos(math.sqrt(2) * TWO_PI * k)   # sampled at one period
+    assert abs(zero_one_test(two_tone).K) < 0.1
+    assert abs(zero_one_test(np.tile([1.0, -0.4], 500)).K) < 0.1               # period-2
+    assert zero_one_test(np.ones(100)).K == 0.0
+
+
+def test_zero_one_is_reproducible_and_validates_input():
+    x = logistic(500)
+    a, b = zero_one_test(x), zero_one_test(x)
+    assert a.K == b.K and np.array_equal(a.c, b.c) and a.K_c.shape == (100,)
+    assert np.all((a.c > math.pi / 5) & (a.c < 4 * math.pi / 5))
+    with pytest.raises(ValueError, match="at least 20"):
+        zero_one_test(np.ones(10))
+    with pytest.raises(ValueError, match="series"):
+        zero_one_test([1.0, np.inf] * 20)
+
+
+# ----------------------------------------------------------------- neighbour divergence
+def test_neighbour_divergence_of_circle_and_of_chaos():
+    k = np.arange(300)
+    circle = neighbour_divergence(np.c_[np.cos(2.4 * k), np.sin(2.4 * k)])
+    assert circle.rank == 0.0 and abs(circle.rate) < 1e-3
+    log_map = neighbour_divergence(logistic(300))
+    assert log_map.rank > 5 and log_map.rate > 0.3
+    ueda = neighbour_divergence(ueda_strobe())
+    assert ueda.rank > 5 and ueda.rate > 0.2 and ueda.n_pairs > 250
+    with pytest.raises(ValueError, match="horizon"):
+        neighbour_divergence(np.ones((5, 2)))
+    with pytest.raises(ValueError, match="pairs"):
+        neighbour_divergence(np.tile([[1.0, 0.0], [0.0, 1.0]], (20, 1)))     # all duplicates
