@@ -9,7 +9,6 @@ STAMP := $(VENV)/.installed
 export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 # rotorlab's sweep cache, shared by the tests, the book and live sessions.
 export ROTORLAB_CACHE_DIR ?= $(CURDIR)/.rotorlab_cache
-export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: all setup test book lab bench clean
@@ -27,7 +26,7 @@ setup: $(STAMP)
 
 ## make test: the unit tests and nbval on every notebook of the book
 test: $(STAMP)
-	$(PY) -m pytest tests book --nbval-lax -p no:cacheprovider
+	MPLBACKEND=Agg $(PY) -m pytest tests book --nbval-lax -p no:cacheprovider
 
 ## make book: build the HTML book into _build/html, failing on any warning
 book: $(STAMP)

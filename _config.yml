@@ -1,14 +1,17 @@
+# Jupyter Book 1.x configuration of the rotorlab book.
+# Build: `make book` (= jupyter-book build . -W -n --keep-going): every warning is an error.
 title: "rotorlab: nonlinear rotor dynamics in maneuvering flight"
 author: The rotorlab authors
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", ".numba_cache/*", ".rotorlab_cache/*", "README.md"]
+exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", ".numba_cache/*", ".rotorlab_cache/*", ".pytest_cache/*", "README.md"]
 
+# Chapters are stored without outputs and executed at every build.
 execute:
   execute_notebooks: force
-  timeout: 300
-  allow_errors: false
-  stderr_output: error
+  timeout: 300            # seconds per cell
+  allow_errors: false     # a cell error fails the build
+  stderr_output: error    # so does anything written to stderr (e.g. a RuntimeWarning)
 
 parse:
   myst_enable_extensions:
@@ -17,7 +20,59 @@ parse:
     - colon_fence
     - deflist
 
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_multitoc_numbering: true
+  home_page_in_navbar: true
+
+# Download buttons (.ipynb source and PDF print) are on by default in sphinx-book-theme.
+# Live launch buttons need a public repository and a BinderHub; until then, run the
+# notebooks locally with `make lab`.
+launch_buttons:
+  notebook_interface: jupyterlab
+
 sphinx:
+  extra_extensions:
+    - sphinx_exercise
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
+  local_extensions:
+    rotorlab_xref: book/_ext
+    numpy_glue: book/_ext
+    numpydoc_names: book/_ext
   config:
     nb_execution_show_tb: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    # An explorer (rotorlab.widgets) offers a live widget view, and its figure with a note
+    # that the sliders need a live kernel (HTML, PNG): JupyterLab shows the widget, the
+    # static book the figure. A plain ipywidget (no HTML or PNG view) is unaffected.
+    nb_mime_priority_overrides:
+      - ["html", "application/vnd.jupyter.widget-view+json", 55]
+    # Markdown that a cell prints (the generated tables) is parsed as MyST, so tables work.
+    nb_render_markdown_format: myst
+    bibtex_default_style: plain
+    bibtex_reference_style: author_year
+    math_eqref_format: "({number})"
+    numfig_secnum_depth: 1
+    # API reference (book/api.md): autodoc + numpydoc docstrings via napoleon.
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    autodoc_default_options:
+      members: true
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_ivar: true
+    napoleon_use_rtype: false
+    napoleon_preprocess_types: false
+    # The numpydoc types ("ndarray", "float, optional", "shape (n_dof, n_modes)", "rad/s",
+    # '"table1"') are plain words, not documented objects; third-party classes are not
+    # linked because the build is offline (no intersphinx).
+    nitpick_ignore_regex:
+      - ["py:class", "optional|array_like|ndarray|scalar|callable|shape|n_\\w+|sequence|iterable|Path"]
+      # shape dimensions: "shape (n, d)"
+      - ["py:class", "[A-Za-z]|\\d+"]
+      - ["py:class", "(matplotlib|numpy|scipy|sympy|ipywidgets)[. ].*"]
+      - ["py:class", "\\{?\"[^\"]*\"\\}?|\\{?'[^']*'\\}?"]
+      - ["py:class", "[A-Za-z]+(/[A-Za-z0-9^.]+)+"]

@@ -50,6 +50,8 @@ class Equilibrium:
         Newton iterations over all homotopy stages.
     residual : float
         Largest out-of-balance force at the solution, N.
+    contact_forces : dict
+        Ball-bearing force on the shaft, ``name -> (F_x, F_y)``, N (the ring carries the opposite).
     """
 
     q: np.ndarray
@@ -92,8 +94,10 @@ def _newton(residual, tangent, q, force_scale, length_scale, max_iter=100):
             if np.isfinite(norm_try) and norm_try <= (1.0 - 1e-4 * alpha) * norm:
                 break
             alpha *= 0.5
-        else:  # no decrease along dq: accept the full step only if already at round-off
-            q_try, r_try, norm_try = q + dq, residual(q + dq), np.max(np.abs(residual(q + dq)))
+        else:  # no decrease along dq (round-off level): take the full step
+            q_try = q + dq
+            r_try = residual(q_try)
+            norm_try = np.max(np.abs(r_try))
         step = alpha * np.max(np.abs(dq))
         q, r, norm = q_try, r_try, norm_try
         if norm <= 1e-9 * force_scale and step <= 1e-9 * length_scale:
@@ -176,10 +180,8 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
 
 
 def _result(eom, q, cage_angle, iterations, residual):
-    forces = {}
-    for b in eom.contacts:
-        f = eom.contact_force(q, 0.0, cage_angle)
-        forces[b.name] = (float(f[b.shaft[0]]), float(f[b.shaft[1]]))
+    f = eom.contact_force(q, 0.0, cage_angle)
+    forces = {b.name: (float(f[b.shaft[0]]), float(f[b.shaft[1]])) for b in eom.contacts}
     q = np.array(q, dtype=float)
     q.flags.writeable = False
     return Equilibrium(q=q, rotor=eom.rotor, H=eom.H, speed=eom.speed, yaw_rate=eom.yaw_rate,

@@ -22,9 +22,13 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
    recurrence ``(c, s) <- (c cos h - s sin h, s cos h + c sin h)``, reset exactly
    from the time once per revolution; the unbalance phase ``Omega t`` comes from a
    one-revolution table (``Omega dt = 2 pi / steps_per_rev`` exactly).
-4. **No allocation in the step loop**, contiguous arrays, the matrix-vector
-   product ordered column by column so that it vectorises, and compiled kernels
-   cached on disk (``@njit(cache=True)``; ``NUMBA_CACHE_DIR`` is set by the Makefile).
+4. **Compiled for the small sizes.** No allocation in the step loop; every
+   helper is inlined into one kernel (no call boundaries, no reference counting
+   per step); the ``n x 2n`` product takes seven rows at a time so that each load
+   of the state serves seven rows; the kernel and the contact law may
+   reassociate and contract (``fastmath`` without ``nnan``: the NaN checks stay
+   valid). Kernels are cached on disk (``@njit(cache=True)``; ``NUMBA_CACHE_DIR``
+   is set by the Makefile).
 
 Examples
 --------
@@ -91,7 +95,7 @@ def _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, t):
             sin_b[k, j] = math.sin(th)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _rotate_balls(cos_b, sin_b, n_balls, rot_c, rot_s):
     """Advance every ball by one step: ``(c, s) <- (c cos h - s sin h, s cos h + c sin h)``."""
     for k in range(n_balls.shape[0]):
@@ -104,13 +108,13 @@ def _rotate_balls(cos_b, sin_b, n_balls, rot_c, rot_s):
             sin_b[k, j] = s0 * cr + c0 * sr
 
 
-@njit(cache=True, fastmath={"reassoc", "contract"})
+@njit(cache=True, inline="always")
 def _linear_part(al, A, x, g, uc, us, cw, sw):
     """``al = g + cw uc + sw us - A x`` with ``x = [q~; v~]``: the stacked ``n x 2n`` product.
 
     Seven rows at a time share each load of ``x`` (28 = 4 x 7 for the paper's
-    rotor). Only reassociation and contraction are allowed (not ``nnan``), so
-    that the finiteness checks stay meaningful.
+    rotor). Inlined into :func:`newmark_kernel`, which allows reassociation and
+    contraction (not ``nnan``, so that the finiteness checks stay meaningful).
     """
     n = al.shape[0]
     m = x.shape[0]
@@ -150,7 +154,7 @@ def _linear_part(al, A, x, g, uc, us, cw, sw):
         al[i] = g[i] + cw * uc[i] + sw * us[i] - al[i]
 
 
-@njit(cache=True, fastmath={"reassoc", "contract"})
+@njit(cache=True, inline="always")
 def _predict(q, v, a, x, dt, h1, h2):
     """Newmark predictor into ``x = [q~; v~]``: ``q~ = q + dt v + h1 a``, ``v~ = v + h2 a``."""
     n = q.shape[0]
@@ -159,7 +163,7 @@ def _predict(q, v, a, x, dt, h1, h2):
         x[n + i] = v[i] + h2 * a[i]
 
 
-@njit(cache=True, fastmath={"reassoc", "contract"})
+@njit(cache=True, inline="always")
 def _correct(q, v, a, x, al, bdt2, gdt):
     """Newmark corrector with the new acceleration ``al``; returns ``sum(q)`` (a finiteness probe)."""
     n = q.shape[0]
@@ -172,7 +176,7 @@ def _correct(q, v, a, x, al, bdt2, gdt):
     return total
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance):
     """Contact forces ``F`` and tangents ``Kt`` (``k_xx, k_xy, k_yy`` per bearing) at ``u``."""
     for k in range(n_balls.shape[0]):
@@ -235,7 +239,7 @@ def _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls, stif
             u[r_] += du[r_]
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={"reassoc", "contract"})
 def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance,
                    cage0, cage_speed, cos_tab, sin_tab, dt, beta, gamma, n_steps, steps_per_rev,
                    rec_dofs, start, decimate, first_rev, q_rec, v_rec, q_rev, v_rev, newton_rtol,
@@ -330,12 +334,8 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
                     alu[r_] = al[shaft[k, d]] - al[ring[k, d]]
                     scale = max(scale, abs(ut[r_]))
             tol = newton_rtol * max(scale, 1e-9)
-            if m == 4:             # two bearings: a copy with literal sizes, unrolled by the compiler
-                status, it, resid = _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls,
-                                            stiffness, clearance, bdt2, tol, max_iter, 4)
-            else:
-                status, it, resid = _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls,
-                                            stiffness, clearance, bdt2, tol, max_iter, m)
+            status, it, resid = _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls,
+                                        stiffness, clearance, bdt2, tol, max_iter, m)
             if status != 0:
                 return status, step + 1, resid, newton_max, newton_total
             newton_max = max(newton_max, it)

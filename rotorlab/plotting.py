@@ -111,8 +111,9 @@ def plot_mode_shape(modal_result, mode: int, ax=None, three_d: bool = False, n_p
     if not three_d:
         ax = _axes(ax)
         # each plane drawn at the instant of its own largest deflection
+        Xr = X * np.exp(-1j * np.angle(X[np.argmax(np.abs(X))]))
         Yr = Y * np.exp(-1j * np.angle(Y[np.argmax(np.abs(Y))]))
-        ax.plot(zq, X.real, color="tab:red", label="x-z plane")
+        ax.plot(zq, Xr.real, color="tab:red", label="x-z plane")
         ax.plot(zq, Yr.real, color="tab:blue", ls="--", label="y-z plane")
         ax.plot(rotor.node_positions, np.zeros(rotor.n_nodes), "ko", ms=3)
         ax.set_xlabel("z (m)")

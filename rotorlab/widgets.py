@@ -24,7 +24,6 @@ Examples
 from __future__ import annotations
 
 import base64
-import dataclasses
 import io
 
 import ipywidgets as widgets
@@ -227,7 +226,7 @@ class ModalExplorer(Explorer):
         (self.markers,) = ax.plot(np.full(len(f), speed), f, "o", mfc="none", mec="k", ms=6)
         ax.set_title(f"Campbell diagram, k_b = {support_stiffness:.2e} N/m", fontsize=10)
 
-        shown = _x_plane_at_its_peak(self.modes)
+        shown = self.modes
         for k, ax in enumerate(self.ax_shapes):
             ax.clear()
             plot_mode_shape(shown, k, ax=ax)
@@ -240,16 +239,3 @@ class ModalExplorer(Explorer):
                 legend.remove()
         self.figure.suptitle(f"paper_rotor('table1') at {speed:.0f} rad/s "
                              f"({speed * 60 / (2 * np.pi):.0f} r/min)", fontsize=10)
-
-
-def _x_plane_at_its_peak(modes):
-    """The same modes with each shape turned in phase so that its ``x`` deflection peaks
-    at ``t = 0``: the mode-shape plot then draws the x-z plane at its largest, not at the
-    instant (a quarter period later, for a circular whirl) when it crosses zero."""
-    rotor = modes.rotor
-    ix = [rotor.dofs.index(f"node{i}", "x") for i in range(1, rotor.n_nodes + 1)]
-    shapes = modes.shapes.copy()
-    for k in range(shapes.shape[1]):
-        x = shapes[ix, k]
-        shapes[:, k] *= np.exp(-1j * np.angle(x[np.argmax(np.abs(x))]))
-    return dataclasses.replace(modes, shapes=shapes)
