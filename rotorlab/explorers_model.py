@@ -215,7 +215,8 @@ class ManeuverExplorer(Explorer):
     speed : float
         Spin speed, rad/s (> 0).
     revolutions, discard : int
-        Length of the run and the revolutions left out as transient.
+        Length of the run and the revolutions left out as transient (at 1500 rad/s the
+        transient from the static equilibrium lasts some 150 revolutions).
 
     Attributes
     ----------
@@ -234,7 +235,7 @@ class ManeuverExplorer(Explorer):
     """
 
     def __init__(self, H: float = 0.4, yaw_rate: float = 0.05, speed: float = 1500.0,
-                 revolutions: int = 60, discard: int = 40):
+                 revolutions: int = 200, discard: int = 160):
         _checks.in_range("H", H, 0.0, 3.0)
         _checks.in_range("yaw_rate", yaw_rate, 0.01, 0.5)
         self.speed = _checks.positive("speed", speed, "rad/s")

@@ -21,6 +21,13 @@ The equation of motion of the nonlinear rotor, in the paper's sign, is
   (away from the turn centre, which lies at ``+x`` when ``omega_y > 0`` and
   ``V > 0``); ``H < 0`` loads ``+x``. The load ``-m H g`` does not depend on the
   sign of ``omega_y``; the gyroscopic moment does.
+
+  **H = 0 is straight flight.** With ``yaw_rate=None`` the yaw rate is the
+  rotor's (``0.05`` rad/s in the paper's preset) whenever ``H != 0`` and zero
+  when ``H = 0``: the paper's "no maneuver load" case has neither the lateral
+  load nor the gyroscopic moment. (Holding ``omega_y`` at 0.05 with ``H = 0``
+  would be a yaw on the spot, ``V = 0``, which still twists the discs.) Pass
+  ``yaw_rate`` explicitly to study such cases.
 * **Bearing contacts**: :func:`rotorlab.bearing.hertz_contact_force` between each
   ball bearing's shaft node and its ring, equal and opposite on the two.
 
@@ -62,8 +69,11 @@ def flight_speed(H: float, yaw_rate: float, gravity: float) -> float:
     return H * _checks.non_negative("gravity", gravity, "m/s^2") / yaw_rate
 
 
-def _yaw(rotor, yaw_rate):
-    return rotor.yaw_rate if yaw_rate is None else _checks.finite("yaw_rate", yaw_rate)
+def _yaw(rotor, yaw_rate, H=None):
+    """The yaw rate in use: explicit, else the rotor's, except in straight flight (``H == 0``)."""
+    if yaw_rate is not None:
+        return _checks.finite("yaw_rate", yaw_rate)
+    return 0.0 if H is not None and H == 0 else rotor.yaw_rate
 
 
 def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
@@ -89,7 +99,8 @@ def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
     >>> round(float(maneuver_load(r, 0.4)[r.dofs.index("ring1", "x")]), 6)   # -m_b H g
     -7.84
     """
-    w = _yaw(rotor, yaw_rate)
+    H = _checks.finite("H", H)
+    w = _yaw(rotor, yaw_rate, H)
     V = flight_speed(H, w, rotor.gravity)
     speed = _checks.finite("speed", speed)
     f = np.zeros(rotor.n_dof)
@@ -272,7 +283,7 @@ def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = N
     H : float
         Maneuver load factor (see the module's sign convention).
     yaw_rate : float, optional
-        ``omega_y``, rad/s; default ``rotor.yaw_rate``.
+        ``omega_y``, rad/s; default ``rotor.yaw_rate``, or 0 when ``H = 0`` (straight flight).
     maneuver_on_shaft : bool
         Apply the maneuver terms to the shaft elements too (default off, as the paper).
 
@@ -285,7 +296,7 @@ def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = N
     """
     speed = _checks.non_negative("speed", speed, "rad/s")
     H = _checks.finite("H", H)
-    w = _yaw(rotor, yaw_rate)
+    w = _yaw(rotor, yaw_rate, H)
     V = flight_speed(H, w, rotor.gravity)
     C_b, K_b = maneuver_matrices(rotor, w, maneuver_on_shaft)
     u_c, u_s = unbalance_vectors(rotor, speed)

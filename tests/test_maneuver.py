@@ -74,7 +74,8 @@ def test_gyroscopic_moment_is_jp_omega_omega_y():
             assert F_h[rotor.dofs.index(d.name, "theta_x")] == pytest.approx(-d.polar_inertia * speed * yaw,
                                                                                rel=1e-14)
             assert F_h[rotor.dofs.index(d.name, "theta_y")] == 0.0
-    assert maneuver_load(rotor, 0.0, 1000.0, 0.05)[rotor.dofs.index("disc2", "theta_x")] == pytest.approx(-20.0)
+    moment = maneuver_load(rotor, 0.0, 1000.0, 0.05)[rotor.dofs.index("disc2", "theta_x")]
+    assert moment == pytest.approx(-20.0)          # 0.4 kg m^2 x 1000 rad/s x 0.05 rad/s
 
 
 def test_coriolis_coupling_is_axial():
@@ -175,7 +176,7 @@ def test_nonlinear_equilibrium_balances_forces_and_moments(H, speed):
     g = rotor.gravity
     shaft_mass = sum(d.mass for d in rotor.discs)
     contact = np.array([eq.contact_forces[b.name] for b in rotor.ball_bearings])   # on the shaft
-    w = rotor.yaw_rate
+    w = eq.yaw_rate   # 0 in straight flight (H = 0), else the preset yaw rate
     assert contact[:, 1].sum() == pytest.approx(shaft_mass * g, rel=1e-8)
     # x: the lateral load m H g, less the centrifugal pull m omega_y^2 x of the displaced discs
     expected_x = sum(d.mass * (H * g - w**2 * eq.displacement(d.name, "x")) for d in rotor.discs)
