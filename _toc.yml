@@ -16,6 +16,9 @@ parts:
     numbered: true
     chapters:
       - file: book/newmark
+  - caption: Appendix
+    chapters:
+      - file: book/performance
   - caption: Back matter
     chapters:
       - file: book/glossary
