@@ -2,14 +2,15 @@
 
 Measures, as medians of repeats on this machine:
 
-* ``us_per_step_fast``       - :mod:`rotorlab.newmark_fast` (one core, 256 steps per revolution);
+* ``us_per_step_fast``       - :mod:`rotorlab.newmark_fast` (one core, 256 steps per revolution;
+  ``us_per_step_fast_best``: the best repeat, less sensitive to other users of the machine);
 * ``us_per_step_reference``  - :mod:`rotorlab.newmark` (plain numpy, the textbook algorithm);
 * ``us_per_step_dense_numba``- a straightforward numba Newmark that solves the full 28 x 28
   Newton system at every iteration (the baseline of issue 4, defined below);
 * ``ms_per_rev_lsoda``       - scipy's ``solve_ivp(method="LSODA")`` on the same first-order
   equations, with the analytic Jacobian;
 * ``sweep_seconds``          - a bifurcation diagram, 81 speeds x 300 revolutions x 256 steps, on
-  2 cores (:func:`rotorlab.bifurcation`, no cache);
+  2 cores (:func:`rotorlab.bifurcation`, no cache; ``--quick`` runs 41 speeds and scales by 81/41);
 * ``slider_seconds``         - one slider update after the first call: a parameter changed, 100
   revolutions, then the orbit, the Poincare section and the spectrum;
 * ``first_call_seconds``     - the first ``simulate`` in a fresh Python process, with the compiled
@@ -49,13 +50,17 @@ from rotorlab.newmark_fast import newmark_fast                                  
 SPEED, H, SPR = 1000.0, 0.4, 256
 
 
-def median_time(fn, repeats):
+def timings(fn, repeats):
     times = []
     for _ in range(repeats):
         t = time.perf_counter()
         fn()
         times.append(time.perf_counter() - t)
-    return statistics.median(times)
+    return times
+
+
+def median_time(fn, repeats):
+    return statistics.median(timings(fn, repeats))
 
 
 # ---------------------------------------------------------------- the baseline of issue 4
@@ -119,11 +124,13 @@ def setup():
 
 
 def per_step(solver, eom, q0, v0, dt, revolutions, repeats):
+    """Median and best time per step, us."""
     plan = RecordPlan(n_steps=revolutions * SPR, start=0, decimate=1, steps_per_rev=SPR, first_rev=0,
                       dofs=(4, 5))
     run = lambda: solver(eom, q0, v0, 0.0, dt, plan)     # noqa: E731
     run()                                                 # compile / warm up
-    return median_time(run, repeats) / plan.n_steps * 1e6
+    times = np.array(timings(run, repeats)) / plan.n_steps * 1e6
+    return float(np.median(times)), float(times.min())
 
 
 def dense_per_step(eom, q0, v0, dt, revolutions, repeats):
@@ -202,10 +209,11 @@ def main(argv=None):
     quick = args.quick
 
     rotor, eom, q0, v0, dt = setup()
-    res = {}
-    res["us_per_step_fast"] = per_step(newmark_fast, eom, q0, v0, dt, 40 if quick else 100, 5 if quick else 9)
-    res["us_per_step_reference"] = per_step(newmark_reference, eom, q0, v0, dt, 2 if quick else 5,
-                                            1 if quick else 3)
+    res = {"load_average_1min": os.getloadavg()[0]}   # other users of this machine's cores
+    res["us_per_step_fast"], res["us_per_step_fast_best"] = per_step(
+        newmark_fast, eom, q0, v0, dt, 40 if quick else 100, 5 if quick else 9)
+    res["us_per_step_reference"], _ = per_step(newmark_reference, eom, q0, v0, dt, 2 if quick else 5,
+                                               1 if quick else 3)
     res["us_per_step_dense_numba"] = dense_per_step(eom, q0, v0, dt, 10 if quick else 40, 3 if quick else 5)
     ms_rev, nfev = lsoda_ms_per_rev(eom, q0, v0, 1 if quick else 3)
     res["ms_per_rev_lsoda"] = ms_rev
@@ -214,7 +222,10 @@ def main(argv=None):
     res["speedup_vs_reference"] = res["us_per_step_reference"] / res["us_per_step_fast"]
     res["speedup_vs_dense_numba"] = res["us_per_step_dense_numba"] / res["us_per_step_fast"]
     res["speedup_vs_lsoda"] = res["ms_per_rev_lsoda"] / fast_ms_rev
-    res["sweep_seconds"] = sweep_seconds(rotor, 81, 300, 200)
+    # --quick sweeps 41 of the 81 speeds and scales up (conservative: the pool start-up is scaled too)
+    n_sweep = 41 if quick else 81
+    res["sweep_seconds"] = sweep_seconds(rotor, n_sweep, 300, 200) * 81 / n_sweep
+    res["sweep_speeds_measured"] = n_sweep
     res["slider_seconds"] = slider_seconds(rotor, 3 if quick else 7)
     warm = first_call_seconds(os.environ["NUMBA_CACHE_DIR"])
     res["import_seconds"] = warm["import"]
@@ -232,14 +243,17 @@ def main(argv=None):
         return
     print(f"Newmark benchmark, table3 rotor (28 DOF), {SPEED:g} rad/s, H = {H}, {SPR} steps/rev"
           f"{' (quick)' if quick else ''}")
-    print(f"  fast                 {res['us_per_step_fast']:10.3f} us/step")
+    print(f"  fast                 {res['us_per_step_fast']:10.3f} us/step   "
+          f"(best {res['us_per_step_fast_best']:.3f}; load average {res['load_average_1min']:.2f} "
+          f"on {os.cpu_count()} cores)")
     print(f"  reference (numpy)    {res['us_per_step_reference']:10.1f} us/step   "
           f"x{res['speedup_vs_reference']:.0f}")
     print(f"  dense numba Newton   {res['us_per_step_dense_numba']:10.2f} us/step   "
           f"x{res['speedup_vs_dense_numba']:.1f}")
     print(f"  scipy LSODA          {res['ms_per_rev_lsoda']:10.1f} ms/rev    x{res['speedup_vs_lsoda']:.0f}"
           f"   ({res['lsoda_rhs_calls_per_rev']:.0f} rhs calls/rev)")
-    print(f"  sweep 81 x 300 rev   {res['sweep_seconds']:10.2f} s (2 cores)")
+    print(f"  sweep 81 x 300 rev   {res['sweep_seconds']:10.2f} s (2 cores"
+          f"{'; 41 speeds measured, scaled' if quick else ''})")
     print(f"  slider update        {res['slider_seconds']:10.3f} s")
     print(f"  first call           {res['first_call_seconds']:10.2f} s (warm cache; import "
           f"{res['import_seconds']:.2f} s)")

@@ -17,7 +17,9 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
 
    a 4 x 4 solve per iteration; the full acceleration follows as ``a_lin + W F``.
    This is the Schur complement of the full Newton system onto the contact DOFs,
-   so it converges to the same root.
+   so it converges to the same root. Newton starts from forces extrapolated from
+   the last three steps and stops on the residual: about two contact evaluations
+   and one 4 x 4 solve per step.
 3. **No trigonometry in the loop.** The ball angles advance by a rotation
    recurrence ``(c, s) <- (c cos h - s sin h, s cos h + c sin h)``, reset exactly
    from the time once per revolution; the unbalance phase ``Omega t`` comes from a
@@ -190,23 +192,25 @@ def _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance):
 
 
 @njit(cache=True, inline="always")
-def _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls, stiffness, clearance, bdt2, tol,
-            max_iter, m):
+def _newton(u, ut, alu, F, F_old, F_old2, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls, stiffness, clearance,
+            bdt2, tol, max_iter, m):
     """Newton on the bearings' relative displacements: ``u = u~ + beta dt^2 (D a_lin + Wuu F(u))``.
 
-    On entry ``F`` holds the previous step's forces and ``F_old`` the ones
-    before; on exit ``F`` holds the forces at the solution. Returns
+    On entry ``F``, ``F_old``, ``F_old2`` hold the forces of the last three
+    steps; on exit ``F`` holds the forces at the solution. Returns
     ``(status, iterations, residual)``, status 0 (converged), 1 (no convergence
     in ``max_iter``) or 2 (not finite).
     """
     nb = m // 2
-    # first guess: contact forces extrapolated linearly from the last two steps
+    # first guess: contact forces extrapolated (quadratically) from the last three steps;
+    # about one step in five then needs a third evaluation, against one in three when linear
     for r_ in range(m):
         acc = alu[r_]
         for c in range(m):
-            acc += Wuu[r_, c] * (2.0 * F[c] - F_old[c])
+            acc += Wuu[r_, c] * (3.0 * F[c] - 3.0 * F_old[c] + F_old2[c])
         u[r_] = ut[r_] + bdt2 * acc
     for c in range(m):
+        F_old2[c] = F_old[c]
         F_old[c] = F[c]
     it = 0
     while True:
@@ -268,6 +272,7 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
     u = np.empty(m)
     F = np.zeros(m)
     F_old = np.zeros(m)
+    F_old2 = np.zeros(m)
     Kt = np.zeros((max(nb, 1), 3))
     R = np.empty(m)
     du = np.empty(m)
@@ -287,6 +292,7 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
     _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance)
     for c in range(m):
         F_old[c] = F[c]
+        F_old2[c] = F[c]
     clr = 0.0
     for k in range(nb):
         clr = max(clr, clearance[k])
@@ -334,8 +340,8 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
                     alu[r_] = al[shaft[k, d]] - al[ring[k, d]]
                     scale = max(scale, abs(ut[r_]))
             tol = newton_rtol * max(scale, 1e-9)
-            status, it, resid = _newton(u, ut, alu, F, F_old, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls,
-                                        stiffness, clearance, bdt2, tol, max_iter, m)
+            status, it, resid = _newton(u, ut, alu, F, F_old, F_old2, Kt, R, du, J, Wuu, cos_b, sin_b,
+                                        n_balls, stiffness, clearance, bdt2, tol, max_iter, m)
             if status != 0:
                 return status, step + 1, resid, newton_max, newton_total
             newton_max = max(newton_max, it)

@@ -129,7 +129,8 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     if initial_state is None:
         initial_state = static_equilibrium(rotor, H, speed, eom.yaw_rate, 0.0, maneuver_on_shaft).state
     if not isinstance(initial_state, State):
-        raise ValueError(f"initial_state must be a rotorlab State or None, got {type(initial_state).__name__}")
+        raise ValueError("initial_state must be a rotorlab State or None, "
+                         f"got {type(initial_state).__name__}")
     if initial_state.q.shape != (rotor.n_dof,):
         raise ValueError(f"initial_state must have {rotor.n_dof} DOFs, got {initial_state.q.shape[0]}")
     cage0 = initial_state.cage_angles(nb)

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 import rotorlab as rl
-from rotorlab.bearing import BallBearing, contact_kernel, hertz_contact, hertz_contact_force, hertz_contact_tangent
+from rotorlab.bearing import (BallBearing, contact_kernel, hertz_contact, hertz_contact_force,
+                              hertz_contact_tangent)
 
 K_B, CLEARANCE = 5e9, 5e-5
 

@@ -31,8 +31,11 @@ def test_linear_rotor_steady_state_matches_the_unbalance_response():
 
 
 def test_reference_and_fast_agree_on_the_nonlinear_rotor(table3):
-    """Over 50 revolutions at 1500 rad/s (a regular, non-chaotic response of the paper's rotor)."""
-    kw = dict(speed=1500.0, H=0.0, revolutions=50, discard=0, record=["disc1", "disc2", "bearing1", "ring2"])
+    """Over 50 revolutions at 1500 rad/s and H = 1: a regular response (a varying-compliance torus).
+
+    Where the motion is chaotic (e.g. H = 0 at this speed) round-off differences grow
+    exponentially, and no two correct solvers agree to 1e-9 for long."""
+    kw = dict(speed=1500.0, H=1.0, revolutions=50, discard=0, record=["disc1", "disc2", "bearing1", "ring2"])
     ref = rl.simulate(table3, solver="reference", **kw)
     fast = rl.simulate(table3, solver="fast", **kw)
     scale = np.max(np.abs(ref.q_record), axis=0)
@@ -46,7 +49,8 @@ def test_reference_and_fast_agree_on_the_nonlinear_rotor(table3):
 def test_second_order_convergence_as_steps_per_revolution_double(table3):
     finals = {}
     for spr in (64, 128, 256, 512, 2048):
-        resp = rl.simulate(table3, 1000.0, H=0.4, revolutions=5, discard=0, steps_per_rev=spr, record=["disc1"])
+        resp = rl.simulate(table3, 1000.0, H=0.4, revolutions=5, discard=0, steps_per_rev=spr,
+                           record=["disc1"])
         finals[spr] = resp.final_state.q
     scale = np.max(np.abs(finals[2048]))
     err = [np.max(np.abs(finals[s] - finals[2048])) / scale for s in (64, 128, 256, 512)]
