@@ -13,9 +13,12 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.modal` - modal analysis, Campbell diagram, critical speeds, unbalance response
 - :mod:`rotorlab.plotting` - matplotlib figures
 - :mod:`rotorlab.classify`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
-- :mod:`rotorlab.sweeps`, :mod:`rotorlab.cache` - bifurcation sweeps, parallel and cached
+- :mod:`rotorlab.sweeps`, :mod:`rotorlab.regions`, :mod:`rotorlab.cache` - bifurcation sweeps, region tables, the cache
 - :mod:`rotorlab.plotting_nonlinear` - figures of the nonlinear instruments
+- :mod:`rotorlab.widgets`, :mod:`rotorlab.explorers_model`, :mod:`rotorlab.explorers_study` - the book's live explorers
 """
+__version__ = "0.1.0"
+
 from .assembly import DofMap, Rotor, rayleigh_coefficients
 from .bearing import BallBearing
 from .elements import BearingRing, Disc, LinearBearing, ShaftElement
@@ -26,12 +29,12 @@ from .response import State, TimeResponse
 from .equilibrium import ConvergenceError, Equilibrium, static_equilibrium
 from .simulate import min_steps_per_rev, simulate
 
-__version__ = "0.1.0"
 from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, critical_speeds, modal,
                     unbalance_response)
 from . import plotting
 from .chaos import largest_lyapunov, neighbour_divergence, rotor_lyapunov, zero_one_test
 from .classify import MotionClass, classify_motion, classify_response
 from .spectrum import Spectrum, amplitude_spectrum, orbit, spectrum, waterfall
-from .sweeps import Bifurcation, RegionTable, bifurcation
+from .regions import Region, RegionTable
+from .sweeps import Bifurcation, bifurcation
 from .cache import Cache
