@@ -1,6 +1,4 @@
 # Table of contents (jb-book format). List only files that exist: a missing entry fails the build.
-# Still to come: book/reading_motion (part "Solving and reading the motion", after newmark) and a
-# part "Studies" with book/study1_global.
 format: jb-book
 root: book/intro
 parts:
@@ -16,6 +14,11 @@ parts:
     numbered: true
     chapters:
       - file: book/newmark
+      - file: book/reading_motion
+  - caption: Studies
+    numbered: true
+    chapters:
+      - file: book/study1_global
   - caption: Appendix
     chapters:
       - file: book/performance

@@ -2,8 +2,8 @@
 
 An entry is keyed by the SHA-256 of a canonical JSON description of *every* input
 that affects it, together with ``rotorlab.__version__`` and a fingerprint of
-rotorlab's source files (all modules except the presentation-only ``plotting*``
-and ``widgets*``), so that a change of model, solver or instrument code can never
+rotorlab's source files (all modules except the presentation-only ``plotting*``,
+``widgets*`` and ``explorers*``), so that a change of model, solver or instrument code can never
 return stale numbers. Inputs are described exactly: floats by their shortest
 round-trip decimal form, arrays by the hash of their bytes, dataclasses (such as
 :class:`rotorlab.Rotor`) field by field, functions by their module and name.
@@ -99,10 +99,10 @@ def canonical(obj):
 
 @functools.lru_cache(maxsize=1)
 def code_fingerprint() -> str:
-    """SHA-256 of rotorlab's source files, presentation modules (``plotting*``, ``widgets*``) excluded."""
+    """SHA-256 of rotorlab's source files, presentation modules (``plotting*``, ``widgets*``, ``explorers*``) excluded."""
     h = hashlib.sha256()
     for path in sorted(Path(__file__).parent.glob("*.py")):
-        if path.name.startswith(("plotting", "widgets")):
+        if path.name.startswith(("plotting", "widgets", "explorers")):
             continue
         h.update(path.name.encode())
         h.update(path.read_bytes())

@@ -1,0 +1,238 @@
+"""Explorer of the study chapters: one operating point of the paper's rotor, read four ways.
+
+:class:`StudyExplorer` is a :class:`rotorlab.widgets.Explorer`: sliders for the spin
+speed, the maneuver load factor ``H``, the bearing clearance, the Hertz contact
+stiffness and the number of balls; each change runs a short simulation of
+``paper_rotor("table3")`` with those values (:func:`rotorlab.simulate`) and redraws
+
+* the orbit of disc 1 over the last revolutions, with its once-per-revolution points;
+* the Poincare section alone, zoomed on the points (a VC torus is a small closed
+  curve, which the orbit panel is too coarse to show);
+* the amplitude spectrum on the order axis ``f / f_r``, with the lines that a
+  response forced only by the rotation and the varying compliance can hold
+  (``m f_r + n f_vc``, :func:`rotorlab.spectrum.combination_orders`) marked;
+* the motion class of :func:`rotorlab.classify_response`, in the title.
+
+A checkbox chooses where each run starts: at the static equilibrium (the default,
+so that the figure depends on the slider values only), or at the final state of
+the previous run, as within a sweep chunk, so that stepping the speed follows one
+attractor the way a sweep does (and ticking the box alone runs on for another
+``revolutions``).
+
+By default each run has the sweeps' length (300 revolutions, the first 200
+discarded as transient, 100 Poincare points): the compiled solver needs about
+0.1 s for it, and drawing the figure most of the rest of an update (about a
+second in all). Shorter runs are faster, but near a bifurcation the transient
+from the equilibrium can outlast them, and the classification then reads the
+transient (``"indeterminate"``, or a spurious long period).
+
+Examples
+--------
+>>> ex = StudyExplorer(revolutions=40, discard=20)
+>>> ex.update(speed=800.0)
+>>> ex.response.speed
+800.0
+>>> round(ex.vc_ratio, 4)                  # 9 balls: f_vc = 9 R_i / (R_i + R_o) f_r
+2.8266
+"""
+from __future__ import annotations
+
+import time
+
+import ipywidgets as widgets
+import numpy as np
+from matplotlib.ticker import MaxNLocator
+
+from . import _checks
+from .classify import classify_response, vc_ratios
+from .equilibrium import ConvergenceError
+from .plotting_nonlinear import KIND_COLORS, plot_orbit, plot_poincare, plot_spectrum
+from .presets import paper_rotor
+from .simulate import min_steps_per_rev, simulate
+from .spectrum import combination_orders, orbit, spectrum
+from .widgets import Explorer
+
+_STYLE = {"description_width": "initial"}
+_LAYOUT = widgets.Layout(width="360px")
+UM = 1e6   # metres -> micrometres, for the axes
+
+#: Slider ranges: name -> (low, high).
+RANGES = {"speed": (500.0, 2500.0), "H": (0.0, 2.0), "clearance": (0.0, 6e-5),
+          "contact_stiffness": (1e8, 1e10), "n_balls": (4, 30)}
+
+
+def _slider(kind, description, **kw):
+    return kind(description=description, style=_STYLE, layout=_LAYOUT, continuous_update=False, **kw)
+
+
+class StudyExplorer(Explorer):
+    """Speed, load factor, clearance, contact stiffness and ball number -> orbit, section, spectrum, kind.
+
+    Parameters
+    ----------
+    speed : float
+        Spin speed, rad/s, in ``[500, 2500]``.
+    H : float
+        Maneuver load factor ``omega_y V / g``, in ``[0, 2]``.
+    clearance : float
+        Bearing clearance ``delta_0``, m, in ``[0, 6e-5]`` (Table 3 states 5e-5).
+    contact_stiffness : float
+        Hertz contact stiffness ``K_b``, N/m^1.5, in ``[1e8, 1e10]``.
+    n_balls : int
+        Balls per bearing ``N_b``, in ``[4, 30]``.
+    revolutions, discard : int
+        Length of each run and the revolutions left out as transient
+        (``discard >= 0``, at least 16 revolutions kept for the classification).
+    steps_per_rev : int
+        Time steps per revolution (raised to :func:`rotorlab.min_steps_per_rev` if
+        a large ball number needs more).
+    orbit_revolutions : int
+        Revolutions drawn in the orbit panel (>= 1).
+    part : str
+        The part whose motion is shown (default ``"disc1"``).
+    continuation : bool
+        Initial state of the checkbox "continue from the last run": when ticked, each
+        run starts from the final state of the previous one (as within a sweep chunk),
+        so that stepping the speed slider follows an attractor the way a sweep does;
+        when not, each run starts from the static equilibrium and what is drawn
+        depends on the slider values only.
+
+    Attributes
+    ----------
+    rotor : Rotor
+        The rotor with the current bearing parameters.
+    response : TimeResponse or None
+        The last run (None if its Newton iteration failed).
+    motion : MotionClass or None
+        Its classification.
+    spectrum : Spectrum or None
+        Spectrum of the ``x`` displacement of ``part``.
+    vc_ratio : float
+        The current ``f_vc / f_r = N_b R_i / (R_i + R_o)``.
+    error : str or None
+        The solver's message when a run failed.
+    update_seconds : float
+        Wall time of the last redraw (simulation, classification, drawing and PNG), s.
+    orbit_line, section_points, spectrum_line, vc_lines
+        The artists drawn (the tests read their data).
+
+    Examples
+    --------
+    >>> ex = StudyExplorer(speed=1100.0, clearance=5e-6)
+    >>> ex.motion.label                        # a period-doubled VC torus
+    'vc-quasi-periodic, period-2'
+    >>> ex.update(clearance=5e-5)              # Table 3's clearance
+    >>> ex.motion.kind
+    'chaotic'
+    """
+
+    def __init__(self, speed: float = 1000.0, H: float = 0.0, clearance: float = 5e-6,
+                 contact_stiffness: float = 5e9, n_balls: int = 9, revolutions: int = 300, discard: int = 200,
+                 steps_per_rev: int = 256, orbit_revolutions: int = 10, part: str = "disc1",
+                 continuation: bool = False):
+        for name, value in (("speed", speed), ("H", H), ("clearance", clearance),
+                            ("contact_stiffness", contact_stiffness)):
+            _checks.in_range(name, value, *RANGES[name])
+        n_balls = _checks.integer("n_balls", n_balls, *RANGES["n_balls"])
+        self.revolutions = _checks.integer("revolutions", revolutions, minimum=17)
+        self.discard = _checks.integer("discard", discard, minimum=0, maximum=self.revolutions - 16)
+        self.steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=16)
+        self.orbit_revolutions = _checks.integer("orbit_revolutions", orbit_revolutions, minimum=1)
+        self.part = part
+        self.rotor = paper_rotor("table3")
+        self.rotor.dofs.index(part, "x")                  # ValueError for an unknown part
+        controls = {
+            "speed": _slider(widgets.FloatSlider, "speed Ω (rad/s)", value=speed, min=500.0, max=2500.0,
+                             step=25.0, readout_format=".0f"),
+            "H": _slider(widgets.FloatSlider, "load factor H", value=H, min=0.0, max=2.0, step=0.05,
+                         readout_format=".2f"),
+            "clearance": _slider(widgets.FloatSlider, "clearance δ₀ (m)", value=clearance, min=0.0,
+                                 max=6e-5, step=1e-6, readout_format=".1e"),
+            "contact_stiffness": _slider(widgets.FloatLogSlider, "contact stiffness K_b (N/m^1.5)",
+                                         value=contact_stiffness, base=10, min=8, max=10, step=0.05,
+                                         readout_format=".2e"),
+            "n_balls": _slider(widgets.IntSlider, "balls N_b", value=n_balls, min=4, max=30),
+            "continuation": widgets.Checkbox(value=bool(continuation), description="continue from the last run",
+                                             style=_STYLE, layout=_LAYOUT),
+        }
+        super().__init__(controls, figsize=(11.0, 4.2))
+        # A fixed layout: the constrained layout of the base class would double the time to render.
+        self.figure.set_layout_engine(None)
+        self.ax_orbit, self.ax_section, self.ax_spectrum = self.figure.subplots(
+            1, 3, gridspec_kw={"width_ratios": (1.0, 1.0, 1.4)})
+        self.figure.subplots_adjust(left=0.07, right=0.99, bottom=0.13, top=0.84, wspace=0.38)
+        self.update_seconds = 0.0
+        self.response = None
+        self.redraw()
+
+    def redraw(self) -> None:
+        """Recompute and redraw, and time it (:attr:`update_seconds`)."""
+        tic = time.perf_counter()
+        super().redraw()
+        self.update_seconds = time.perf_counter() - tic
+
+    def _run(self, speed, H, clearance, contact_stiffness, n_balls, continuation):
+        b = self.rotor.ball_bearings[0]
+        start = self.response.final_state if continuation and self.response is not None else None
+        if (b.clearance, b.contact_stiffness, b.n_balls) != (clearance, contact_stiffness, n_balls):
+            self.rotor = paper_rotor("table3", clearance=clearance, contact_stiffness=contact_stiffness,
+                                     n_balls=int(n_balls))
+        self.vc_ratio = vc_ratios(self.rotor)[0]
+        steps = max(self.steps_per_rev, min_steps_per_rev(self.rotor))
+        try:
+            self.response = simulate(self.rotor, speed, H=H, revolutions=self.revolutions, discard=self.discard,
+                                     steps_per_rev=steps, initial_state=start, record=[self.part])
+        except ConvergenceError as exc:
+            self.response, self.motion, self.spectrum, self.error = None, None, None, str(exc)
+            return
+        self.error = None
+        self.motion = classify_response(self.response, self.part)
+        self.spectrum = spectrum(self.response, self.part, "x")
+
+    def draw(self, speed, H, clearance, contact_stiffness, n_balls, continuation=False):
+        """Simulate and redraw for the given operating point (SI units)."""
+        self._run(speed, H, clearance, contact_stiffness, n_balls, continuation)
+        for ax in (self.ax_orbit, self.ax_section, self.ax_spectrum):
+            ax.clear()
+        setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:.1f} µm, "
+                   f"K_b = {contact_stiffness:.2e} N/m$^{{1.5}}$, N_b = {n_balls} "
+                   f"($f_{{vc}}$ = {self.vc_ratio:.4f} $f_r$)")
+        if self.response is None:
+            self.orbit_line = self.section_points = self.spectrum_line = None
+            self.vc_lines = []
+            self.ax_orbit.text(0.02, 0.5, "the solver failed:\n" + self.error[:200], fontsize=8, wrap=True,
+                               transform=self.ax_orbit.transAxes)
+            self.figure.suptitle(setting + ": no result", fontsize=10)
+            return
+        resp, part = self.response, self.part
+        color = KIND_COLORS[self.motion.kind]
+        orb = orbit(resp, part, revolutions=min(self.orbit_revolutions, self.revolutions - self.discard))
+        plot_orbit(orb, ax=self.ax_orbit, color="0.45", lw=0.6)
+        self.orbit_line = self.ax_orbit.lines[-1]
+        pts = resp.poincare(part)
+        self.ax_orbit.plot(pts[:, 0] * UM, pts[:, 1] * UM, "o", ms=3, color=color)
+        self.ax_orbit.set_title(f"orbit, last {self.orbit_revolutions} revolutions", fontsize=9)
+
+        plot_poincare(pts, ax=self.ax_section, labels=(f"{part} x (µm)", f"{part} y (µm)"), color=color)
+        self.section_points = self.ax_section.lines[-1]
+        self.ax_section.ticklabel_format(useOffset=False)
+        self.ax_section.xaxis.set_major_locator(MaxNLocator(4))
+        self.ax_section.set_title(f"Poincaré section: {pts.shape[0]} points", fontsize=9)
+
+        plot_spectrum(self.spectrum, ax=self.ax_spectrum, max_order=5.0, peaks=3)
+        self.spectrum_line = self.ax_spectrum.lines[0]
+        top = float(np.max(self.spectrum.amplitude[1:])) * UM
+        if top > 0.0:
+            self.ax_spectrum.set_ylim(top * 1e-5, top * 3.0)   # five decades below the largest line
+        self.vc_lines = []
+        for o in combination_orders([self.vc_ratio], 1, 5.0):
+            if o > 0 and abs(o - round(o)) > 1e-9:
+                self.vc_lines.append(self.ax_spectrum.axvline(o, color="tab:green", ls=":", lw=0.8))
+        self.ax_spectrum.set_title(f"{part} x spectrum; dotted: $m f_r \\pm f_{{vc}}$", fontsize=9)
+        for ax in (self.ax_orbit, self.ax_section, self.ax_spectrum):
+            ax.tick_params(labelsize=8)
+            ax.xaxis.label.set_size(8)
+            ax.yaxis.label.set_size(8)
+            ax.grid(alpha=0.3)
+        self.figure.suptitle(f"{setting}: {self.motion.label} "
+                             f"(revolutions {self.discard}-{self.revolutions})", fontsize=10, color=color)
