@@ -166,7 +166,7 @@ class StudyExplorer(Explorer):
         self.redraw()
 
     def redraw(self) -> None:
-        """Recompute and redraw, and time it (:attr:`update_seconds`)."""
+        """Recompute and redraw, and time it (stored in ``update_seconds``)."""
         tic = time.perf_counter()
         super().redraw()
         self.update_seconds = time.perf_counter() - tic
