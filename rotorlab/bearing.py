@@ -114,11 +114,42 @@ class BallBearing:
         angles = self.ball_angles(t, speed, cage_angle0)
         return hertz_contact_force(x, y, angles, self.contact_stiffness, self.clearance)
 
+    def ball_loads(self, x: float, y: float, t: float = 0.0, speed: float = 0.0, cage_angle0: float = 0.0):
+        """Angles (rad) and Hertz loads (N) of the balls for shaft-minus-ring displacement ``(x, y)``, m.
+
+        See :func:`hertz_ball_loads`; :meth:`force` is minus their vector sum.
+
+        Examples
+        --------
+        >>> b = BallBearing(1, "ring1", 4, 1e9, 1e-5, 0.02, 0.04)
+        >>> angles, loads = b.ball_loads(1.5e-5, 0.0)
+        >>> np.round(loads, 4).tolist()                  # only the ball at theta = 0 is compressed
+        [11.1803, 0.0, 0.0, 0.0]
+        """
+        angles = np.asarray(self.ball_angles(t, speed, cage_angle0), dtype=float)
+        return angles, hertz_ball_loads(x, y, angles, self.contact_stiffness, self.clearance)
+
     def tangent_stiffness(self, x: float, y: float, t: float = 0.0, speed: float = 0.0,
                           cage_angle0: float = 0.0) -> np.ndarray:
         """Tangent stiffness ``-dF/d(x, y)``, 2 x 2, N/m (see :func:`hertz_contact_tangent`)."""
         angles = self.ball_angles(t, speed, cage_angle0)
         return hertz_contact_tangent(x, y, angles, self.contact_stiffness, self.clearance)
+
+
+def hertz_ball_loads(x, y, ball_angles, contact_stiffness, clearance):
+    """Hertz load ``Q_j = K_b max(delta_j, 0)^1.5`` of each ball, N (reference, plain numpy).
+
+    ``delta_j = x cos theta_j + y sin theta_j - clearance`` for the shaft-minus-ring
+    displacement ``(x, y)``, m, and the ball angles ``theta_j``, rad.
+
+    Examples
+    --------
+    >>> hertz_ball_loads(1.5e-5, 0.0, [0.0, np.pi], 1e9, 1e-5).round(4).tolist()
+    [11.1803, 0.0]
+    """
+    theta = np.asarray(ball_angles, dtype=float)
+    delta = x * np.cos(theta) + y * np.sin(theta) - clearance
+    return contact_stiffness * np.where(delta > 0.0, delta, 0.0) ** 1.5
 
 
 def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
@@ -153,10 +184,8 @@ def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
     (-11.18034, 0.0)
     """
     theta = np.asarray(ball_angles, dtype=float)
-    cos, sin = np.cos(theta), np.sin(theta)
-    delta = x * cos + y * sin - clearance
-    load = contact_stiffness * np.where(delta > 0.0, delta, 0.0) ** 1.5
-    return -np.array([np.sum(load * cos), np.sum(load * sin)])
+    load = hertz_ball_loads(x, y, theta, contact_stiffness, clearance)
+    return -np.array([np.sum(load * np.cos(theta)), np.sum(load * np.sin(theta))])
 
 
 def hertz_contact_tangent(x, y, ball_angles, contact_stiffness, clearance):

@@ -55,9 +55,7 @@ def ball_loads(bearing: BallBearing, x: float, y: float, cage_angle0: float = 0.
     >>> np.round(loads, 4).tolist()                  # only the ball at theta = 0 is compressed
     [11.1803, 0.0, 0.0, 0.0]
     """
-    theta = np.asarray(bearing.ball_angles(0.0, 0.0, cage_angle0), dtype=float)
-    delta = x * np.cos(theta) + y * np.sin(theta) - bearing.clearance
-    return theta, bearing.contact_stiffness * np.clip(delta, 0.0, None) ** 1.5
+    return bearing.ball_loads(x, y, cage_angle0=cage_angle0)
 
 
 class BearingExplorer(Explorer):
