@@ -24,13 +24,20 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
    recurrence ``(c, s) <- (c cos h - s sin h, s cos h + c sin h)``, reset exactly
    from the time once per revolution; the unbalance phase ``Omega t`` comes from a
    one-revolution table (``Omega dt = 2 pi / steps_per_rev`` exactly).
-4. **Compiled for the small sizes.** No allocation in the step loop; every
-   helper is inlined into one kernel (no call boundaries, no reference counting
-   per step); the ``n x 2n`` product takes seven rows at a time so that each load
-   of the state serves seven rows; the kernel and the contact law may
-   reassociate and contract (``fastmath`` without ``nnan``: the NaN checks stay
-   valid). Kernels are cached on disk (``@njit(cache=True)``; ``NUMBA_CACHE_DIR``
-   is set by the Makefile).
+4. **One kernel, written out.** The whole step loop is one function with no
+   helper that takes an array. Numba reference-counts every array handed to a
+   helper, even one it inlines; in this loop those atomic counts cost about
+   30 % of the time (seen with ``perf``), so the loop body reads as the
+   sequence of steps, each headed by a comment, and calls only
+   :func:`rotorlab.bearing.contact_kernel_row`, which LLVM inlines without
+   counts. The predicted state is addressed through the two halves ``xq, xv``
+   of ``x = [q~; v~]``, so that no index can be negative and the loops vectorise.
+5. **Compiled for the small sizes.** No allocation in the step loop; the
+   ``n x 2n`` product takes seven rows at a time so that each load of the state
+   serves seven rows; the kernel and the contact law may reassociate and
+   contract (``fastmath`` without ``nnan``: the NaN checks stay valid). Kernels
+   are cached on disk (``@njit(cache=True)``; ``NUMBA_CACHE_DIR`` is set by the
+   Makefile).
 
 Examples
 --------
@@ -55,37 +62,6 @@ from .newmark import (NEWTON_MAX_ITER, NEWTON_RTOL, NewmarkOutput, RecordPlan, c
                       initial_acceleration)
 
 
-@njit(cache=True, inline="always")
-def _eliminate(J, r, x, m):
-    """Solve ``J x = r`` (``m x m``, destroys ``J`` and ``r``) by Gaussian elimination.
-
-    ``J = I + beta dt^2 W K_c`` is close to the identity, so the elimination runs
-    without pivoting unless a pivot is not clearly non-zero.
-    """
-    for k in range(m):
-        if abs(J[k, k]) < 1e-3:                    # not expected: J = I + small
-            p = k
-            big = abs(J[k, k])
-            for i in range(k + 1, m):
-                if abs(J[i, k]) > big:
-                    big = abs(J[i, k])
-                    p = i
-            for j in range(m):
-                J[k, j], J[p, j] = J[p, j], J[k, j]
-            r[k], r[p] = r[p], r[k]
-        inv = 1.0 / J[k, k]
-        for i in range(k + 1, m):
-            f = J[i, k] * inv
-            for j in range(k + 1, m):
-                J[i, j] -= f * J[k, j]
-            r[i] -= f * r[k]
-    for k in range(m - 1, -1, -1):
-        acc = r[k]
-        for j in range(k + 1, m):
-            acc -= J[k, j] * x[j]
-        x[k] = acc / J[k, k]
-
-
 @njit(cache=True)
 def _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, t):
     """Exact ball angles ``cage0 + omega_cage t + 2 pi j / N_b`` (once per revolution)."""
@@ -95,152 +71,6 @@ def _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, t):
             th = base + 2.0 * math.pi * j / n_balls[k]
             cos_b[k, j] = math.cos(th)
             sin_b[k, j] = math.sin(th)
-
-
-@njit(cache=True, inline="always")
-def _rotate_balls(cos_b, sin_b, n_balls, rot_c, rot_s):
-    """Advance every ball by one step: ``(c, s) <- (c cos h - s sin h, s cos h + c sin h)``."""
-    for k in range(n_balls.shape[0]):
-        cr = rot_c[k]
-        sr = rot_s[k]
-        for j in range(n_balls[k]):
-            c0 = cos_b[k, j]
-            s0 = sin_b[k, j]
-            cos_b[k, j] = c0 * cr - s0 * sr
-            sin_b[k, j] = s0 * cr + c0 * sr
-
-
-@njit(cache=True, inline="always")
-def _linear_part(al, A, x, g, uc, us, cw, sw):
-    """``al = g + cw uc + sw us - A x`` with ``x = [q~; v~]``: the stacked ``n x 2n`` product.
-
-    Seven rows at a time share each load of ``x`` (28 = 4 x 7 for the paper's
-    rotor). Inlined into :func:`newmark_kernel`, which allows reassociation and
-    contraction (not ``nnan``, so that the finiteness checks stay meaningful).
-    """
-    n = al.shape[0]
-    m = x.shape[0]
-    i = 0
-    while i + 7 <= n:
-        a0 = 0.0
-        a1 = 0.0
-        a2 = 0.0
-        a3 = 0.0
-        a4 = 0.0
-        a5 = 0.0
-        a6 = 0.0
-        for j in range(m):
-            xj = x[j]
-            a0 += A[i, j] * xj
-            a1 += A[i + 1, j] * xj
-            a2 += A[i + 2, j] * xj
-            a3 += A[i + 3, j] * xj
-            a4 += A[i + 4, j] * xj
-            a5 += A[i + 5, j] * xj
-            a6 += A[i + 6, j] * xj
-        al[i] = a0
-        al[i + 1] = a1
-        al[i + 2] = a2
-        al[i + 3] = a3
-        al[i + 4] = a4
-        al[i + 5] = a5
-        al[i + 6] = a6
-        i += 7
-    while i < n:
-        acc = 0.0
-        for j in range(m):
-            acc += A[i, j] * x[j]
-        al[i] = acc
-        i += 1
-    for i in range(n):
-        al[i] = g[i] + cw * uc[i] + sw * us[i] - al[i]
-
-
-@njit(cache=True, inline="always")
-def _predict(q, v, a, x, dt, h1, h2):
-    """Newmark predictor into ``x = [q~; v~]``: ``q~ = q + dt v + h1 a``, ``v~ = v + h2 a``."""
-    n = q.shape[0]
-    for i in range(n):
-        x[i] = q[i] + dt * v[i] + h1 * a[i]
-        x[n + i] = v[i] + h2 * a[i]
-
-
-@njit(cache=True, inline="always")
-def _correct(q, v, a, x, al, bdt2, gdt):
-    """Newmark corrector with the new acceleration ``al``; returns ``sum(q)`` (a finiteness probe)."""
-    n = q.shape[0]
-    total = 0.0
-    for i in range(n):
-        a[i] = al[i]
-        q[i] = x[i] + bdt2 * al[i]
-        v[i] = x[n + i] + gdt * al[i]
-        total += q[i]
-    return total
-
-
-@njit(cache=True, inline="always")
-def _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance):
-    """Contact forces ``F`` and tangents ``Kt`` (``k_xx, k_xy, k_yy`` per bearing) at ``u``."""
-    for k in range(n_balls.shape[0]):
-        fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k, n_balls[k],
-                                                   stiffness[k], clearance[k])
-        F[2 * k] = fx
-        F[2 * k + 1] = fy
-        Kt[k, 0] = kxx
-        Kt[k, 1] = kxy
-        Kt[k, 2] = kyy
-
-
-@njit(cache=True, inline="always")
-def _newton(u, ut, alu, F, F_old, F_old2, Kt, R, du, J, Wuu, cos_b, sin_b, n_balls, stiffness, clearance,
-            bdt2, tol, max_iter, m):
-    """Newton on the bearings' relative displacements: ``u = u~ + beta dt^2 (D a_lin + Wuu F(u))``.
-
-    On entry ``F``, ``F_old``, ``F_old2`` hold the forces of the last three
-    steps; on exit ``F`` holds the forces at the solution. Returns
-    ``(status, iterations, residual)``, status 0 (converged), 1 (no convergence
-    in ``max_iter``) or 2 (not finite).
-    """
-    nb = m // 2
-    # first guess: contact forces extrapolated (quadratically) from the last three steps;
-    # about one step in five then needs a third evaluation, against one in three when linear
-    for r_ in range(m):
-        acc = alu[r_]
-        for c in range(m):
-            acc += Wuu[r_, c] * (3.0 * F[c] - 3.0 * F_old[c] + F_old2[c])
-        u[r_] = ut[r_] + bdt2 * acc
-    for c in range(m):
-        F_old2[c] = F_old[c]
-        F_old[c] = F[c]
-    it = 0
-    while True:
-        it += 1
-        _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance)
-        # residual R = u~ + beta dt^2 (D a_lin + Wuu F(u)) - u
-        resid = 0.0
-        for r_ in range(m):
-            acc = alu[r_]
-            for c in range(m):
-                acc += Wuu[r_, c] * F[c]
-            R[r_] = ut[r_] + bdt2 * acc - u[r_]
-            resid = max(resid, abs(R[r_]))
-        if resid <= tol:
-            return 0, it, resid
-        if not resid <= 1e300:            # NaN or inf
-            return 2, it, resid
-        if it >= max_iter:
-            return 1, it, resid
-        # Jacobian I + beta dt^2 Wuu Kt (dF/du = -Kt, in 2 x 2 blocks)
-        for r_ in range(m):
-            for k in range(nb):
-                w0 = Wuu[r_, 2 * k]
-                w1 = Wuu[r_, 2 * k + 1]
-                J[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
-                J[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
-            J[r_, r_] += 1.0
-        _eliminate(J, R, du, m)
-        for r_ in range(m):
-            u[r_] += du[r_]
 
 
 @njit(cache=True, fastmath={"reassoc", "contract"})
@@ -266,6 +96,8 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
         max_balls = max(max_balls, n_balls[k])
     # work arrays, allocated once
     x = np.empty(2 * n)          # [q~; v~]
+    xq = x[:n]
+    xv = x[n:]
     al = np.empty(n)
     ut = np.empty(m)
     alu = np.empty(m)
@@ -289,7 +121,11 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
     for k in range(nb):
         for d in range(2):
             u[2 * k + d] = q[shaft[k, d]] - q[ring[k, d]]
-    _contacts(u, F, Kt, cos_b, sin_b, n_balls, stiffness, clearance)
+    for k in range(nb):
+        fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k, n_balls[k],
+                                                   stiffness[k], clearance[k])
+        F[2 * k] = fx
+        F[2 * k + 1] = fy
     for c in range(m):
         F_old[c] = F[c]
         F_old2[c] = F[c]
@@ -318,7 +154,10 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
                 q_rev[rev - first_rev, c] = q[rec_dofs[c]]
                 v_rev[rev - first_rev, c] = v[rec_dofs[c]]
 
-        _predict(q, v, a, x, dt, h1, h2)
+        # ---- predictor x = [q~; v~]
+        for i in range(n):
+            xq[i] = q[i] + dt * v[i] + h1 * a[i]
+            xv[i] = v[i] + h2 * a[i]
         # ---- time t_{n+1}: unbalance phase from the table, balls by rotation (exact once per rev)
         phase += 1
         if phase == steps_per_rev:
@@ -326,24 +165,132 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
             rev += 1
             _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, (step + 1) * dt)
         else:
-            _rotate_balls(cos_b, sin_b, n_balls, rot_c, rot_s)
-        # ---- linear part of the new acceleration: al = S^-1 (f - K q~ - C v~)
-        _linear_part(al, A, x, g, uc, us, cos_tab[phase], sin_tab[phase])
+            for k in range(nb):
+                cr = rot_c[k]
+                sr = rot_s[k]
+                for j in range(n_balls[k]):
+                    c0 = cos_b[k, j]
+                    s0 = sin_b[k, j]
+                    cos_b[k, j] = c0 * cr - s0 * sr
+                    sin_b[k, j] = s0 * cr + c0 * sr
+        cw = cos_tab[phase]
+        sw = sin_tab[phase]
+        # ---- linear part of the new acceleration: al = S^-1 (f - K q~ - C v~), seven rows at a time
+        i = 0
+        while i + 7 <= n:
+            a0 = 0.0
+            a1 = 0.0
+            a2 = 0.0
+            a3 = 0.0
+            a4 = 0.0
+            a5 = 0.0
+            a6 = 0.0
+            for j in range(2 * n):
+                xj = x[j]
+                a0 += A[i, j] * xj
+                a1 += A[i + 1, j] * xj
+                a2 += A[i + 2, j] * xj
+                a3 += A[i + 3, j] * xj
+                a4 += A[i + 4, j] * xj
+                a5 += A[i + 5, j] * xj
+                a6 += A[i + 6, j] * xj
+            al[i] = a0
+            al[i + 1] = a1
+            al[i + 2] = a2
+            al[i + 3] = a3
+            al[i + 4] = a4
+            al[i + 5] = a5
+            al[i + 6] = a6
+            i += 7
+        while i < n:
+            acc = 0.0
+            for j in range(2 * n):
+                acc += A[i, j] * x[j]
+            al[i] = acc
+            i += 1
+        for i in range(n):
+            al[i] = g[i] + cw * uc[i] + sw * us[i] - al[i]
 
-        # ---- Newton on the relative displacements u of the bearings
+        # ---- Newton on the bearings' relative displacements: u = u~ + beta dt^2 (D a_lin + Wuu F(u))
         if nb > 0:
             scale = clr
             for k in range(nb):
                 for d in range(2):
                     r_ = 2 * k + d
-                    ut[r_] = x[shaft[k, d]] - x[ring[k, d]]
+                    ut[r_] = xq[shaft[k, d]] - xq[ring[k, d]]
                     alu[r_] = al[shaft[k, d]] - al[ring[k, d]]
                     scale = max(scale, abs(ut[r_]))
             tol = newton_rtol * max(scale, 1e-9)
-            status, it, resid = _newton(u, ut, alu, F, F_old, F_old2, Kt, R, du, J, Wuu, cos_b, sin_b,
-                                        n_balls, stiffness, clearance, bdt2, tol, max_iter, m)
-            if status != 0:
-                return status, step + 1, resid, newton_max, newton_total
+            # first guess: contact forces extrapolated (quadratically) from the last three steps
+            for r_ in range(m):
+                acc = alu[r_]
+                for c in range(m):
+                    acc += Wuu[r_, c] * (3.0 * F[c] - 3.0 * F_old[c] + F_old2[c])
+                u[r_] = ut[r_] + bdt2 * acc
+            for c in range(m):
+                F_old2[c] = F_old[c]
+                F_old[c] = F[c]
+            it = 0
+            while True:
+                it += 1
+                for k in range(nb):
+                    fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k,
+                                                               n_balls[k], stiffness[k], clearance[k])
+                    F[2 * k] = fx
+                    F[2 * k + 1] = fy
+                    Kt[k, 0] = kxx
+                    Kt[k, 1] = kxy
+                    Kt[k, 2] = kyy
+                resid = 0.0
+                for r_ in range(m):
+                    acc = alu[r_]
+                    for c in range(m):
+                        acc += Wuu[r_, c] * F[c]
+                    R[r_] = ut[r_] + bdt2 * acc - u[r_]
+                    resid = max(resid, abs(R[r_]))
+                if resid <= tol:
+                    break
+                if not resid <= 1e300:            # NaN or inf
+                    return 2, step + 1, resid, newton_max, newton_total
+                if it >= max_iter:
+                    return 1, step + 1, resid, newton_max, newton_total
+                # Jacobian I + beta dt^2 Wuu Kt (dF/du = -Kt, in 2 x 2 blocks)
+                for r_ in range(m):
+                    for k in range(nb):
+                        w0 = Wuu[r_, 2 * k]
+                        w1 = Wuu[r_, 2 * k + 1]
+                        J[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
+                        J[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
+                    J[r_, r_] += 1.0
+                # J du = R by Gaussian elimination (J is close to the identity: pivot only if needed)
+                for k in range(m):
+                    if abs(J[k, k]) < 1e-3:
+                        p = k
+                        big = abs(J[k, k])
+                        for i2 in range(k + 1, m):
+                            if abs(J[i2, k]) > big:
+                                big = abs(J[i2, k])
+                                p = i2
+                        for j in range(m):
+                            tmp = J[k, j]
+                            J[k, j] = J[p, j]
+                            J[p, j] = tmp
+                        tmp = R[k]
+                        R[k] = R[p]
+                        R[p] = tmp
+                    inv = 1.0 / J[k, k]
+                    for i2 in range(k + 1, m):
+                        f = J[i2, k] * inv
+                        for j in range(k + 1, m):
+                            J[i2, j] -= f * J[k, j]
+                        R[i2] -= f * R[k]
+                for k in range(m - 1, -1, -1):
+                    acc = R[k]
+                    for j in range(k + 1, m):
+                        acc -= J[k, j] * du[j]
+                    du[k] = acc / J[k, k]
+                for r_ in range(m):
+                    u[r_] += du[r_]
             newton_max = max(newton_max, it)
             newton_total += it
             # full acceleration: a = a_lin + S^-1 P F
@@ -352,7 +299,13 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
                 for i in range(n):
                     al[i] += W[c, i] * fc
 
-        total = _correct(q, v, a, x, al, bdt2, gdt)
+        # ---- corrector
+        total = 0.0
+        for i in range(n):
+            a[i] = al[i]
+            q[i] = xq[i] + bdt2 * al[i]
+            v[i] = xv[i] + gdt * al[i]
+            total += q[i]
         if not abs(total) <= 1e300:
             return 2, step + 1, total, newton_max, newton_total
     return 0, n_steps, 0.0, newton_max, newton_total
