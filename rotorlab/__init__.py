@@ -12,7 +12,7 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.response` - the time response and the state to continue from
 - :mod:`rotorlab.modal` - modal analysis, Campbell diagram, critical speeds, unbalance response
 - :mod:`rotorlab.plotting` - matplotlib figures
-- :mod:`rotorlab.classify`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
+- :mod:`rotorlab.classify`, :mod:`rotorlab.classify_rotor`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
 - :mod:`rotorlab.sweeps`, :mod:`rotorlab.regions`, :mod:`rotorlab.cache` - bifurcation sweeps, region tables, the cache
 - :mod:`rotorlab.plotting_nonlinear` - figures of the nonlinear instruments
 - :mod:`rotorlab.widgets`, :mod:`rotorlab.explorers_model`, :mod:`rotorlab.explorers_study` - the book's live explorers
@@ -33,7 +33,8 @@ from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, cr
                     unbalance_response)
 from . import plotting
 from .chaos import largest_lyapunov, neighbour_divergence, rotor_lyapunov, zero_one_test
-from .classify import MotionClass, classify_motion, classify_response
+from .classify import MotionClass, classify_motion
+from .classify_rotor import classify_response, classify_strobe
 from .spectrum import Spectrum, amplitude_spectrum, orbit, spectrum, waterfall
 from .regions import Region, RegionTable
 from .sweeps import Bifurcation, bifurcation

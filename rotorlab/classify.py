@@ -1,4 +1,4 @@
-"""Motion classification from strobe (Poincare) samples, and for rotor responses.
+"""Motion classification from strobe (Poincare) samples of any sampled flow.
 
 :func:`classify_motion` is generic: it takes ``(n, d)`` samples of any sampled flow
 and returns a :class:`MotionClass` whose ``kind`` is one of
@@ -28,24 +28,15 @@ and returns a :class:`MotionClass` whose ``kind`` is one of
 These verdicts read a sample of, typically, 100 points. For the rotor, whose
 state has 56 dimensions, a projection can mislead (a 2-torus may look chaotic,
 weak chaos quasi-periodic); ``classify_response(..., lyapunov=True)`` settles
-non-periodic verdicts with the largest Lyapunov exponent.
+non-periodic verdicts with the largest Lyapunov exponent
+(:mod:`rotorlab.classify_rotor`).
 
 The 0-1 test alone is not trusted on short series: with 100 samples a smooth
 quasi-periodic section can score K near 1. Below ``zero_one_min_samples`` samples
 it can only confirm chaos, not overrule a regular neighbour test.
 
-:func:`classify_response` is the rotor-level version. It sets ``scale`` to the
-orbit's radius and adds the kind ``"vc-quasi-periodic"``: the rotor's
-varying-compliance frequency ``N_b omega_cage`` is in general incommensurate with
-the rotation, so a response that is entrained by both forcing phases is a
-two-frequency torus under once-per-revolution sampling. Such a response is a
-function of the two forcing phases only, so its Poincare points are a smooth
-function of the VC phase ``2 pi frac(k N_b R_i / (R_i + R_o))`` at revolution
-``k`` (equivalently, its spectrum holds only lines ``m f_r + n f_vc``). A
-self-excited quasi-periodic or chaotic response is not; :func:`phase_residual`
-measures the difference. ``period = p > 1`` marks a torus whose points are
-functions of the VC phase on each of ``p`` interleaved branches (a period-p
-response modulated by the VC).
+The rotor-level version, with the varying-compliance torus, is
+:func:`rotorlab.classify_rotor.classify_response`.
 
 Examples
 --------
@@ -58,19 +49,19 @@ Examples
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from . import _checks
-from .chaos import neighbour_divergence, rotor_lyapunov, zero_one_test
+from .chaos import neighbour_divergence, zero_one_test
 
 KINDS = ("periodic", "quasi-periodic", "vc-quasi-periodic", "chaotic", "indeterminate")
 
 
 @dataclass(frozen=True)
 class MotionClass:
-    """The verdict of :func:`classify_motion` or :func:`classify_response`, with its evidence.
+    """The verdict of :func:`classify_motion` or :func:`rotorlab.classify_rotor.classify_response`, with its evidence.
 
     Attributes
     ----------
@@ -281,171 +272,3 @@ def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period
     return MotionClass("indeterminate", reason=f"neighbours mix (rank {nd.rank:g}, separation rate "
                        f"{nd.rate:.2f} per sample) but the 0-1 test gives K = {K:.2f}: a torus of higher "
                        "dimension, or weak chaos", **base)
-
-
-def phase_residual(samples, ratio: float, period: int = 1) -> float:
-    """How far the samples are from a smooth function of the phase ``frac(ratio * k)``.
-
-    Sample ``k`` of ``period`` interleaved branches is put at phase ``frac(ratio * k)``;
-    within each branch the points are sorted by phase and each is predicted by
-    linear interpolation between its two neighbours in phase. The result is the
-    median prediction error over the largest distance of a sample from the mean:
-    ~0 when the samples are a smooth function of the phase (a torus forced at the
-    two frequencies), of order 0.3 for a cloud (self-excited or chaotic motion).
-
-    Examples
-    --------
-    >>> k = np.arange(200)
-    >>> torus = np.c_[np.cos(2 * np.pi * 2.8266 * k), 0.3 * np.sin(4 * np.pi * 2.8266 * k)]
-    >>> phase_residual(torus, 2.8266) < 0.01, phase_residual(torus, 2.7) > 0.1
-    (True, True)
-    """
-    s = _checks.finite_array("samples", samples)
-    s = s[:, None] if s.ndim == 1 else s
-    ratio = _checks.finite("ratio", ratio)
-    period = _checks.integer("period", period, minimum=1)
-    spread = np.max(np.linalg.norm(s - np.mean(s, axis=0), axis=1))
-    if spread == 0.0:
-        return 0.0
-    errors = []
-    for r in range(period):
-        k = np.arange(r, s.shape[0], period)
-        if k.size < 5:
-            raise ValueError(f"samples must hold at least 5 points per branch, got {k.size}")
-        phase = np.mod(ratio * k, 1.0)
-        order = np.argsort(phase, kind="stable")
-        ph, x = phase[order], s[k[order]]
-        ph_prev, ph_next = np.roll(ph, 1), np.roll(ph, -1)
-        ph_prev[0] -= 1.0
-        ph_next[-1] += 1.0
-        span = ph_next - ph_prev
-        w = np.where(span > 0.0, (ph - ph_prev) / np.where(span > 0.0, span, 1.0), 0.5)
-        predicted = np.roll(x, 1, axis=0) * (1.0 - w)[:, None] + np.roll(x, -1, axis=0) * w[:, None]
-        errors.append(np.linalg.norm(x - predicted, axis=1))
-    return float(np.median(np.concatenate(errors)) / spread)
-
-
-def vc_ratios(rotor) -> list:
-    """Distinct VC frequencies of the rotor's ball bearings, in orders of ``f_r``."""
-    ratios = sorted({round(float(b.vc_ratio()), 12) for b in getattr(rotor, "ball_bearings", ())})
-    return ratios
-
-
-def orbit_radius(resp, part: str, directions=("x", "y")) -> float:
-    """Largest distance of the continuous record of ``part`` from its mean, m."""
-    r = np.stack([np.asarray(resp.displacement(part, d)) for d in directions], axis=1)
-    return float(np.max(np.linalg.norm(r - np.mean(r, axis=0), axis=1)))
-
-
-def response_samples(resp, part: str, directions=("x", "y"), velocities: bool = True) -> np.ndarray:
-    """Once-per-revolution samples of ``part``: displacements, then velocities / speed (m).
-
-    With velocities the section is a state-space section of the part (4-D for
-    ``x, y``), so that nearest neighbours are true neighbours more often than in
-    the 2-D displacement projection.
-    """
-    q = resp.poincare(part, directions=tuple(directions))
-    if not velocities:
-        return q
-    v = resp.poincare(part, directions=tuple(directions), quantity="velocity") / resp.speed
-    return np.hstack([q, v])
-
-
-def classify_response(resp, part: str, directions=("x", "y"), scale: float = None, rtol: float = 1e-3,
-                      velocities: bool = True, vc: bool = True, max_vc_period: int = 2,
-                      vc_tolerance: float = 0.05, lyapunov: bool = False, lyapunov_revolutions: int = 100,
-                      lyapunov_margin: float = 0.005, **kw) -> MotionClass:
-    """Classify the motion of one part of a rotor response, VC quasi-periodicity included.
-
-    Parameters
-    ----------
-    resp : TimeResponse
-        From :func:`rotorlab.simulate` (transient already discarded).
-    part : str
-        A recorded part.
-    directions : sequence of str
-        Coordinates of the Poincare points.
-    velocities : bool
-        Add the velocities (divided by the speed) to the samples (:func:`response_samples`).
-    scale : float, optional
-        Size of the motion; default the orbit radius of the continuous record
-        (:func:`orbit_radius`).
-    rtol : float
-        As :func:`classify_motion`.
-    vc : bool
-        Test non-periodic motion for a torus forced by the rotation and the VC.
-    max_vc_period : int
-        Largest number of interleaved branches of such a torus (>= 1).
-    vc_tolerance : float
-        Largest :func:`phase_residual` of a VC torus.
-    lyapunov : bool
-        For motion that is neither periodic nor a VC torus, also compute the largest
-        Lyapunov exponent from ``resp.final_state`` (:func:`rotorlab.rotor_lyapunov`,
-        ``lyapunov_revolutions`` revolutions; about as costly as the response itself). An
-        exponent above ``lyapunov_margin`` per revolution makes the verdict chaotic, one
-        below ``-lyapunov_margin`` quasi-periodic (an attracting torus); in between, the
-        sample-based verdict stands.
-    **kw
-        Passed to :func:`classify_motion`.
-
-    Returns
-    -------
-    MotionClass
-
-    Examples
-    --------
-    >>> import rotorlab as rl
-    >>> resp = rl.simulate(rl.paper_rotor("table1", eccentricity=2e-5), 800.0, revolutions=80,
-    ...                    discard=40, record=["disc1"])
-    >>> rl.classify_response(resp, "disc1").label
-    'period-1'
-    """
-    samples = response_samples(resp, part, directions, velocities)
-    if scale is None:
-        scale = orbit_radius(resp, part, directions) or None
-    motion = classify_motion(samples, scale=scale, rtol=rtol, **kw)
-    if motion.kind == "periodic" and vc and motion.period > max_vc_period:
-        # A long "period" p can be a VC torus seen through aliasing: when p f_vc / f_r is
-        # close to an integer (9 * 20.1 / 64 ~ 65/23 for the paper's bearing) the strobe
-        # nearly repeats every p revolutions.
-        aliased = _vc_torus(motion, samples, vc_ratios(resp.rotor), max_vc_period, vc_tolerance)
-        if aliased.kind == "vc-quasi-periodic":
-            return replace(aliased, reason=aliased.reason + f"; it nearly repeats every {motion.period} "
-                           f"revolutions only because {motion.period} f_vc / f_r is close to an integer")
-        return motion
-    if motion.kind == "periodic" or motion.n_samples < 16:
-        return motion
-    if vc:
-        motion = _vc_torus(motion, samples, vc_ratios(resp.rotor), max_vc_period, vc_tolerance)
-    if lyapunov and motion.kind != "vc-quasi-periodic":
-        margin = _checks.positive("lyapunov_margin", lyapunov_margin)
-        est = rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, revolutions=lyapunov_revolutions, discard=1,
-                             steps_per_rev=resp.steps_per_rev, initial_state=resp.final_state,
-                             solver=resp.solver, yaw_rate=resp.yaw_rate)
-        lam = est.exponent * 2.0 * np.pi / resp.speed
-        motion = replace(motion, lyapunov=lam)
-        if lam > margin:
-            motion = replace(motion, kind="chaotic", reason=f"largest Lyapunov exponent {lam:.3f} per revolution")
-        elif lam < -margin:
-            motion = replace(motion, kind="quasi-periodic",
-                             reason=f"no period; largest Lyapunov exponent {lam:.3f} per revolution (attracting)")
-    return motion
-
-
-def _vc_torus(motion, samples, ratios, max_vc_period, vc_tolerance):
-    """``motion`` turned VC quasi-periodic if the samples are a smooth function of the VC phase."""
-    max_vc_period = _checks.integer("max_vc_period", max_vc_period, minimum=1)
-    if len(ratios) != 1:
-        return motion
-    best = None
-    for p in range(1, max_vc_period + 1):
-        if samples.shape[0] < 5 * p:
-            break
-        res = phase_residual(samples, ratios[0], p)
-        best = res if best is None else min(best, res)
-        if res <= vc_tolerance:
-            return replace(motion, kind="vc-quasi-periodic", period=p, vc_ratio=ratios[0], phase_residual=res,
-                           reason=f"a smooth function of the VC phase (residual {res:.3f}) on {p} "
-                                  f"branch{'es' if p > 1 else ''}: a torus forced at f_r and "
-                                  f"f_vc = {ratios[0]:.4f} f_r")
-    return replace(motion, vc_ratio=ratios[0], phase_residual=best)

@@ -44,7 +44,7 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from . import _checks
-from .classify import classify_response, vc_ratios
+from .classify_rotor import classify_response, vc_ratios
 from .equilibrium import ConvergenceError
 from .plotting_nonlinear import KIND_COLORS, plot_orbit, plot_poincare, plot_spectrum
 from .presets import paper_rotor

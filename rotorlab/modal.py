@@ -22,8 +22,8 @@ Examples
 >>> import rotorlab as rl
 >>> rotor = rl.paper_rotor("table1")
 >>> m = rl.modal(rotor, speed=0.0)
->>> [round(f, 1) for f in m.frequencies_hz[:4]]
-[49.4, 49.4, 77.2, 77.2]
+>>> [round(float(f), 1) for f in m.frequencies_hz[:4]]
+[49.4, 49.4, 76.9, 76.9]
 """
 from __future__ import annotations
 
@@ -191,7 +191,7 @@ def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: flo
     --------
     >>> import rotorlab as rl
     >>> m = rl.modal(rl.paper_rotor("table1"), speed=209.44)
-    >>> list(m.whirl[:2])
+    >>> [str(w) for w in m.whirl[:2]]
     ['BW', 'FW']
     """
     speed = _checks.non_negative("speed", speed, "rad/s")

@@ -60,7 +60,8 @@ import numpy as np
 
 from . import _checks
 from .cache import Cache, CacheWarning
-from .classify import MotionClass, classify_response, orbit_radius
+from .classify import MotionClass
+from .classify_rotor import classify_response, orbit_radius
 from .regions import Region, RegionTable
 from .spectrum import Cascade, Spectrum, spectrum
 

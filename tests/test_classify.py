@@ -25,7 +25,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import rotorlab as rl
-from rotorlab.classify import MotionClass, classify_motion, classify_response, count_clusters, phase_residual
+from rotorlab.classify import MotionClass, classify_motion, count_clusters
+from rotorlab.classify_rotor import classify_response, classify_strobe, phase_residual
 from rotorlab.simulate import simulate
 from rotorlab.spectrum import combination_orders
 
@@ -233,8 +234,37 @@ def test_self_excited_torus_is_quasi_periodic_not_vc():
     assert phase_residual(vc_torus().poincare("disc1"), VC_RATIO + 0.1) > 0.1
 
 
+def test_aliased_vc_torus_is_not_a_long_period():
+    """23 f_vc / f_r = 65.01: a small VC torus repeats every 23 revolutions within the tolerance."""
+    k = np.arange(100)
+    torus = np.c_[1 + 4e-3 * np.cos(TWO_PI * VC_RATIO * k), 4e-3 * np.sin(TWO_PI * VC_RATIO * k)]
+    generic = classify_motion(torus, scale=1.0)
+    assert generic.label == "period-23"                     # the generic test is fooled by the aliasing
+    m = classify_strobe(torus, vc_ratio=VC_RATIO, scale=1.0)
+    assert m.kind == "vc-quasi-periodic" and m.period == 1 and m.phase_residual < 0.01
+    assert "23 f_vc / f_r = 65.01" in m.reason
+    # without the VC reading, or for another VC ratio, the generic verdict stands
+    assert classify_strobe(torus, vc_ratio=VC_RATIO, scale=1.0, vc=False).label == "period-23"
+    assert classify_strobe(torus, vc_ratio=2.7, scale=1.0).label == "period-23"
+
+
+def test_aliased_period_that_is_not_a_smooth_vc_torus_is_indeterminate():
+    rng = np.random.default_rng(3)
+    cycle = 1 + 3e-3 * rng.standard_normal((23, 2))         # exactly 23-periodic, rough in the VC phase
+    samples = np.tile(cycle, (5, 1))
+    assert classify_motion(samples, scale=1.0).label == "period-23"
+    m = classify_strobe(samples, vc_ratio=VC_RATIO, scale=1.0)
+    assert m.kind == "indeterminate" and m.period is None and m.phase_residual > 0.05
+    assert "every 23 revolutions" in m.reason
+    # a period that the aliasing cannot explain (7 f_vc / f_r = 19.79) stays periodic
+    seven = np.tile(1 + 1e-2 * rng.standard_normal((7, 2)), (15, 1))
+    assert classify_strobe(seven, vc_ratio=VC_RATIO, scale=1.0).label == "period-7"
+    with pytest.raises(ValueError, match="vc_ratio"):
+        classify_strobe(samples, vc_ratio=np.nan, scale=1.0)
+
+
 def test_lyapunov_exponent_settles_the_verdict(monkeypatch):
-    import rotorlab.classify as classify
+    import rotorlab.classify_rotor as classify_rotor
 
     t = TWO_PI * np.arange(400)                     # a 2-torus section, not a VC torus
     r2, r3 = math.sqrt(2), math.sqrt(3)
@@ -250,7 +280,7 @@ def test_lyapunov_exponent_settles_the_verdict(monkeypatch):
             seen.update(kw)
             return rl.chaos.LyapunovEstimate(per_rev / TWO_PI, np.array([per_rev / TWO_PI]), TWO_PI)
 
-        monkeypatch.setattr(classify, "rotor_lyapunov", fake)
+        monkeypatch.setattr(classify_rotor, "rotor_lyapunov", fake)
         m = classify_response(resp, "disc1", lyapunov=True)
         assert m.kind == kind and m.lyapunov == pytest.approx(per_rev)
     assert seen["initial_state"] is None and seen["steps_per_rev"] == 1

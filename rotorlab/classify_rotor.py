@@ -1,0 +1,271 @@
+"""Motion classification of a rotor response: the varying-compliance (VC) torus.
+
+:func:`classify_response` is the rotor-level version of
+:func:`rotorlab.classify.classify_motion`. It sets ``scale`` to the orbit's radius and
+adds the kind ``"vc-quasi-periodic"``. A ball bearing's stiffness varies at the VC
+frequency ``f_vc = N_b f_cage``, which is in general incommensurate with the
+rotation ``f_r`` (``f_vc / f_r = N_b R_i / (R_i + R_o)`` = 2.8266 for the paper's
+bearing). A response entrained by both forcing phases is a function of those two
+phases only, so under once-per-revolution sampling it is a two-frequency torus
+whose Poincare points are a smooth function of the VC phase
+``2 pi frac(k f_vc / f_r)`` at revolution ``k`` (equivalently, its spectrum holds
+only lines ``m f_r + n f_vc``). A self-excited quasi-periodic or chaotic response
+is not; :func:`phase_residual` measures the difference. ``period = p > 1`` marks a
+torus whose points are functions of the VC phase on each of ``p`` interleaved
+branches (a period-p response modulated by the VC).
+
+**Aliasing.** When ``p f_vc / f_r`` is close to an integer, a VC torus nearly
+repeats every ``p`` revolutions: 23 x 2.8266 = 65.01 for the paper's bearing, so
+its strobe can pass the periodicity test as "period-23". Since the two forcing
+frequencies are incommensurate, the rotor has no exactly periodic response of
+such a period. :func:`classify_strobe` therefore turns a long period ``p`` that the
+aliasing explains into ``"vc-quasi-periodic"`` when the points are a smooth
+function of the VC phase, and into ``"indeterminate"`` when they are not (yet):
+typically a torus still settling, for which a longer transient is the cure.
+
+Examples
+--------
+>>> import numpy as np
+>>> k = np.arange(100)
+>>> ratio = 2.8266                                   # f_vc / f_r of the paper's bearing
+>>> torus = np.c_[1 + 4e-3 * np.cos(2 * np.pi * ratio * k), 4e-3 * np.sin(2 * np.pi * ratio * k)]
+>>> from rotorlab.classify import classify_motion
+>>> classify_motion(torus, scale=1.0).label          # the strobe nearly repeats every 23 revolutions
+'period-23'
+>>> classify_strobe(torus, vc_ratio=ratio, scale=1.0).label
+'vc-quasi-periodic'
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from . import _checks
+from .chaos import rotor_lyapunov
+from .classify import MotionClass, classify_motion
+
+#: A period ``p`` counts as explained by aliasing when a VC torus of the samples'
+#: spread drifts by less than this many clustering tolerances over ``p`` revolutions.
+ALIAS_TOLERANCES = 2.0
+
+
+def phase_residual(samples, ratio: float, period: int = 1) -> float:
+    """How far the samples are from a smooth function of the phase ``frac(ratio * k)``.
+
+    Sample ``k`` of ``period`` interleaved branches is put at phase ``frac(ratio * k)``;
+    within each branch the points are sorted by phase and each is predicted by
+    linear interpolation between its two neighbours in phase. The result is the
+    median prediction error over the largest distance of a sample from the mean:
+    ~0 when the samples are a smooth function of the phase (a torus forced at the
+    two frequencies), of order 0.3 for a cloud (self-excited or chaotic motion).
+
+    Examples
+    --------
+    >>> k = np.arange(200)
+    >>> torus = np.c_[np.cos(2 * np.pi * 2.8266 * k), 0.3 * np.sin(4 * np.pi * 2.8266 * k)]
+    >>> phase_residual(torus, 2.8266) < 0.01, phase_residual(torus, 2.7) > 0.1
+    (True, True)
+    """
+    s = _checks.finite_array("samples", samples)
+    s = s[:, None] if s.ndim == 1 else s
+    ratio = _checks.finite("ratio", ratio)
+    period = _checks.integer("period", period, minimum=1)
+    spread = np.max(np.linalg.norm(s - np.mean(s, axis=0), axis=1))
+    if spread == 0.0:
+        return 0.0
+    errors = []
+    for r in range(period):
+        k = np.arange(r, s.shape[0], period)
+        if k.size < 5:
+            raise ValueError(f"samples must hold at least 5 points per branch, got {k.size}")
+        phase = np.mod(ratio * k, 1.0)
+        order = np.argsort(phase, kind="stable")
+        ph, x = phase[order], s[k[order]]
+        ph_prev, ph_next = np.roll(ph, 1), np.roll(ph, -1)
+        ph_prev[0] -= 1.0
+        ph_next[-1] += 1.0
+        span = ph_next - ph_prev
+        w = np.where(span > 0.0, (ph - ph_prev) / np.where(span > 0.0, span, 1.0), 0.5)
+        predicted = np.roll(x, 1, axis=0) * (1.0 - w)[:, None] + np.roll(x, -1, axis=0) * w[:, None]
+        errors.append(np.linalg.norm(x - predicted, axis=1))
+    return float(np.median(np.concatenate(errors)) / spread)
+
+
+def vc_ratios(rotor) -> list:
+    """Distinct VC frequencies of the rotor's ball bearings, in orders of ``f_r``."""
+    ratios = sorted({round(float(b.vc_ratio()), 12) for b in getattr(rotor, "ball_bearings", ())})
+    return ratios
+
+
+def orbit_radius(resp, part: str, directions=("x", "y")) -> float:
+    """Largest distance of the continuous record of ``part`` from its mean, m."""
+    r = np.stack([np.asarray(resp.displacement(part, d)) for d in directions], axis=1)
+    return float(np.max(np.linalg.norm(r - np.mean(r, axis=0), axis=1)))
+
+
+def response_samples(resp, part: str, directions=("x", "y"), velocities: bool = True) -> np.ndarray:
+    """Once-per-revolution samples of ``part``: displacements, then velocities / speed (m).
+
+    With velocities the section is a state-space section of the part (4-D for
+    ``x, y``), so that nearest neighbours are true neighbours more often than in
+    the 2-D displacement projection.
+    """
+    q = resp.poincare(part, directions=tuple(directions))
+    if not velocities:
+        return q
+    v = resp.poincare(part, directions=tuple(directions), quantity="velocity") / resp.speed
+    return np.hstack([q, v])
+
+
+def classify_strobe(samples, vc_ratio: float = None, scale: float = None, rtol: float = 1e-3, vc: bool = True,
+                    max_vc_period: int = 2, vc_tolerance: float = 0.05, **kw) -> MotionClass:
+    """Classify once-per-revolution samples of a rotor whose bearings vary their compliance at ``vc_ratio f_r``.
+
+    :func:`rotorlab.classify.classify_motion`, then two rotor-specific readings:
+    a non-periodic sample that is a smooth function of the VC phase (on at most
+    ``max_vc_period`` branches) is ``"vc-quasi-periodic"``; a period longer than
+    ``max_vc_period`` that the VC aliasing explains (``p vc_ratio`` within
+    ``ALIAS_TOLERANCES`` tolerances of an integer, for a torus of the samples'
+    spread) is ``"vc-quasi-periodic"`` if the points are such a smooth function, and
+    ``"indeterminate"`` if not (module docstring).
+
+    Parameters
+    ----------
+    samples : array_like, shape (n, d)
+        Poincare points (see :func:`response_samples`).
+    vc_ratio : float, optional
+        ``f_vc / f_r``; None (no ball bearing, or bearings with different VC
+        frequencies) skips the VC readings.
+    scale, rtol, **kw
+        As :func:`rotorlab.classify.classify_motion`.
+    vc, max_vc_period, vc_tolerance
+        As :func:`classify_response`.
+
+    Returns
+    -------
+    MotionClass
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rng = np.random.default_rng(1)
+    >>> cycle = 1 + 3e-3 * rng.standard_normal((23, 2))     # repeats every 23 samples, no smooth VC phase
+    >>> m = classify_strobe(np.tile(cycle, (5, 1)), vc_ratio=2.8266, scale=1.0)
+    >>> m.kind, "every 23 revolutions" in m.reason
+    ('indeterminate', True)
+    """
+    motion = classify_motion(samples, scale=scale, rtol=rtol, **kw)
+    if not vc or vc_ratio is None:
+        return motion
+    vc_ratio = _checks.finite("vc_ratio", vc_ratio)
+    s = np.asarray(samples, dtype=float)
+    s = s[:, None] if s.ndim == 1 else s
+    if motion.kind == "periodic" and motion.period > max_vc_period:
+        p = motion.period
+        drift = abs(p * vc_ratio - round(p * vc_ratio))           # VC phase drift over p revolutions, cycles
+        spread = float(np.max(np.linalg.norm(s - np.mean(s, axis=0), axis=1)))
+        if 2.0 * np.pi * drift * spread > ALIAS_TOLERANCES * motion.tolerance:
+            return motion                                          # not explained by the aliasing
+        alias = (f"it nearly repeats every {p} revolutions only because {p} f_vc / f_r = "
+                 f"{p * vc_ratio:.3f} is close to an integer")
+        torus = _vc_torus(motion, s, vc_ratio, max_vc_period, vc_tolerance)
+        if torus.kind == "vc-quasi-periodic":
+            return replace(torus, reason=torus.reason + "; " + alias)
+        return replace(torus, kind="indeterminate", period=None,
+                       reason=f"{alias}, but the points are not (yet) a smooth function of the VC phase "
+                              f"(residual {torus.phase_residual:.3f}): a VC torus still settling, or a more "
+                              "complex torus; the rotor has no exactly periodic response of this period, "
+                              "as its two forcing frequencies are incommensurate (lengthen the transient)")
+    if motion.kind == "periodic" or motion.n_samples < 16:
+        return motion
+    return _vc_torus(motion, s, vc_ratio, max_vc_period, vc_tolerance)
+
+
+def classify_response(resp, part: str, directions=("x", "y"), scale: float = None, rtol: float = 1e-3,
+                      velocities: bool = True, vc: bool = True, max_vc_period: int = 2,
+                      vc_tolerance: float = 0.05, lyapunov: bool = False, lyapunov_revolutions: int = 100,
+                      lyapunov_margin: float = 0.005, **kw) -> MotionClass:
+    """Classify the motion of one part of a rotor response, VC quasi-periodicity included.
+
+    Parameters
+    ----------
+    resp : TimeResponse
+        From :func:`rotorlab.simulate` (transient already discarded).
+    part : str
+        A recorded part.
+    directions : sequence of str
+        Coordinates of the Poincare points.
+    velocities : bool
+        Add the velocities (divided by the speed) to the samples (:func:`response_samples`).
+    scale : float, optional
+        Size of the motion; default the orbit radius of the continuous record
+        (:func:`orbit_radius`).
+    rtol : float
+        As :func:`rotorlab.classify.classify_motion`.
+    vc : bool
+        Test non-periodic motion for a torus forced by the rotation and the VC.
+    max_vc_period : int
+        Largest number of interleaved branches of such a torus (>= 1).
+    vc_tolerance : float
+        Largest :func:`phase_residual` of a VC torus.
+    lyapunov : bool
+        For motion that is neither periodic nor a VC torus, also compute the largest
+        Lyapunov exponent from ``resp.final_state`` (:func:`rotorlab.rotor_lyapunov`,
+        ``lyapunov_revolutions`` revolutions; about as costly as the response itself). An
+        exponent above ``lyapunov_margin`` per revolution makes the verdict chaotic, one
+        below ``-lyapunov_margin`` quasi-periodic (an attracting torus); in between, the
+        sample-based verdict stands.
+    **kw
+        Passed to :func:`rotorlab.classify.classify_motion`.
+
+    Returns
+    -------
+    MotionClass
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> resp = rl.simulate(rl.paper_rotor("table1", eccentricity=2e-5), 800.0, revolutions=80,
+    ...                    discard=40, record=["disc1"])
+    >>> rl.classify_response(resp, "disc1").label
+    'period-1'
+    """
+    samples = response_samples(resp, part, directions, velocities)
+    if scale is None:
+        scale = orbit_radius(resp, part, directions) or None
+    ratios = vc_ratios(resp.rotor)
+    motion = classify_strobe(samples, ratios[0] if len(ratios) == 1 else None, scale=scale, rtol=rtol, vc=vc,
+                             max_vc_period=max_vc_period, vc_tolerance=vc_tolerance, **kw)
+    if motion.kind == "periodic" or motion.n_samples < 16:
+        return motion
+    if lyapunov and motion.kind != "vc-quasi-periodic":
+        margin = _checks.positive("lyapunov_margin", lyapunov_margin)
+        est = rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, revolutions=lyapunov_revolutions, discard=1,
+                             steps_per_rev=resp.steps_per_rev, initial_state=resp.final_state,
+                             solver=resp.solver, yaw_rate=resp.yaw_rate)
+        lam = est.exponent * 2.0 * np.pi / resp.speed
+        motion = replace(motion, lyapunov=lam)
+        if lam > margin:
+            motion = replace(motion, kind="chaotic", reason=f"largest Lyapunov exponent {lam:.3f} per revolution")
+        elif lam < -margin:
+            motion = replace(motion, kind="quasi-periodic",
+                             reason=f"no period; largest Lyapunov exponent {lam:.3f} per revolution (attracting)")
+    return motion
+
+
+def _vc_torus(motion, samples, ratio, max_vc_period, vc_tolerance):
+    """``motion`` turned VC quasi-periodic if the samples are a smooth function of the VC phase."""
+    max_vc_period = _checks.integer("max_vc_period", max_vc_period, minimum=1)
+    best = None
+    for p in range(1, max_vc_period + 1):
+        if samples.shape[0] < 5 * p:
+            break
+        res = phase_residual(samples, ratio, p)
+        best = res if best is None else min(best, res)
+        if res <= vc_tolerance:
+            return replace(motion, kind="vc-quasi-periodic", period=p, vc_ratio=ratio, phase_residual=res,
+                           reason=f"a smooth function of the VC phase (residual {res:.3f}) on {p} "
+                                  f"branch{'es' if p > 1 else ''}: a torus forced at f_r and "
+                                  f"f_vc = {ratio:.4f} f_r")
+    return replace(motion, vc_ratio=ratio, phase_residual=best)
