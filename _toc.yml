@@ -19,6 +19,8 @@ parts:
     numbered: true
     chapters:
       - file: book/study1_global
+      - file: book/study2_load_factor
+      - file: book/study3_bearing_parameters
   - caption: Appendix
     chapters:
       - file: book/performance
