@@ -87,6 +87,9 @@ class MotionClass:
         Largest Lyapunov exponent per revolution, when computed (rotor only).
     settling : bool
         Periodic, but still converging: the recurrence error decays over the sample.
+    alias_period : int or None
+        The period ``p`` the generic test found when the rotor-level reading explained
+        it as VC aliasing (``p f_vc / f_r`` nearly an integer; rotor only).
     reason : str
         One sentence on why.
     """
@@ -105,6 +108,7 @@ class MotionClass:
     phase_residual: float = None
     lyapunov: float = None
     settling: bool = False
+    alias_period: int = None
     reason: str = ""
 
     @property

@@ -171,8 +171,8 @@ def classify_strobe(samples, vc_ratio: float = None, scale: float = None, rtol: 
                  f"{p * vc_ratio:.3f} is close to an integer")
         torus = _vc_torus(motion, s, vc_ratio, max_vc_period, vc_tolerance)
         if torus.kind == "vc-quasi-periodic":
-            return replace(torus, reason=torus.reason + "; " + alias)
-        return replace(torus, kind="indeterminate", period=None,
+            return replace(torus, alias_period=p, reason=torus.reason + "; " + alias)
+        return replace(torus, kind="indeterminate", period=None, alias_period=p,
                        reason=f"{alias}, but the points are not (yet) a smooth function of the VC phase "
                               f"(residual {torus.phase_residual:.3f}): a VC torus still settling, or a more "
                               "complex torus; the rotor has no exactly periodic response of this period, "

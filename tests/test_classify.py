@@ -242,7 +242,7 @@ def test_aliased_vc_torus_is_not_a_long_period():
     assert generic.label == "period-23"                     # the generic test is fooled by the aliasing
     m = classify_strobe(torus, vc_ratio=VC_RATIO, scale=1.0)
     assert m.kind == "vc-quasi-periodic" and m.period == 1 and m.phase_residual < 0.01
-    assert "23 f_vc / f_r = 65.01" in m.reason
+    assert "23 f_vc / f_r = 65.01" in m.reason and m.alias_period == 23
     # without the VC reading, or for another VC ratio, the generic verdict stands
     assert classify_strobe(torus, vc_ratio=VC_RATIO, scale=1.0, vc=False).label == "period-23"
     assert classify_strobe(torus, vc_ratio=2.7, scale=1.0).label == "period-23"
@@ -254,7 +254,7 @@ def test_aliased_period_that_is_not_a_smooth_vc_torus_is_indeterminate():
     samples = np.tile(cycle, (5, 1))
     assert classify_motion(samples, scale=1.0).label == "period-23"
     m = classify_strobe(samples, vc_ratio=VC_RATIO, scale=1.0)
-    assert m.kind == "indeterminate" and m.period is None and m.phase_residual > 0.05
+    assert m.kind == "indeterminate" and m.period is None and m.alias_period == 23 and m.phase_residual > 0.05
     assert "every 23 revolutions" in m.reason
     # a period that the aliasing cannot explain (7 f_vc / f_r = 19.79) stays periodic
     seven = np.tile(1 + 1e-2 * rng.standard_normal((7, 2)), (15, 1))
