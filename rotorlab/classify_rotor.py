@@ -50,6 +50,11 @@ from .classify import MotionClass, classify_motion
 ALIAS_TOLERANCES = 2.0
 
 
+def _spread(points) -> float:
+    """Largest distance of the rows of ``points`` (shape ``(n, d)``) from their centroid."""
+    return float(np.max(np.linalg.norm(points - np.mean(points, axis=0), axis=1)))
+
+
 def phase_residual(samples, ratio: float, period: int = 1) -> float:
     """How far the samples are from a smooth function of the phase ``frac(ratio * k)``.
 
@@ -71,7 +76,7 @@ def phase_residual(samples, ratio: float, period: int = 1) -> float:
     s = s[:, None] if s.ndim == 1 else s
     ratio = _checks.finite("ratio", ratio)
     period = _checks.integer("period", period, minimum=1)
-    spread = np.max(np.linalg.norm(s - np.mean(s, axis=0), axis=1))
+    spread = _spread(s)
     if spread == 0.0:
         return 0.0
     errors = []
@@ -101,7 +106,7 @@ def vc_ratios(rotor) -> list:
 def orbit_radius(resp, part: str, directions=("x", "y")) -> float:
     """Largest distance of the continuous record of ``part`` from its mean, m."""
     r = np.stack([np.asarray(resp.displacement(part, d)) for d in directions], axis=1)
-    return float(np.max(np.linalg.norm(r - np.mean(r, axis=0), axis=1)))
+    return _spread(r)
 
 
 def response_samples(resp, part: str, directions=("x", "y"), velocities: bool = True) -> np.ndarray:
@@ -164,7 +169,7 @@ def classify_strobe(samples, vc_ratio: float = None, scale: float = None, rtol: 
     if motion.kind == "periodic" and motion.period > max_vc_period:
         p = motion.period
         drift = abs(p * vc_ratio - round(p * vc_ratio))           # VC phase drift over p revolutions, cycles
-        spread = float(np.max(np.linalg.norm(s - np.mean(s, axis=0), axis=1)))
+        spread = _spread(s)
         if 2.0 * np.pi * drift * spread > ALIAS_TOLERANCES * motion.tolerance:
             return motion                                          # not explained by the aliasing
         alias = (f"it nearly repeats every {p} revolutions only because {p} f_vc / f_r = "
