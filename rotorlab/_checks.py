@@ -11,8 +11,15 @@ import math
 import numpy as np
 
 
+def _not_number(value) -> bool:
+    """Booleans and complex numbers are not accepted where a real number is expected."""
+    return isinstance(value, (bool, np.bool_, complex, np.complexfloating)) or value is None
+
+
 def finite(name: str, value) -> float:
-    """Return ``value`` as a float, or raise if it is NaN, inf or not a number."""
+    """Return ``value`` as a float, or raise if it is NaN, inf, a bool or not a real number."""
+    if _not_number(value):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
     try:
         x = float(value)
     except (TypeError, ValueError):
@@ -52,7 +59,7 @@ def in_range(name: str, value, low: float, high: float, *, low_open=False, high_
 
 def integer(name: str, value, minimum: int = None, maximum: int = None) -> int:
     """Return ``value`` as an int, checking that it is integral and within bounds."""
-    if isinstance(value, bool):
+    if _not_number(value):
         raise ValueError(f"{name} must be an integer, got {value!r}")
     try:
         x = float(value)
@@ -68,8 +75,19 @@ def integer(name: str, value, minimum: int = None, maximum: int = None) -> int:
     return n
 
 
+_KIND_NAMES = {"c": "complex", "b": "boolean", "U": "text", "S": "text"}
+
+
 def finite_array(name: str, values, ndim: int = None) -> np.ndarray:
     """Return ``values`` as a float array with no NaN or inf entries."""
+    if values is None or isinstance(values, (str, bytes)):
+        raise ValueError(f"{name} must be an array of real numbers, got {values!r}")
+    try:
+        kind = np.asarray(values).dtype.kind
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be an array of real numbers") from None
+    if kind in "cbUS":
+        raise ValueError(f"{name} must be an array of real numbers, got {_KIND_NAMES[kind]} values")
     try:
         a = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
@@ -85,4 +103,96 @@ def choice(name: str, value, allowed) -> str:
     """Return ``value`` if it is one of ``allowed``."""
     if value not in allowed:
         raise ValueError(f"{name} must be one of {sorted(allowed)}, got {value!r}")
+    return value
+
+
+def flag(name: str, value) -> bool:
+    """Return ``value`` if it is a real bool (``True``/``False`` or a numpy bool), else raise."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def sequence(name: str, values, length: int = None) -> tuple:
+    """Return ``values`` as a tuple (a list, tuple or 1-D array; not a string, scalar or None)."""
+    if isinstance(values, np.ndarray) and values.ndim == 1:
+        values = values.tolist()
+    if not isinstance(values, (list, tuple)):
+        what = f"{length} entries" if length is not None else "entries"
+        raise ValueError(f"{name} must be a sequence (list or tuple) of {what}, got {values!r}")
+    if length is not None and len(values) != length:
+        raise ValueError(f"{name} must have {length} entries, got {len(values)}")
+    return tuple(values)
+
+
+def node(name: str, value, n_nodes: int = None) -> int:
+    """Return a shaft node number: a true integer (not a float or bool), >= 1 (and <= ``n_nodes``)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        where = f" in [1, {n_nodes}]" if n_nodes else " >= 1"
+        raise ValueError(f"{name} must be an integer node number{where}, got {value!r}")
+    return integer(name, value, minimum=1, maximum=n_nodes)
+
+
+#: Plausible range ``(low, high, unit)`` of every physical parameter of the model. A value
+#: outside it is rejected when the rotor is built: it would turn into inf or NaN inside the
+#: matrices, or describe no machine this model applies to. The ranges are wide (several
+#: decades around the paper's rotor, wide enough for the limiting cases the tests use: a
+#: nearly massless shaft, nearly rigid bearings).
+PLAUSIBLE = {
+    "length": (1e-4, 10.0, "m"),
+    "outer_radius": (1e-4, 2.0, "m"),
+    "inner_radius": (0.0, 2.0, "m"),
+    "density": (1e-6, 1e6, "kg/m^3"),
+    "youngs_modulus": (1e3, 1e14, "Pa"),
+    "mass": (1e-6, 1e5, "kg"),
+    "diametral_inertia": (1e-9, 1e5, "kg m^2"),
+    "polar_inertia": (1e-9, 1e5, "kg m^2"),
+    "eccentricity": (0.0, 1e-2, "m"),
+    "stiffness": (1e-3, 1e15, "N/m"),
+    "damping": (0.0, 1e8, "N s/m"),
+    "support_stiffness": (1e-3, 1e15, "N/m"),
+    "support_damping": (0.0, 1e8, "N s/m"),
+    "contact_stiffness": (1e3, 1e15, "N/m^1.5"),
+    "clearance": (0.0, 1e-3, "m"),
+    "inner_race_radius": (1e-4, 2.0, "m"),
+    "outer_race_radius": (1e-4, 2.0, "m"),
+    "n_balls": (1, 200, ""),
+    "gravity": (0.0, 1000.0, "m/s^2"),
+    "yaw_rate": (-10.0, 10.0, "rad/s"),
+    "speed": (0.0, 2e4, "rad/s"),
+    "H": (-100.0, 100.0, ""),
+}
+
+
+def plausible(name: str, value, quantity: str = None) -> float:
+    """Return ``value`` as a float inside the plausible range of ``quantity`` (default ``name``).
+
+    ``name`` is what the message calls the parameter (e.g. ``"disc_masses[0]"``);
+    ``quantity`` picks the range in :data:`PLAUSIBLE` (e.g. ``"mass"``).
+
+    Examples
+    --------
+    >>> plausible("clearance", 5e-5)
+    5e-05
+    >>> plausible("ring_mass", 1e300, "mass")
+    Traceback (most recent call last):
+    ...
+    ValueError: ring_mass must lie in [1e-06, 100000] kg (plausible range for mass), got 1e+300
+    """
+    low, high, unit = PLAUSIBLE[quantity or name]
+    x = finite(name, value)
+    if not low <= x <= high:
+        what = quantity or name
+        raise ValueError(f"{name} must lie in [{low:g}, {high:g}]{(' ' + unit) if unit else ''} "
+                         f"(plausible range for {what.replace('_', ' ')}), "
+                         f"got {value!r}")
+    return x
+
+
+def rotor(name: str, value, needs=("dofs", "n_dof")):
+    """Raise unless ``value`` is a :class:`rotorlab.Rotor` (or has its attributes ``needs``)."""
+    if value is None or isinstance(value, (str, bytes, int, float)) or \
+            not all(hasattr(value, a) for a in needs):
+        raise ValueError(f"{name} must be a rotorlab Rotor (e.g. rotorlab.paper_rotor('table3')), "
+                         f"got {type(value).__name__}")
     return value

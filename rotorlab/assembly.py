@@ -174,20 +174,18 @@ class Rotor:
 
     # ------------------------------------------------------------------ setup
     def __post_init__(self):
-        if len(self.elements) < 1:
-            raise ValueError("elements must hold at least one ShaftElement")
-        for e in self.elements:
-            if not isinstance(e, ShaftElement):
-                raise ValueError(f"elements must be ShaftElement instances, got {type(e).__name__}")
+        self._check_parts()
         n_nodes = len(self.elements) + 1
-        xi = tuple(self.damping_ratios)
-        if len(xi) != 2:
-            raise ValueError("damping_ratios must be a pair (xi_1, xi_2)")
+        xi = tuple(self.damping_ratios) if isinstance(self.damping_ratios, (list, tuple, np.ndarray)) else None
+        if xi is None or len(xi) != 2:
+            raise ValueError(f"damping_ratios must be a pair (xi_1, xi_2), each in [0, 1), "
+                             f"got {self.damping_ratios!r}")
         for k, v in enumerate(xi, 1):
             _checks.in_range(f"damping_ratios[{k - 1}] (xi_{k})", v, 0.0, 1.0, high_open=True)
         object.__setattr__(self, "damping_ratios", xi)
-        _checks.non_negative("gravity", self.gravity, "m/s^2")
-        _checks.finite("yaw_rate", self.yaw_rate)
+        _checks.plausible("gravity", self.gravity)
+        _checks.plausible("yaw_rate", self.yaw_rate)
+        _checks.flag("shaft_weight", self.shaft_weight)
         if isinstance(self.damping_basis, str):
             _checks.choice("damping_basis", self.damping_basis, {"supports"})
         else:
@@ -208,8 +206,10 @@ class Rotor:
         lin = tuple(replace(b, name=named[id(b)]) for b in self.linear_bearings)
         ball = tuple(replace(b, name=named[id(b)]) for b in self.ball_bearings)
         for part in list(discs) + list(rings) + list(lin) + list(ball):
-            if not 1 <= part.node <= n_nodes:
-                raise ValueError(f"{part.name}.node must lie in [1, {n_nodes}], got {part.node}")
+            _checks.node(f"{part.name}.node", part.node, n_nodes)
+        at = [b.node for b in list(lin) + list(ball)]
+        if len(set(at)) != len(at):
+            raise ValueError(f"bearings must sit at distinct nodes (bearing_nodes), got nodes {sorted(at)}")
         ring_names = [r.name for r in rings]
         for b in list(lin) + list(ball):
             if isinstance(b, BallBearing) and b.ring not in ring_names:
@@ -224,6 +224,33 @@ class Rotor:
         part_nodes.update({b.name: b.node for b in list(lin) + list(ball)})
         object.__setattr__(self, "dofs", DofMap(n_nodes, part_nodes, ring_names))
         self._assemble()
+
+    #: Fields of each kind of part checked against :data:`rotorlab._checks.PLAUSIBLE`.
+    _PLAUSIBLE_FIELDS = {
+        "elements": ("length", "outer_radius", "inner_radius", "density", "youngs_modulus"),
+        "discs": ("mass", "diametral_inertia", "polar_inertia", "eccentricity"),
+        "linear_bearings": ("stiffness", "damping"),
+        "rings": ("mass", "support_stiffness", "support_damping"),
+        "ball_bearings": ("contact_stiffness", "clearance", "inner_race_radius", "outer_race_radius",
+                          "n_balls"),
+    }
+
+    def _check_parts(self):
+        """Types of the parts, and every physical parameter within its plausible range."""
+        kinds = {"elements": ShaftElement, "discs": Disc, "linear_bearings": LinearBearing,
+                 "rings": BearingRing, "ball_bearings": BallBearing}
+        for group, cls in kinds.items():
+            parts = getattr(self, group)
+            if not isinstance(parts, (list, tuple)):
+                raise ValueError(f"{group} must be a tuple of {cls.__name__}, got {parts!r}")
+            for k, part in enumerate(parts):
+                if not isinstance(part, cls):
+                    raise ValueError(f"{group}[{k}] must be a {cls.__name__}, got {type(part).__name__}")
+                for name in self._PLAUSIBLE_FIELDS[group]:
+                    _checks.plausible(f"{group}[{k}].{name}", getattr(part, name), name)
+            object.__setattr__(self, group, tuple(parts))
+        if not self.elements:
+            raise ValueError("elements must hold at least one ShaftElement")
 
     # -------------------------------------------------------------- geometry
     @property
@@ -261,8 +288,8 @@ class Rotor:
         ``"n_balls"``, ``"inner_race_radius"``, ``"outer_race_radius"`` (all ball
         bearings), ``"ring_mass"`` (all rings), ``"support_stiffness"``,
         ``"support_damping"`` (ring supports, or linear bearings where there are no
-        rings), ``"eccentricity"`` (all discs), ``"damping_ratios"``, ``"gravity"``,
-        ``"yaw_rate"``.
+        rings), ``"eccentricity"`` (all discs), ``"damping_ratios"`` (a pair, or one number
+        for both ratios, which is how a sweep sets it), ``"gravity"``, ``"yaw_rate"``.
 
         Examples
         --------
@@ -288,6 +315,8 @@ class Rotor:
                 return replace(self, rings=tuple(replace(r, **{key: value}) for r in self.rings))
             return replace(self, linear_bearings=tuple(
                 replace(b, **{field_name: value}) for b in self.linear_bearings))
+        if name == "damping_ratios" and not isinstance(value, (list, tuple, np.ndarray)):
+            value = (value, value)      # a scalar sweeps both ratios together: xi_1 = xi_2 = value
         if where == "discs":
             return replace(self, discs=tuple(replace(d, eccentricity=value) for d in self.discs))
         return replace(self, **{name: value})
@@ -338,6 +367,10 @@ class Rotor:
         object.__setattr__(self, "rayleigh_beta", beta)
         object.__setattr__(self, "damping_fit_frequencies", fit)
         object.__setattr__(self, "C", alpha * M_r + beta * K_s + C_sup)
+        for name in ("M", "K", "G", "C"):
+            if not np.all(np.isfinite(getattr(self, name))):
+                raise ValueError(f"the {name} matrix is not finite: a parameter of the rotor is too large "
+                                 "or too small for double precision (see rotorlab._checks.PLAUSIBLE)")
 
     def support_stiffness_matrix(self) -> np.ndarray:
         """Stiffness that holds each bearing node to ground in the ``"supports"`` basis.

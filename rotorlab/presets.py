@@ -30,6 +30,8 @@ Examples
 """
 from __future__ import annotations
 
+import numpy as np
+
 from . import _checks
 from .assembly import Rotor
 from .bearing import BallBearing
@@ -81,6 +83,61 @@ def preset_parameters(name: str) -> dict:
     return dict(PRESETS[name])
 
 
+_SCALARS = {   # preset key -> quantity of rotorlab._checks.PLAUSIBLE
+    "shaft_radius": "outer_radius", "shaft_inner_radius": "inner_radius", "density": "density",
+    "youngs_modulus": "youngs_modulus", "support_stiffness": "support_stiffness",
+    "support_damping": "support_damping", "gravity": "gravity", "yaw_rate": "yaw_rate", "ring_mass": "mass",
+    "contact_stiffness": "contact_stiffness", "clearance": "clearance",
+    "inner_race_radius": "inner_race_radius", "outer_race_radius": "outer_race_radius",
+}
+_PER_DISC = {"disc_masses": "mass", "diametral_inertias": "diametral_inertia",
+             "polar_inertias": "polar_inertia", "eccentricity": "eccentricity", "eccentricity_phases": None}
+
+
+def _checked(name: str, p: dict) -> dict:
+    """Every preset value checked under its own name, before any part is built."""
+    p = dict(p)
+    for key, quantity in _SCALARS.items():
+        if key in p:
+            p[key] = _checks.plausible(key, p[key], quantity)
+    if "n_balls" in p:
+        p["n_balls"] = _checks.integer("n_balls", p["n_balls"], *_checks.PLAUSIBLE["n_balls"][:2])
+    p["shaft_weight"] = _checks.flag("shaft_weight", p["shaft_weight"])
+    lengths = _checks.sequence("element_lengths", p["element_lengths"])
+    if not lengths:
+        raise ValueError("element_lengths must hold at least one element length, m")
+    p["element_lengths"] = tuple(_checks.plausible(f"element_lengths[{i}]", L, "length")
+                                 for i, L in enumerate(lengths))
+    n_nodes = len(lengths) + 1
+    for key in ("disc_nodes", "bearing_nodes"):
+        nodes = _checks.sequence(key, p[key])
+        p[key] = tuple(_checks.node(f"{key}[{i}]", v, n_nodes) for i, v in enumerate(nodes))
+    if len(set(p["bearing_nodes"])) != len(p["bearing_nodes"]):
+        raise ValueError(f"bearing_nodes must be distinct nodes in [1, {n_nodes}], got {p['bearing_nodes']}")
+    if not p["bearing_nodes"]:
+        raise ValueError("bearing_nodes must name at least one node")
+    n_discs = len(p["disc_nodes"])
+    for key in ("eccentricity", "polar_inertias"):
+        v = p[key]
+        if v is None and key == "polar_inertias":
+            p[key] = (None,) * n_discs
+        elif not isinstance(v, (list, tuple, np.ndarray)):
+            p[key] = (v,) * n_discs
+    for key, quantity in _PER_DISC.items():
+        vals = _checks.sequence(key, p[key])
+        if len(vals) != n_discs:
+            raise ValueError(f"{key} must have {n_discs} entries (one per disc), got {len(vals)}")
+        if key == "polar_inertias":
+            p[key] = tuple(None if v is None else _checks.plausible(f"{key}[{i}]", v, quantity)
+                           for i, v in enumerate(vals))
+        elif quantity is None:
+            p[key] = tuple(_checks.finite(f"{key}[{i}]", v) for i, v in enumerate(vals))
+        else:
+            p[key] = tuple(_checks.plausible(f"{key}[{i}]", v, quantity) for i, v in enumerate(vals))
+    p["damping_ratios"] = _checks.sequence("damping_ratios", p["damping_ratios"], 2)
+    return p
+
+
 def paper_rotor(name: str = "table3", **overrides) -> Rotor:
     """Build one of the paper's rotors, with keyword overrides.
 
@@ -111,20 +168,12 @@ def paper_rotor(name: str = "table3", **overrides) -> Rotor:
         raise ValueError(f"unknown override(s) {sorted(unknown)} for preset {name!r}; "
                          f"allowed: {sorted(p)}")
     p.update(overrides)
+    p = _checked(name, p)
 
-    lengths = tuple(p["element_lengths"])
+    lengths = p["element_lengths"]
     elements = tuple(ShaftElement(L, p["shaft_radius"], p["shaft_inner_radius"], p["density"],
                                   p["youngs_modulus"]) for L in lengths)
-    n_discs = len(p["disc_nodes"])
-    ecc = p["eccentricity"]
-    ecc = tuple(ecc) if hasattr(ecc, "__len__") else (ecc,) * n_discs
-    jp = p["polar_inertias"]
-    jp = tuple(jp) if jp is not None else (None,) * n_discs
-    for key, val in (("disc_masses", p["disc_masses"]), ("diametral_inertias", p["diametral_inertias"]),
-                     ("eccentricity", ecc), ("polar_inertias", jp),
-                     ("eccentricity_phases", p["eccentricity_phases"])):
-        if len(val) != n_discs:
-            raise ValueError(f"{key} must have {n_discs} entries (one per disc), got {len(val)}")
+    ecc, jp = p["eccentricity"], p["polar_inertias"]
     discs = tuple(Disc(node, m, jd, j_p, e, ph) for node, m, jd, j_p, e, ph in
                   zip(p["disc_nodes"], p["disc_masses"], p["diametral_inertias"], jp, ecc,
                       p["eccentricity_phases"]))

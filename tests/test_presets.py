@@ -75,7 +75,7 @@ def test_dof_map_names():
     (dict(support_stiffness=float("nan")), "support_stiffness"),
     (dict(ring_mass=float("inf")), "mass"),
     (dict(eccentricity=-1e-5), "eccentricity"),
-    (dict(shaft_radius=0.0), "outer_radius"),
+    (dict(shaft_radius=0.0), "shaft_radius"),
     (dict(element_lengths=(0.1, -0.2)), "length"),
     (dict(gravity=float("nan")), "gravity"),
 ])
