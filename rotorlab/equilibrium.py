@@ -105,6 +105,43 @@ def _newton(residual, tangent, q, force_scale, length_scale, max_iter=100):
     return q, max_iter, norm
 
 
+def driving_load(eom) -> str:
+    """Which input drives the largest load of ``eom``, in words that name it.
+
+    Compares the gravity load, the maneuver load (``H``) and the unbalance
+    (``m e Omega^2``: ``eccentricity`` and ``speed``) by their largest force.
+    """
+    gravity = eom.rotor.gravity_vector()
+    loads = {
+        f"gravity = {eom.rotor.gravity:g} m/s^2": np.max(np.abs(gravity), initial=0.0),
+        f"the maneuver load (H = {eom.H:g}, yaw_rate = {eom.yaw_rate:g} rad/s)":
+            np.max(np.abs(eom.f_static - gravity), initial=0.0),
+        "the unbalance m e Omega^2 (eccentricity = "
+        + ", ".join(f"{d.eccentricity:g}" for d in eom.rotor.discs) + f" m, speed = {eom.speed:g} rad/s)":
+            np.max(np.hypot(eom.unbalance_cos, eom.unbalance_sin), initial=0.0),
+    }
+    return max(loads, key=loads.get)
+
+
+def check_race_gap(eom, q, when: str = ""):
+    """Raise if a ball bearing's shaft-minus-ring displacement in ``q`` exceeds its race gap.
+
+    The race gap ``outer_race_radius - inner_race_radius`` is where the balls sit: a
+    larger displacement puts the shaft through the balls, outside what the model
+    describes. The message names the bearing and the input that drives the load.
+    """
+    for b in eom.rotor.ball_bearings:
+        d = eom.rotor.dofs
+        u = float(np.hypot(q[d.index(b.name, "x")] - q[d.index(b.ring, "x")],
+                           q[d.index(b.name, "y")] - q[d.index(b.ring, "y")]))
+        gap = b.outer_race_radius - b.inner_race_radius
+        if not u <= gap:
+            raise ValueError(
+                f"{b.name}: the shaft moved {u:.3g} m relative to its ring{(' ' + when) if when else ''}, "
+                f"beyond the race gap of {gap:.3g} m (outer_race_radius - inner_race_radius); the model "
+                f"does not hold there. The largest load is {driving_load(eom)}: reduce it.")
+
+
 def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: float = None,
                        cage_angle: float = 0.0, maneuver_on_shaft: bool = False) -> Equilibrium:
     """Static equilibrium of the rotor under gravity and the maneuver load.
@@ -140,7 +177,11 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
     >>> eq.displacement("disc1", "x") < 0          # H > 0 pushes along -x
     True
     """
+    _checks.rotor("rotor", rotor)
     cage_angle = _checks.finite("cage_angle", cage_angle)
+    _checks.flag("maneuver_on_shaft", maneuver_on_shaft)
+    _checks.plausible("H", H)
+    speed = _checks.plausible("speed", speed)
     eom = equations_of_motion(rotor, speed, H, yaw_rate, maneuver_on_shaft)
     K, f = eom.K, eom.f_static
     force_scale = max(np.max(np.abs(f)), 1.0)
@@ -172,6 +213,8 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
 
         q, it, norm = _newton(residual, tangent, q, force_scale, length_scale)
         total += it
+    if np.all(np.isfinite(q)):
+        check_race_gap(eom, q, "in static equilibrium")
     if not (np.all(np.isfinite(q)) and norm <= 1e-7 * force_scale):
         raise ConvergenceError(
             f"static equilibrium not found (H={eom.H:g}, speed={eom.speed:g} rad/s): largest "

@@ -56,6 +56,7 @@ import math
 import numpy as np
 from numba import njit
 
+from . import _checks
 from .bearing import contact_kernel_row
 from .equilibrium import ConvergenceError
 from .newmark import (NEWTON_MAX_ITER, NEWTON_RTOL, NewmarkOutput, RecordPlan, check_newmark_parameters,
@@ -75,14 +76,22 @@ def _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, t):
 
 @njit(cache=True, fastmath={"reassoc", "contract"})
 def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance,
-                   cage0, cage_speed, cos_tab, sin_tab, dt, beta, gamma, n_steps, steps_per_rev,
+                   cage0, cage_speed, cos_tab, sin_tab, dt, beta, gamma, step0, n_end, steps_per_rev,
                    rec_dofs, start, decimate, first_rev, q_rec, v_rec, q_rev, v_rev, newton_rtol,
-                   max_iter):
-    """Integrate in place; returns ``(status, step, residual, newton_max, newton_total)``.
+                   max_iter, F, F_old, F_old2, counters):
+    """Integrate steps ``step0 ... n_end - 1`` in place; returns ``(status, step, residual, newton_max,
+    newton_total)``.
 
     ``status`` is 0 on success, 1 if Newton did not converge, 2 if the state is
     not finite. Array shapes: ``A (n, 2n)`` (``S^-1 [K | C]``), ``W (m, n)``
     (``W[k] = S^-1 P e_k``), ``Wuu (m, m)``, ``shaft, ring (n_b, 2)``, ``m = 2 n_b``.
+
+    A run is cut into chunks of whole revolutions (``step0`` a multiple of
+    ``steps_per_rev``); what one chunk hands to the next lives in the arrays
+    ``q, v, a``, the contact forces of the last three steps ``F, F_old, F_old2``
+    (computed from the initial state when ``step0 == 0``) and ``counters =
+    [countdown, row]`` of the continuous record. The ball angles are exact at the
+    start of every revolution, so any cut gives bitwise the same run.
     """
     n = q.shape[0]
     nb = n_balls.shape[0]
@@ -102,9 +111,6 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
     ut = np.empty(m)
     alu = np.empty(m)
     u = np.empty(m)
-    F = np.zeros(m)
-    F_old = np.zeros(m)
-    F_old2 = np.zeros(m)
     Kt = np.zeros((max(nb, 1), 3))
     R = np.empty(m)
     du = np.empty(m)
@@ -116,19 +122,20 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
     for k in range(nb):
         rot_c[k] = math.cos(cage_speed[k] * dt)
         rot_s[k] = math.sin(cage_speed[k] * dt)
-    # contact forces of the initial state: the start of the Newton guesses
-    _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, 0.0)
-    for k in range(nb):
-        for d in range(2):
-            u[2 * k + d] = q[shaft[k, d]] - q[ring[k, d]]
-    for k in range(nb):
-        fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k, n_balls[k],
-                                                   stiffness[k], clearance[k])
-        F[2 * k] = fx
-        F[2 * k + 1] = fy
-    for c in range(m):
-        F_old[c] = F[c]
-        F_old2[c] = F[c]
+    _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, step0 * dt)
+    if step0 == 0:
+        # contact forces of the initial state: the start of the Newton guesses
+        for k in range(nb):
+            for d in range(2):
+                u[2 * k + d] = q[shaft[k, d]] - q[ring[k, d]]
+        for k in range(nb):
+            fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k, n_balls[k],
+                                                       stiffness[k], clearance[k])
+            F[2 * k] = fx
+            F[2 * k + 1] = fy
+        for c in range(m):
+            F_old[c] = F[c]
+            F_old2[c] = F[c]
     clr = 0.0
     for k in range(nb):
         clr = max(clr, clearance[k])
@@ -136,11 +143,11 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
     newton_max = 0
     newton_total = 0
     phase = 0                   # step % steps_per_rev
-    rev = 0                     # step // steps_per_rev
-    countdown = start           # steps until the next continuous sample
-    row = 0
+    rev = step0 // steps_per_rev
+    countdown = counters[0]     # steps until the next continuous sample
+    row = counters[1]
 
-    for step in range(n_steps):
+    for step in range(step0, n_end):
         # ---- record the state after `step` steps
         if countdown == 0:
             for c in range(n_rec_dofs):
@@ -308,7 +315,9 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
             total += q[i]
         if not abs(total) <= 1e300:
             return 2, step + 1, total, newton_max, newton_total
-    return 0, n_steps, 0.0, newton_max, newton_total
+    counters[0] = countdown
+    counters[1] = row
+    return 0, n_end, 0.0, newton_max, newton_total
 
 
 def prepare(eom, dt: float, beta: float, gamma: float, steps_per_rev: int):
@@ -342,12 +351,24 @@ def prepare(eom, dt: float, beta: float, gamma: float, steps_per_rev: int):
         cos_tab=np.cos(phase), sin_tab=np.sin(phase))
 
 
+#: Steps the compiled kernel runs between two returns to Python (whole revolutions, at least one):
+#: a Ctrl-C (KeyboardInterrupt) or a ``monitor`` acts between chunks. About 0.1 s of work for the
+#: paper's rotor; the cost of the cut is measured in ``benchmarks/newmark.py`` (``chunk_overhead``).
+CHUNK_STEPS = 1 << 16
+
+
 def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: float = 0.25,
-                 gamma: float = 0.5) -> NewmarkOutput:
+                 gamma: float = 0.5, chunk_revolutions: int = None, monitor=None) -> NewmarkOutput:
     """Same interface and result as :func:`rotorlab.newmark.newmark_reference`, compiled.
 
     The unbalance is taken as periodic with ``plan.steps_per_rev`` steps per
     period (``eom.speed * dt = 2 pi / steps_per_rev``), which :func:`rotorlab.simulate` ensures.
+
+    The kernel runs in chunks of ``chunk_revolutions`` revolutions (default
+    ``CHUNK_STEPS // steps_per_rev``, at least 1), returning to Python between them,
+    so that Ctrl-C interrupts a long run within one chunk; the result does not depend
+    on the chunk length (bitwise). ``monitor(q, step)``, if given, is called after
+    each chunk with the state after ``step`` steps, and may raise to stop the run.
     """
     beta, gamma = check_newmark_parameters(beta, gamma)
     nb = len(eom.contacts)
@@ -361,17 +382,31 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
     v_rec = np.empty_like(q_rec)
     q_rev = np.empty((plan.n_per_rev, len(dofs)))
     v_rev = np.empty_like(q_rev)
-    status, step, resid, n_max, n_total = newmark_kernel(
-        q, v, a, p["A"], p["g"], p["uc"], p["us"], p["W"], p["Wuu"], p["shaft"], p["ring"],
-        p["n_balls"], p["stiffness"], p["clearance"], cage0, p["cage_speed"], p["cos_tab"], p["sin_tab"],
-        float(dt), float(beta), float(gamma), int(plan.n_steps), int(plan.steps_per_rev),
-        dofs.astype(np.int64), int(plan.start), int(plan.decimate), int(plan.first_rev),
-        q_rec, v_rec, q_rev, v_rev, NEWTON_RTOL, NEWTON_MAX_ITER)
-    if status == 1:
-        raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s) did not converge in "
-                               f"{NEWTON_MAX_ITER} Newton iterations: residual {resid:.3g} m "
-                               "(bearing displacements, condensed equation of motion)")
-    if status == 2:
-        raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s): the state is no longer "
-                               "finite (NaN or inf)")
+    spr = int(plan.steps_per_rev)
+    if chunk_revolutions is None:
+        chunk_revolutions = max(1, CHUNK_STEPS // spr)
+    chunk = spr * _checks.integer("chunk_revolutions", chunk_revolutions, minimum=1)
+    F, F_old, F_old2 = np.zeros(2 * nb), np.zeros(2 * nb), np.zeros(2 * nb)
+    counters = np.array([plan.start, 0], dtype=np.int64)
+    dofs = dofs.astype(np.int64)
+    n_max, n_total, step0 = 0, 0, 0
+    while step0 < plan.n_steps:
+        n_end = min(step0 + chunk, int(plan.n_steps))
+        status, step, resid, c_max, c_total = newmark_kernel(
+            q, v, a, p["A"], p["g"], p["uc"], p["us"], p["W"], p["Wuu"], p["shaft"], p["ring"],
+            p["n_balls"], p["stiffness"], p["clearance"], cage0, p["cage_speed"], p["cos_tab"], p["sin_tab"],
+            float(dt), float(beta), float(gamma), step0, n_end, spr, dofs, int(plan.start),
+            int(plan.decimate), int(plan.first_rev), q_rec, v_rec, q_rev, v_rev, NEWTON_RTOL, NEWTON_MAX_ITER,
+            F, F_old, F_old2, counters)
+        n_max, n_total = max(n_max, c_max), n_total + c_total
+        if status == 1:
+            raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s) did not converge in "
+                                   f"{NEWTON_MAX_ITER} Newton iterations: residual {resid:.3g} m "
+                                   "(bearing displacements, condensed equation of motion)")
+        if status == 2:
+            raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s): the state is no longer "
+                                   "finite (NaN or inf)")
+        step0 = n_end
+        if monitor is not None:
+            monitor(q, step0)
     return NewmarkOutput(q, v, q_rec, v_rec, q_rev, v_rev, int(n_max), n_total / max(plan.n_steps, 1))

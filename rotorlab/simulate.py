@@ -21,7 +21,7 @@ import time
 import numpy as np
 
 from . import _checks
-from .equilibrium import static_equilibrium
+from .equilibrium import ConvergenceError, check_race_gap, static_equilibrium
 from .loads import equations_of_motion
 from .newmark import RecordPlan, check_newmark_parameters, newmark_reference
 from .newmark_fast import newmark_fast
@@ -31,6 +31,11 @@ from .response import State, TimeResponse
 MIN_STEPS_PER_REV = 16
 #: Fewest steps per varying-compliance period (``2 pi / (N_b omega_cage)``) accepted.
 MIN_STEPS_PER_VC_PERIOD = 8
+#: Largest record :func:`simulate` allocates, bytes (2 GiB). The record costs
+#: ``16 * n_dofs * (steps_per_rev // decimate + 1)`` bytes per recorded revolution
+#: (displacements and velocities, float64): 112.4 KiB for all 28 DOFs of the paper's
+#: rotor at 256 steps, i.e. about 18 600 revolutions within the limit.
+MAX_RECORD_BYTES = 2 << 30
 
 
 def min_steps_per_rev(rotor) -> int:
@@ -54,15 +59,31 @@ def _record_dofs(rotor, record):
         return list(rotor.dofs.parts), np.arange(rotor.n_dof)
     if isinstance(record, str):
         record = [record]
+    if not isinstance(record, (list, tuple)) or not all(isinstance(p, str) for p in record):
+        raise ValueError(f"record must be None (all parts), a part name or a list of part names "
+                         f"(from {rotor.dofs.parts}), got {record!r}")
     parts = list(record)
     if not parts:
         raise ValueError("record must name at least one part (or be None for all)")
     dofs = []
     for part in parts:
+        if part not in rotor.dofs.parts:
+            raise ValueError(f"record must name parts of the rotor, one of {rotor.dofs.parts}; got {part!r}")
         for k in rotor.dofs.indices(part):
             if k not in dofs:
                 dofs.append(int(k))
     return parts, np.array(dofs, dtype=np.int64)
+
+
+def _check_record_size(revolutions, discard, steps_per_rev, decimate, n_dofs):
+    recorded = revolutions - discard
+    size = 16 * n_dofs * (recorded * steps_per_rev // decimate + recorded)
+    if size > MAX_RECORD_BYTES:
+        raise ValueError(
+            f"the record of {recorded} revolutions (revolutions - discard) x {n_dofs} DOFs would take "
+            f"{size / 2**30:.1f} GiB, above the limit of {MAX_RECORD_BYTES / 2**30:.1f} GiB "
+            "(rotorlab.simulate.MAX_RECORD_BYTES): lower revolutions, raise discard or decimate, record "
+            "fewer parts (record=[...]), or run in pieces continued from resp.final_state")
 
 
 def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discard: int = 200,
@@ -76,9 +97,9 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     rotor : Rotor
         Nonlinear (``paper_rotor("table3")``) or linear (``"table1"``) rotor.
     speed : float
-        Spin speed ``Omega``, rad/s (> 0).
+        Spin speed ``Omega``, rad/s, in (0, 2e4] (see :data:`rotorlab._checks.PLAUSIBLE`).
     H : float
-        Maneuver load factor ``omega_y V / g``; ``H > 0`` loads along ``-x``
+        Maneuver load factor ``omega_y V / g``, in [-100, 100]; ``H > 0`` loads along ``-x``
         (see :mod:`rotorlab.loads`).
     revolutions : int
         Length of the run, in revolutions (>= 1).
@@ -94,7 +115,10 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
         Where to start; default: the static equilibrium at this speed and ``H``
         (cage angle 0), at rest.
     record : list of str, optional
-        Parts to keep (all their directions); default all parts.
+        Parts to keep (all their directions); default all parts. The record costs
+        ``16 n_dofs (steps_per_rev // decimate + 1)`` bytes per revolution after
+        ``discard`` (112.4 KiB for all 28 DOFs at 256 steps); above
+        :data:`MAX_RECORD_BYTES` (2 GiB) the run is refused.
     decimate : int
         Keep every ``decimate``-th step of the continuous record (the
         once-per-revolution samples are kept regardless).
@@ -111,11 +135,20 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     ------
     ValueError
         For inputs out of range (each message names the parameter and its range).
+    ValueError
+        When a ball bearing's shaft-minus-ring displacement leaves the race gap (checked
+        at the start and between chunks of the run; the message names the driving load).
     ConvergenceError
-        When a Newton iteration fails (with the step, time and residual).
+        When a Newton iteration fails (with the step, time and residual, and the
+        ``steps_per_rev`` to try).
     """
+    _checks.rotor("rotor", rotor)
     speed = _checks.positive("speed", speed, "rad/s")
-    H = _checks.finite("H", H)
+    speed = _checks.plausible("speed", speed)
+    H = _checks.plausible("H", H)
+    maneuver_on_shaft = _checks.flag("maneuver_on_shaft", maneuver_on_shaft)
+    if yaw_rate is not None:
+        _checks.plausible("yaw_rate", yaw_rate)
     revolutions = _checks.integer("revolutions", revolutions, minimum=1)
     discard = _checks.integer("discard", discard, minimum=0, maximum=revolutions - 1)
     steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=min_steps_per_rev(rotor))
@@ -123,6 +156,7 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     _checks.choice("solver", solver, {"fast", "reference"})
     beta, gamma = check_newmark_parameters(beta, gamma)
     parts, dofs = _record_dofs(rotor, record)
+    _check_record_size(revolutions, discard, steps_per_rev, decimate, len(dofs))
 
     eom = equations_of_motion(rotor, speed, H, yaw_rate, maneuver_on_shaft)
     nb = len(eom.contacts)
@@ -139,9 +173,21 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     n_steps = revolutions * steps_per_rev
     plan = RecordPlan(n_steps=n_steps, start=discard * steps_per_rev, decimate=decimate,
                       steps_per_rev=steps_per_rev, first_rev=discard, dofs=tuple(int(k) for k in dofs))
-    integrate = newmark_fast if solver == "fast" else newmark_reference
+    def monitor(q, step):
+        check_race_gap(eom, q, f"at t = {step * dt:.6g} s")
+
     tic = time.perf_counter()
-    out = integrate(eom, initial_state.q, initial_state.v, cage0, dt, plan, beta, gamma)
+    try:
+        if solver == "fast":
+            out = newmark_fast(eom, initial_state.q, initial_state.v, cage0, dt, plan, beta, gamma,
+                               monitor=monitor)
+        else:
+            out = newmark_reference(eom, initial_state.q, initial_state.v, cage0, dt, plan, beta, gamma)
+            monitor(out.q, n_steps)
+    except ConvergenceError as exc:
+        raise ConvergenceError(f"{exc}; at speed = {speed:g} rad/s a step is {dt:.3g} s: a larger "
+                               f"steps_per_rev (now {steps_per_rev}, try {4 * steps_per_rev}) shortens it"
+                               ) from None
     wall = time.perf_counter() - tic
 
     t_end = n_steps * dt
