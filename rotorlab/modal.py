@@ -68,6 +68,7 @@ def contact_linearization(rotor, H: float = 0.0, speed: float = 0.0, n_angles: i
     from .equilibrium import static_equilibrium
     from .loads import equations_of_motion
 
+    _checks.rotor("rotor", rotor)
     n = rotor.n_dof
     if not rotor.ball_bearings:
         return np.zeros((n, n))
@@ -194,6 +195,7 @@ def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: flo
     >>> [str(w) for w in m.whirl[:2]]
     ['BW', 'FW']
     """
+    _checks.rotor("rotor", rotor)
     speed = _checks.non_negative("speed", speed, "rad/s")
     M, K = _linear_matrices(rotor, H=H, speed=speed)
     Cv = rotor.damping_matrix(speed)
@@ -273,6 +275,7 @@ def campbell(rotor, speeds, n_modes: int = 6) -> CampbellResult:
     >>> c.frequencies_hz.shape
     (21, 4)
     """
+    _checks.rotor("rotor", rotor)
     speeds = _checks.finite_array("speeds", speeds, ndim=1)
     if np.any(speeds < 0) or np.any(np.diff(speeds) <= 0):
         raise ValueError("speeds must be >= 0 rad/s and strictly ascending")
@@ -322,6 +325,8 @@ def critical_speeds(rotor, speed_range, n_modes: int = 6, n_points: int = 81):
     >>> [c["whirl"] for c in cs][:2]
     ['BW', 'FW']
     """
+    _checks.rotor("rotor", rotor)
+    speed_range = _checks.sequence("speed_range", speed_range, 2)
     lo, hi = (_checks.non_negative("speed_range[0]", speed_range[0], "rad/s"),
               _checks.positive("speed_range[1]", speed_range[1], "rad/s"))
     if not hi > lo:
@@ -420,6 +425,7 @@ def unbalance_response(rotor, speeds, eccentricity: float = None) -> UnbalanceRe
     >>> r.amplitude("disc1", "x").shape
     (8,)
     """
+    _checks.rotor("rotor", rotor)
     speeds = _checks.finite_array("speeds", speeds, ndim=1)
     if np.any(speeds <= 0):
         raise ValueError("speeds must be > 0 rad/s")

@@ -52,6 +52,8 @@ from __future__ import annotations
 
 import importlib
 import math
+import os
+import sys
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -61,6 +63,7 @@ import numpy as np
 from . import _checks
 from .cache import Cache, CacheWarning
 from .classify import MotionClass
+from .equilibrium import ConvergenceError
 from .classify_rotor import classify_response, orbit_radius
 from .regions import Region, RegionTable
 from .spectrum import Cascade, Spectrum, spectrum
@@ -96,9 +99,12 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
         rot = rotor if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
         speed = v if parameter == "speed" else settings["speed"]
         H = v if parameter == "H" else settings["H"]
-        resp = simulate(rot, speed, H=H, revolutions=settings["revolutions"], discard=settings["discard"],
-                        steps_per_rev=settings["steps_per_rev"], solver=settings["solver"],
-                        initial_state=state, record=list(parts))
+        try:
+            resp = simulate(rot, speed, H=H, revolutions=settings["revolutions"], discard=settings["discard"],
+                            steps_per_rev=settings["steps_per_rev"], solver=settings["solver"],
+                            initial_state=state, record=list(parts))
+        except (ConvergenceError, ValueError) as exc:     # say which value of the sweep failed
+            raise type(exc)(f"at {parameter} = {v!r} of the sweep: {exc}") from None
         state = resp.final_state
         for part in parts:
             for d in directions:
@@ -113,12 +119,78 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     return arrays, motions
 
 
+def _die_with_parent(parent_pid: int):
+    """In a worker process: ask Linux to end this process when its parent dies (``PR_SET_PDEATHSIG``).
+
+    joblib's loky workers otherwise outlive a killed sweep until their idle timeout
+    (minutes). Only a direct child of the sweep's process (``parent_pid``) asks, so
+    the sweep's own process, threads and remote (dask) workers are left alone.
+    """
+    global _DEATH_SIGNAL_SET
+    if _DEATH_SIGNAL_SET or not sys.platform.startswith("linux") or os.getppid() != parent_pid:
+        return
+    _DEATH_SIGNAL_SET = True
+    try:
+        import ctypes
+        import signal
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM), 0, 0, 0)   # PR_SET_PDEATHSIG = 1
+        if os.getppid() != parent_pid:                       # the parent died before we asked
+            os._exit(1)
+    except (OSError, AttributeError):
+        pass
+
+
+_DEATH_SIGNAL_SET = False
+
+
 def _run_job(simulate, rotor, parameter, settings, job):
+    if "parent_pid" in job:
+        _die_with_parent(job["parent_pid"])
     return (job["index"],) + run_chunk(simulate, rotor, parameter, job["values"], settings)
+
+
+def effective_n_jobs(n_jobs: int, n_chunks: int) -> int:
+    """Processes a sweep starts: ``n_jobs`` (-1 = all cores, -2 = all but one ...), capped at the
+    number of chunks to compute and the number of cores.
+
+    Examples
+    --------
+    >>> effective_n_jobs(6, 2) <= 2, effective_n_jobs(-1, 100) == (os.cpu_count() or 1)
+    (True, True)
+    """
+    cores = os.cpu_count() or 1
+    n = _checks.integer("n_jobs", n_jobs)
+    if n == 0:
+        raise ValueError("n_jobs must be a non-zero integer (-1 = all cores)")
+    n = n if n > 0 else max(1, cores + 1 + n)
+    return max(1, min(n, cores, n_chunks))
+
+
+def _valid_hit(hit, job, settings) -> bool:
+    """A loaded chunk has the arrays and motions this sweep reads (a checksum does not prove that)."""
+    arrays, meta = hit
+    motions = meta.get("motions") if isinstance(meta, dict) else None
+    n = len(job["values"])
+    try:
+        if not np.array_equal(arrays["values"], np.asarray(job["values"], dtype=float)) or "orders" not in arrays:
+            return False
+        for part in settings["parts"]:
+            if len(motions[part]) != n or len(arrays[_key(part, what="radius")]) != n:
+                return False
+            for m in motions[part]:
+                MotionClass.from_dict(m)
+            for d in settings["directions"]:
+                if len(arrays[_key(part, d)]) != n or len(arrays[_key(part, d, "spectrum")]) != n:
+                    return False
+    except (KeyError, TypeError, ValueError):
+        return False
+    return True
 
 
 def _results(jobs, args, n_jobs):
     """Yield ``(index, arrays, motions)`` as chunks finish (in this process if one at a time)."""
+    n_jobs = effective_n_jobs(n_jobs, len(jobs))
     if n_jobs == 1 or len(jobs) <= 1:
         yield from (_run_job(*args, job) for job in jobs)
         return
@@ -128,7 +200,8 @@ def _results(jobs, args, n_jobs):
         parallel = joblib.Parallel(n_jobs=n_jobs, return_as="generator_unordered", batch_size=1)
     except ValueError:   # a back end without generators
         parallel = joblib.Parallel(n_jobs=n_jobs, batch_size=1)
-    yield from parallel(joblib.delayed(_run_job)(*args, job) for job in jobs)
+    me = os.getpid()
+    yield from parallel(joblib.delayed(_run_job)(*args, dict(job, parent_pid=me)) for job in jobs)
 
 def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int = 300, discard: int = 200,
                 steps_per_rev: int = 256, speed: float = None, parts=("disc1",), directions=("x", "y"),
@@ -155,7 +228,8 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     sweep : {"up", "down", "both"}
         Continuation order. ``"both"`` returns the up sweep with the down sweep in ``.down``.
     n_jobs : int
-        Processes (joblib; -1 = all cores). Does not change the result.
+        Processes (joblib; -1 = all cores), capped at the chunks to compute and the cores
+        (:func:`effective_n_jobs`). Does not change the result. Workers end with a killed parent (Linux).
     chunk_size : int, optional
         Values per chunk (default :func:`default_chunk_size`).
     cache : bool, str, Path or Cache
@@ -173,6 +247,7 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     -------
     Bifurcation
     """
+    _checks.rotor("rotor", rotor, needs=("with_parameter",))
     names = {"speed", "H"} | set(getattr(rotor, "PARAMETERS", {}))
     _checks.choice("parameter", parameter, names)
     vals = _checks.finite_array("values", values, ndim=1)
@@ -191,7 +266,9 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         revolutions=_checks.integer("revolutions", revolutions, minimum=2),
         steps_per_rev=_checks.integer("steps_per_rev", steps_per_rev, minimum=1),
         solver=solver, parts=[str(p) for p in parts], directions=[str(d) for d in directions],
-        max_order=_checks.positive("max_order", max_order), lyapunov=bool(lyapunov))
+        max_order=_checks.positive("max_order", max_order),
+        lyapunov=_checks.flag("lyapunov", lyapunov))
+    progress = _checks.flag("progress", progress)
     settings["discard"] = _checks.integer("discard", discard, minimum=0)
     if settings["discard"] > settings["revolutions"] - 16:
         raise ValueError(f"discard must leave at least 16 Poincare points: 0 <= discard <= revolutions - 16 "
@@ -203,9 +280,7 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
             for d in settings["directions"]:
                 rotor.dofs.index(p, d)
     _checks.choice("sweep", sweep, {"up", "down", "both"})
-    n_jobs = _checks.integer("n_jobs", n_jobs)
-    if n_jobs == 0:
-        raise ValueError("n_jobs must be a non-zero integer (-1 = all cores)")
+    effective_n_jobs(n_jobs, 1)                  # checks n_jobs
     chunk_size = default_chunk_size(vals.size) if chunk_size is None else \
         _checks.integer("chunk_size", chunk_size, minimum=1)
     store = cache if isinstance(cache, Cache) else Cache(None if cache is True else cache) if cache else None
@@ -226,6 +301,10 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     done, pending = {}, []
     for job in jobs:
         hit = store.load(job["key"]) if store else None
+        if hit is not None and not _valid_hit(hit, job, settings):
+            warnings.warn(f"cache entry {job['key'][:12]} in {store.directory} does not hold this chunk's "
+                          "arrays and motions; recomputing", CacheWarning)
+            hit = None
         if hit is None:
             pending.append(job)
         else:
