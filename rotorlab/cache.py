@@ -1,10 +1,10 @@
-"""On-disk cache of computed arrays: one ``.npz`` file plus one ``.json`` file per entry, never pickle.
+"""On-disk cache of computed arrays: one ``.npz`` file per entry, arrays and metadata together, never pickle.
 
 An entry is keyed by the SHA-256 of a canonical JSON description of *every* input
-that affects it, together with ``rotorlab.__version__`` and a fingerprint of
-rotorlab's source files (all modules except the presentation-only ``plotting*``,
-``widgets*`` and ``explorers*``), so that a change of model, solver or instrument code can never
-return stale numbers. Inputs are described exactly: floats by their shortest
+that affects it, together with ``rotorlab.__version__``, the versions of numpy and
+numba, and a fingerprint of rotorlab's source files (all modules except the
+presentation-only ``plotting*``, ``widgets*`` and ``explorers*``), so that a change
+of model, solver, instrument code or numerical library can never return stale numbers. Inputs are described exactly: floats by their shortest
 round-trip decimal form, arrays by the hash of their bytes, dataclasses (such as
 :class:`rotorlab.Rotor`) field by field, functions by their module and name.
 
@@ -12,11 +12,19 @@ Directory: the ``directory`` argument, else the environment variable
 ``ROTORLAB_CACHE_DIR`` (the Makefile sets it to ``.rotorlab_cache`` in the
 project), else ``~/.cache/rotorlab``.
 
-An entry is written atomically (temporary file, then rename; the JSON last), and
-checked when read: format, key, the hash of the stored inputs, the SHA-256 of
-the ``.npz`` bytes, and the names, dtypes and shapes of its arrays. A corrupt or
-mismatched entry is reported with a :class:`CacheWarning`, deleted, and treated
-as missing, so the caller recomputes it.
+An entry is one file, ``<key>.npz``: the arrays, plus a record ``__entry__`` (JSON
+text as a uint8 array) holding the format, the key, the inputs, the metadata, the
+names, dtypes and shapes of the arrays, and **one checksum**: the SHA-256 of the
+record's other fields and of exactly the array bytes written. The file is written to
+a temporary name and renamed, so a reader sees a whole entry or none, whatever other
+processes write to the same key at the same time. A read checks everything; a
+corrupt, edited or mismatched entry is reported with a :class:`CacheWarning`,
+deleted, and treated as missing, so the caller recomputes it.
+
+A cache that cannot be written (read-only, full, a directory where a file should
+be) is not an error: it is reported once per :class:`Cache` with a
+:class:`CacheWarning`, and the caller computes without it. Temporary files left by
+killed writers are removed after :data:`STALE_TMP_SECONDS`.
 
 Examples
 --------
@@ -39,13 +47,18 @@ import json
 import math
 import os
 import tempfile
+import time
 import warnings
 from pathlib import Path
 
 import numpy as np
 
-#: Version of the on-disk layout.
-FORMAT = 1
+#: Version of the on-disk layout (2: one file per entry, one checksum).
+FORMAT = 2
+#: Name of the record inside an entry's ``.npz``.
+RECORD = "__entry__"
+#: Age after which a ``.tmp`` file in the cache is a leftover of a killed writer, s.
+STALE_TMP_SECONDS = 3600.0
 
 
 class CacheWarning(UserWarning):
@@ -113,12 +126,20 @@ def _dumps(obj) -> str:
     return json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False)
 
 
-def _sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
+def checksum(record: dict, arrays: dict) -> str:
+    """SHA-256 of an entry: its record (without the checksum) and every array's name, dtype, shape and bytes."""
+    h = hashlib.sha256(_dumps({k: v for k, v in record.items() if k != "checksum"}).encode())
+    for name in sorted(arrays):
+        a = np.ascontiguousarray(arrays[name])
+        h.update(_dumps([name, a.dtype.str, list(a.shape)]).encode())
+        h.update(a.tobytes())
     return h.hexdigest()
+
+
+def _versions() -> dict:
+    import numba
+
+    return {"numpy": np.__version__, "numba": numba.__version__}
 
 
 def _atomic_write(path: Path, write):
@@ -150,32 +171,40 @@ class Cache:
         self.root = Path(directory).expanduser() if directory is not None else default_directory()
         self.namespace = namespace
         self.directory = self.root / namespace
+        self._warned_unwritable = False
 
     def __repr__(self):
         return f"Cache({str(self.root)!r}, namespace={self.namespace!r})"
 
     def payload(self, inputs: dict) -> dict:
-        """What the key hashes: the inputs, rotorlab's version and code fingerprint, the format."""
+        """What the key hashes: the inputs, the versions of rotorlab, numpy and numba, the code fingerprint."""
         import rotorlab
 
         return {"format": FORMAT, "namespace": self.namespace, "version": rotorlab.__version__,
-                "code": code_fingerprint(), "inputs": canonical(inputs)}
+                "code": code_fingerprint(), **_versions(), "inputs": canonical(inputs)}
 
     def key(self, inputs: dict) -> str:
         """Hex SHA-256 key of ``inputs`` (a dict of everything the entry depends on)."""
         return hashlib.sha256(_dumps(self.payload(inputs)).encode()).hexdigest()
 
-    def paths(self, key: str):
-        """``(npz_path, json_path)`` of an entry."""
-        return self.directory / f"{key}.npz", self.directory / f"{key}.json"
+    def path(self, key: str) -> Path:
+        """The file of an entry."""
+        return self.directory / f"{key}.npz"
 
     def __contains__(self, key: str) -> bool:
-        return all(p.exists() for p in self.paths(key))
+        return self.path(key).is_file()
+
+    def _unwritable(self, exc):
+        if not self._warned_unwritable:
+            self._warned_unwritable = True
+            warnings.warn(f"the cache in {self.directory} cannot be written ({exc}); computing without "
+                          "caching", CacheWarning, stacklevel=3)
 
     def save(self, key: str, arrays: dict, meta: dict = None, inputs: dict = None):
         """Store ``arrays`` (name -> numeric ndarray) and ``meta`` (plain JSON) under ``key``.
 
-        ``inputs``, when given, is stored too and must hash to ``key``.
+        ``inputs``, when given, is stored too and must hash to ``key``. If the cache
+        cannot be written, a :class:`CacheWarning` says so (once) and nothing is stored.
         """
         payload = self.payload(inputs) if inputs is not None else None
         if payload is not None and hashlib.sha256(_dumps(payload).encode()).hexdigest() != key:
@@ -184,36 +213,58 @@ class Cache:
         for k, a in arrays.items():
             if a.dtype == object:
                 raise ValueError(f"array {k!r} has dtype object; the cache stores numeric arrays only")
-        self.directory.mkdir(parents=True, exist_ok=True)
-        npz, js = self.paths(key)
-        _atomic_write(npz, lambda f: np.savez(f, **arrays))
-        record = {"format": FORMAT, "key": key, "payload": payload, "npz_sha256": _sha256_file(npz),
+        if RECORD in arrays:
+            raise ValueError(f"{RECORD!r} is reserved for the entry's record")
+        record = {"format": FORMAT, "key": key, "payload": payload,
                   "arrays": {k: [a.dtype.str, list(a.shape)] for k, a in arrays.items()},
                   "meta": meta if meta is not None else {}}
-        text = _dumps(record).encode()
-        _atomic_write(js, lambda f: f.write(text))
+        record["checksum"] = checksum(record, arrays)
+        text = np.frombuffer(_dumps(record).encode(), dtype=np.uint8)
+        try:
+            self.directory.mkdir(parents=True, exist_ok=True)
+            _atomic_write(self.path(key), lambda f: np.savez(f, **arrays, **{RECORD: text}))
+        except OSError as exc:
+            self._unwritable(exc)
+            return
+        self._remove_stale_tmp()
+
+    def _remove_stale_tmp(self):
+        now = time.time()
+        try:
+            for p in self.directory.glob("*.tmp"):
+                try:
+                    if now - p.stat().st_mtime > STALE_TMP_SECONDS:
+                        p.unlink()
+                except OSError:
+                    pass
+        except OSError:
+            pass
 
     def load(self, key: str):
         """``(arrays, meta)`` of a valid entry, else ``None`` (a bad entry is warned about and deleted)."""
-        npz, js = self.paths(key)
-        if not js.exists():
+        path = self.path(key)
+        if not path.exists():
             return None
         try:
-            record = json.loads(js.read_text())
-            if record.get("format") != FORMAT or record.get("key") != key:
+            with np.load(path, allow_pickle=False) as data:
+                if RECORD not in data.files:
+                    raise ValueError("the entry has no record")
+                record = json.loads(bytes(data[RECORD]).decode())
+                arrays = {k: np.array(data[k]) for k in data.files if k != RECORD}
+            if not isinstance(record, dict) or record.get("format") != FORMAT or record.get("key") != key:
                 raise ValueError("format or key does not match")
+            if record.get("checksum") != checksum(record, arrays):
+                raise ValueError("checksum of the record and arrays does not match")
             payload = record.get("payload")
             if payload is not None and hashlib.sha256(_dumps(payload).encode()).hexdigest() != key:
                 raise ValueError("stored inputs do not hash to the key")
-            if not npz.exists() or _sha256_file(npz) != record["npz_sha256"]:
-                raise ValueError("array file missing or its checksum does not match")
-            with np.load(npz, allow_pickle=False) as data:
-                arrays = {k: np.array(data[k]) for k in data.files}
             expected = record["arrays"]
             if set(arrays) != set(expected) or any(
                     [arrays[k].dtype.str, list(arrays[k].shape)] != expected[k] for k in arrays):
                 raise ValueError("array names, dtypes or shapes do not match the metadata")
             return arrays, record["meta"]
+        except FileNotFoundError:             # deleted or replaced by another process meanwhile
+            return None
         except Exception as exc:  # noqa: BLE001 - any failure means: recompute
             warnings.warn(f"cache entry {key[:12]} in {self.directory} is unusable ({exc}); recomputing",
                           CacheWarning, stacklevel=2)
@@ -221,20 +272,28 @@ class Cache:
             return None
 
     def delete(self, key: str):
-        """Remove an entry (missing files are ignored)."""
-        for p in self.paths(key):
+        """Remove an entry (missing files are ignored; an unwritable cache is warned about once)."""
+        for p in (self.path(key), self.directory / f"{key}.json"):      # .json: format 1
             try:
-                p.unlink()
+                if p.is_dir() and not p.is_symlink():
+                    p.rmdir()
+                else:
+                    p.unlink()
             except FileNotFoundError:
                 pass
+            except OSError as exc:
+                self._unwritable(exc)
 
     def clear(self) -> int:
         """Remove every entry of this namespace; returns how many were removed."""
         n = 0
         if self.directory.exists():
-            for p in self.directory.glob("*.json"):
+            for p in self.directory.glob("*.npz"):
                 self.delete(p.stem)
                 n += 1
-            for p in self.directory.glob("*.npz"):
-                p.unlink()
+            for p in list(self.directory.glob("*.json")) + list(self.directory.glob("*.tmp")):
+                try:
+                    p.unlink()
+                except OSError as exc:
+                    self._unwritable(exc)
         return n

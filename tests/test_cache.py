@@ -1,4 +1,7 @@
-"""The npz + JSON cache: exact round trips, keys that see every input, corrupt entries, no pickle."""
+"""The one-file npz cache: exact round trips, keys that see every input, corrupt entries, no pickle.
+
+The faults of issue 14 (edited metadata, unwritable caches, concurrent writers) are in
+tests/test_reliability.py."""
 from __future__ import annotations
 
 import json
@@ -27,8 +30,8 @@ def test_round_trip_is_exact(tmp_path):
         assert loaded[k].dtype == arrays[k].dtype and np.array_equal(loaded[k], arrays[k])
     assert meta == {"motions": [{"kind": "periodic", "period": 2}]}
     assert not list(tmp_path.rglob("*.tmp"))                       # atomic writes leave nothing behind
-    with np.load(c.paths(key)[0], allow_pickle=False) as data:    # plain arrays, no pickle inside
-        assert sorted(data.files) == sorted(arrays)
+    with np.load(c.path(key), allow_pickle=False) as data:        # plain arrays, no pickle inside
+        assert sorted(data.files) == sorted([*arrays, cache_module.RECORD])
 
 
 def test_key_sees_every_input_and_nothing_else(tmp_path):
@@ -79,35 +82,38 @@ def _entry(tmp_path):
     return c, key
 
 
-@pytest.mark.parametrize("damage", ["flip npz byte", "truncate npz", "garble json", "delete npz",
-                                    "array renamed", "other entry"])
+def _rewrite(npz, edit):
+    """Rewrite the entry's zip members through ``edit(members)`` (a valid zip, our checksum untouched)."""
+    with zipfile.ZipFile(npz) as z:
+        members = {n: z.read(n) for n in z.namelist()}
+    edit(members)
+    with zipfile.ZipFile(npz, "w") as z:
+        for name, data in members.items():
+            z.writestr(name, data)
+
+
+@pytest.mark.parametrize("damage", ["flip npz byte", "truncate npz", "garble record", "array renamed",
+                                    "other entry"])
 def test_damaged_entries_are_reported_deleted_and_missing(tmp_path, damage):
     c, key = _entry(tmp_path)
-    npz, js = c.paths(key)
+    npz = c.path(key)
     if damage == "flip npz byte":
         b = bytearray(npz.read_bytes())
         b[300] ^= 0x01
         npz.write_bytes(bytes(b))
     elif damage == "truncate npz":
         npz.write_bytes(npz.read_bytes()[:100])
-    elif damage == "garble json":
-        js.write_text("{not json")
-    elif damage == "delete npz":
-        npz.unlink()
-    elif damage == "array renamed":                        # valid file, wrong content, checksum updated
-        with zipfile.ZipFile(npz, "w") as z:
-            z.writestr("y.npy", b"")
-        record = json.loads(js.read_text())
-        record["npz_sha256"] = cache_module._sha256_file(npz)
-        js.write_text(json.dumps(record))
-    else:                                                  # another entry's files under this key
+    elif damage == "garble record":
+        _rewrite(npz, lambda m: m.update({cache_module.RECORD + ".npy": b"{not an array"}))
+    elif damage == "array renamed":                        # valid file, wrong content
+        _rewrite(npz, lambda m: m.update({"y.npy": m.pop("x.npy")}))
+    else:                                                  # another entry's file under this key
         other = c.key({"x": 2})
         c.save(other, {"x": np.zeros(3)}, inputs={"x": 2})
-        shutil.copy(c.paths(other)[0], npz)
-        shutil.copy(c.paths(other)[1], js)
+        shutil.copy(c.path(other), npz)
     with pytest.warns(CacheWarning, match="recomputing"):
         assert c.load(key) is None
-    assert not npz.exists() and not js.exists()
+    assert not npz.exists()
     assert c.load(key) is None                             # now simply missing, no warning
 
 

@@ -11,8 +11,8 @@ scipy's ``solve_ivp`` on the branch continued from B = 4.5 (tests/test_classify.
 from __future__ import annotations
 
 import importlib
-import json
 import math
+import shutil
 import warnings
 from dataclasses import dataclass, replace
 
@@ -182,7 +182,7 @@ def test_killed_sweep_resumes_without_recomputing_finished_chunks(fake, tmp_path
     fake.fail_at = 1.30                                            # inside the third chunk
     with pytest.raises(RuntimeError, match="killed"):
         rl.bifurcation(FakeRotor(), "speed", SPEEDS, chunk_size=3, n_jobs=1, cache=tmp_path, **FAST)
-    assert len(list((tmp_path / "bifurcation").glob("*.json"))) == 2   # chunks 1 and 2 finished
+    assert len(list((tmp_path / "bifurcation").glob("*.npz"))) == 2    # chunks 1 and 2 finished
     fake.fail_at = None
     fake.calls.clear()
     resumed = rl.bifurcation(FakeRotor(), "speed", SPEEDS, chunk_size=3, n_jobs=1, cache=tmp_path, **FAST)
@@ -199,8 +199,9 @@ def test_corrupt_entry_is_detected_and_recomputed(fake, tmp_path):
     data = bytearray(files[0].read_bytes())
     data[len(data) // 2] ^= 0xFF
     files[0].write_bytes(bytes(data))
-    meta = files[1].with_suffix(".json")
-    meta.write_text(json.dumps({"format": 1, "key": "not this one"}))
+    store = Cache(tmp_path)                                        # another entry's file under this key
+    store.save(store.key({"x": 2}), {"x": np.zeros(3)}, inputs={"x": 2})
+    shutil.copy(store.path(store.key({"x": 2})), files[1])
     fake.calls.clear()
     with pytest.warns(CacheWarning):
         again = rl.bifurcation(FakeRotor(), "speed", SPEEDS, chunk_size=5, n_jobs=1, cache=tmp_path, **FAST)
