@@ -52,6 +52,9 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 import numpy as np
+from numba import int64, njit
+from numba.typed import Dict
+from numba.types import UniTuple
 
 from . import _checks
 from .chaos import neighbour_divergence, zero_one_test
@@ -133,15 +136,72 @@ class MotionClass:
         return cls(**d)
 
 
-def _cluster_births(s, tol):
-    """Indices of the samples that open a new greedy cluster of radius ``tol``, in order."""
+def cluster_births_reference(s, tol):
+    """Indices of the samples that open a new greedy cluster of radius ``tol``, in order.
+
+    A sample opens a cluster when it is farther than ``tol`` from every earlier
+    representative (plain numpy, O(n k) time for k clusters: the reference of
+    :func:`_cluster_births`).
+    """
     reps = np.empty_like(s)
     births = []
     for i, point in enumerate(s):
         if not births or np.min(np.sum((reps[:len(births)] - point) ** 2, axis=1)) > tol * tol:
             reps[len(births)] = point
             births.append(i)
-    return np.array(births)
+    return np.array(births, dtype=np.int64)
+
+
+_CELL = UniTuple(int64, 2)
+
+
+@njit(cache=True)
+def _births_kernel(s, keys, tol2):
+    """Greedy clustering with the representatives filed by grid cell (a linked list per cell)."""
+    n, d = s.shape
+    head = Dict.empty(key_type=_CELL, value_type=int64)
+    nxt = np.full(n, -1, dtype=np.int64)
+    births = np.empty(n, dtype=np.int64)
+    n_births = 0
+    for i in range(n):
+        found = False
+        for dx in range(-1, 2):
+            for dy in range(-1, 2):
+                cell = (keys[i, 0] + dx, keys[i, 1] + dy)
+                r = head[cell] if cell in head else -1
+                while r >= 0 and not found:
+                    dist2 = 0.0
+                    for c in range(d):
+                        dist2 += (s[r, c] - s[i, c]) ** 2
+                    found = dist2 <= tol2
+                    r = nxt[r]
+        if not found:
+            key = (keys[i, 0], keys[i, 1])
+            nxt[i] = head[key] if key in head else -1
+            head[key] = i
+            births[n_births] = i
+            n_births += 1
+    return births[:n_births]
+
+
+def _cluster_births(s, tol):
+    """:func:`cluster_births_reference`, in O(n) memory and near-linear time.
+
+    Representatives are filed in a grid of cells of side ``tol`` on the first (up to
+    two) coordinates, so each sample is compared only with those in the 3 x 3 cells
+    around it, which hold every representative within ``tol``: the same answer.
+    """
+    n = s.shape[0]
+    if n == 0:
+        return np.zeros(0, dtype=np.int64)
+    dims = min(s.shape[1], 2)
+    cell = tol * (1.0 + 1e-9)
+    keys = np.zeros((n, 2), dtype=np.int64)
+    span = float(np.max(np.abs(s[:, :dims])))
+    if cell > 0 and span / cell < 1e15:
+        keys[:, :dims] = np.floor(s[:, :dims] / cell)
+    # else: cells too fine for int64, one cell: every sample is compared with every representative
+    return _births_kernel(np.ascontiguousarray(s, dtype=float), keys, tol * tol)
 
 
 def count_clusters(samples, tolerance: float) -> int:
@@ -170,7 +230,8 @@ def _periodicity(s, tol, max_period):
     ``(None, "")`` if there is no such p."""
     n = s.shape[0]
     for p in range(1, max_period + 1):
-        err = np.linalg.norm(s[p:] - s[:-p], axis=1)
+        diff = s[p:] - s[:-p]
+        err = np.sqrt(np.einsum("ij,ij->i", diff, diff))
         if np.max(err) <= tol and not np.any(_cluster_births(s, tol) >= n // 2):
             return p, "settled"
         if _decays(err):
@@ -184,6 +245,19 @@ def _principal_series(s):
         return c[:, 0]
     _, _, vt = np.linalg.svd(c, full_matrices=False)
     return c @ vt[0]
+
+
+#: Longest period searched by default (and at most ``n // 3``): the search costs O(n) per period.
+DEFAULT_MAX_PERIOD = 200
+#: The neighbour and 0-1 tests read at most the last this many samples (their cost grows as n^2).
+LONG_SERIES_WINDOW = 2000
+
+
+def _window(s, d):
+    """The last samples the quadratic tests read: at most :data:`LONG_SERIES_WINDOW`, and at most
+    2^23 / d for the (w, w, d) distance array of the neighbour test (64 MiB)."""
+    w = min(LONG_SERIES_WINDOW, max(64, int((2 ** 23 / max(d, 1)) ** 0.5)))
+    return s[-w:]
 
 
 def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period: int = None,
@@ -201,7 +275,8 @@ def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period
     rtol : float
         Tolerance relative to ``scale`` for "the same point" (default 1e-3), in (0, 1).
     max_period : int, optional
-        Longest period searched; default ``n // 3`` (a period must repeat three times).
+        Longest period searched; default ``min(n // 3, DEFAULT_MAX_PERIOD)`` (a period must
+        repeat three times; 200).
     min_samples : int
         Fewer samples give ``"indeterminate"`` (>= horizon + 8).
     horizon : int
@@ -214,6 +289,15 @@ def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period
     Returns
     -------
     MotionClass
+
+    Notes
+    -----
+    The verdict does not depend on the units: the samples are rescaled by a power of
+    two (exactly) before any distance is computed, so samples of size 1e160 or 1e-170
+    are read as samples of size 1. Memory is O(n) and time near-linear in ``n``: the
+    cluster count uses a grid, the period search stops at ``DEFAULT_MAX_PERIOD``, and
+    the neighbour and 0-1 tests read the last :data:`LONG_SERIES_WINDOW` samples (all
+    of them below that).
 
     Examples
     --------
@@ -229,19 +313,25 @@ def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period
     horizon = _checks.integer("horizon", horizon, minimum=2)
     min_samples = _checks.integer("min_samples", min_samples, minimum=horizon + 8)
     n = s.shape[0]
+    # exact rescaling by a power of two: no overflow or underflow in the distances below
+    exponent = int(np.frexp(np.max(np.abs(s), initial=0.0))[1])
+    s = np.ldexp(s, -exponent)
     centred = np.linalg.norm(s - np.mean(s, axis=0), axis=1) if n else np.zeros(0)
     if scale is None:
-        scale = float(max(np.max(np.linalg.norm(s, axis=1), initial=0.0), np.max(centred, initial=0.0)))
+        scale_s = float(max(np.max(np.linalg.norm(s, axis=1), initial=0.0), np.max(centred, initial=0.0)))
+        scale = float(np.ldexp(scale_s, exponent))
     else:
         scale = _checks.positive("scale", scale)
-    tol = rtol * scale
-    base = dict(n_samples=n, scale=scale, tolerance=tol)
+        scale_s = float(np.ldexp(scale, -exponent))
+    tol = rtol * scale_s
+    base = dict(n_samples=n, scale=scale, tolerance=rtol * scale)
     if n < min_samples:
         return MotionClass("indeterminate", reason=f"too few samples ({n} < {min_samples})", **base)
-    if scale == 0.0:
+    if scale_s == 0.0:
         return MotionClass("periodic", 1, n_clusters=1, cluster_counts=(1, 1, 1),
                            reason="all samples are zero", **base)
-    max_period = n // 3 if max_period is None else _checks.integer("max_period", max_period, 1, n // 2)
+    max_period = min(n // 3, DEFAULT_MAX_PERIOD) if max_period is None else \
+        _checks.integer("max_period", max_period, 1, n // 2)
 
     period, status = _periodicity(s, tol, max_period)
     births = _cluster_births(s, tol)
@@ -257,9 +347,10 @@ def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period
         return MotionClass("indeterminate", reason=f"still settling: the recurrence error at {period} decays "
                            "but is large at the end of the sample; lengthen discard", **base)
 
-    K = zero_one_test(_principal_series(s)).K
+    recent = _window(s, s.shape[1])
+    K = zero_one_test(_principal_series(recent)).K
     try:
-        nd = neighbour_divergence(s, horizon=horizon, floor=1e-9 * scale)
+        nd = neighbour_divergence(recent, horizon=horizon, floor=1e-9 * scale_s)
     except ValueError:
         return MotionClass("indeterminate", zero_one=K, reason="too few distinct neighbour pairs", **base)
     base.update(zero_one=K, divergence=nd.rate, neighbour_rank=nd.rank)
