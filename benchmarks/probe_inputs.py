@@ -155,6 +155,11 @@ INPUTS = [
     ("H=1e6", lambda: sim(H=1e6), "H", None),
     ("gravity=1e6", lambda: sim(t3(gravity=1e6)), "gravity", None),
     ("speed=1e7", lambda: sim(speed=1e7), "speed", None),
+    ("eccentricity=1e-2 at 2e4 rad/s", lambda: sim(t3(eccentricity=1e-2), speed=2e4), "eccentricity", None),
+    ("H=100 on soft supports", lambda: sim(t3(support_stiffness=1e4), H=100.0), "H", None),
+    ("gravity=1000 on soft supports", lambda: sim(t3(support_stiffness=1e4, gravity=1000.0)), "gravity", None),
+    ("table1 eccentricity=1e-2 at 2e4 rad/s", lambda: sim(rl.paper_rotor("table1", eccentricity=1e-2),
+                                                           speed=2e4), "eccentricity", None),
     # classify_motion
     ("classify_motion x 1e160", lambda: rl.classify_motion(circle(scale=1e160)), "samples", _is_quasi),
     ("classify_motion x 1e-170", lambda: rl.classify_motion(circle(scale=1e-170)), "samples", _is_quasi),

@@ -123,23 +123,38 @@ def driving_load(eom) -> str:
     return max(loads, key=loads.get)
 
 
-def check_race_gap(eom, q, when: str = ""):
-    """Raise if a ball bearing's shaft-minus-ring displacement in ``q`` exceeds its race gap.
+def displacement_limit(rotor) -> float:
+    """Largest displacement the model describes, m: the widest race gap of the ball bearings
+    (``outer_race_radius - inner_race_radius``), or the shaft's largest outer radius if there are none."""
+    gaps = [b.outer_race_radius - b.inner_race_radius for b in rotor.ball_bearings]
+    return max(gaps) if gaps else max(e.outer_radius for e in rotor.elements)
 
-    The race gap ``outer_race_radius - inner_race_radius`` is where the balls sit: a
-    larger displacement puts the shaft through the balls, outside what the model
-    describes. The message names the bearing and the input that drives the load.
+
+def check_displacement(eom, q, when: str = ""):
+    """Raise if a translation in ``q`` exceeds :func:`displacement_limit`, naming the driving load.
+
+    Beyond the race gap the shaft would pass through the balls (and a shaft bent by more
+    than its radius is outside the beam model): a result there is not a result. Checked
+    for the translations of every shaft node and ring, and for each ball bearing's
+    shaft-minus-ring displacement.
     """
-    for b in eom.rotor.ball_bearings:
-        d = eom.rotor.dofs
-        u = float(np.hypot(q[d.index(b.name, "x")] - q[d.index(b.ring, "x")],
-                           q[d.index(b.name, "y")] - q[d.index(b.ring, "y")]))
-        gap = b.outer_race_radius - b.inner_race_radius
-        if not u <= gap:
-            raise ValueError(
-                f"{b.name}: the shaft moved {u:.3g} m relative to its ring{(' ' + when) if when else ''}, "
-                f"beyond the race gap of {gap:.3g} m (outer_race_radius - inner_race_radius); the model "
-                f"does not hold there. The largest load is {driving_load(eom)}: reduce it.")
+    rotor = eom.rotor
+    limit = displacement_limit(rotor)
+    moves = {}
+    for part in [f"node{i}" for i in range(1, rotor.n_nodes + 1)] + [r.name for r in rotor.rings]:
+        ix, iy = rotor.dofs.index(part, "x"), rotor.dofs.index(part, "y")
+        moves[part] = float(np.hypot(q[ix], q[iy]))
+    for b in rotor.ball_bearings:
+        d = rotor.dofs
+        moves[f"{b.name} (shaft minus ring)"] = float(np.hypot(
+            q[d.index(b.name, "x")] - q[d.index(b.ring, "x")], q[d.index(b.name, "y")] - q[d.index(b.ring, "y")]))
+    part = max(moves, key=moves.get)
+    if not moves[part] <= limit:
+        what = "the race gap (outer_race_radius - inner_race_radius)" if rotor.ball_bearings else \
+            "the shaft's outer radius"
+        raise ValueError(
+            f"{part} moved {moves[part]:.3g} m{(' ' + when) if when else ''}, beyond {what} of {limit:.3g} m: "
+            f"the model does not hold there. The largest load is {driving_load(eom)}: reduce it.")
 
 
 def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: float = None,
@@ -214,7 +229,7 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
         q, it, norm = _newton(residual, tangent, q, force_scale, length_scale)
         total += it
     if np.all(np.isfinite(q)):
-        check_race_gap(eom, q, "in static equilibrium")
+        check_displacement(eom, q, "in static equilibrium")
     if not (np.all(np.isfinite(q)) and norm <= 1e-7 * force_scale):
         raise ConvergenceError(
             f"static equilibrium not found (H={eom.H:g}, speed={eom.speed:g} rad/s): largest "

@@ -21,7 +21,7 @@ import time
 import numpy as np
 
 from . import _checks
-from .equilibrium import ConvergenceError, check_race_gap, static_equilibrium
+from .equilibrium import ConvergenceError, check_displacement, static_equilibrium
 from .loads import equations_of_motion
 from .newmark import RecordPlan, check_newmark_parameters, newmark_reference
 from .newmark_fast import newmark_fast
@@ -136,8 +136,8 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     ValueError
         For inputs out of range (each message names the parameter and its range).
     ValueError
-        When a ball bearing's shaft-minus-ring displacement leaves the race gap (checked
-        at the start and between chunks of the run; the message names the driving load).
+        When a displacement exceeds the race gap (:func:`rotorlab.equilibrium.check_displacement`;
+        checked at the start and between chunks of the run; the message names the driving load).
     ConvergenceError
         When a Newton iteration fails (with the step, time and residual, and the
         ``steps_per_rev`` to try).
@@ -174,7 +174,7 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     plan = RecordPlan(n_steps=n_steps, start=discard * steps_per_rev, decimate=decimate,
                       steps_per_rev=steps_per_rev, first_rev=discard, dofs=tuple(int(k) for k in dofs))
     def monitor(q, step):
-        check_race_gap(eom, q, f"at t = {step * dt:.6g} s")
+        check_displacement(eom, q, f"at t = {step * dt:.6g} s")
 
     tic = time.perf_counter()
     try:
