@@ -13,6 +13,13 @@ Measures, as medians of repeats on this machine:
   2 cores (:func:`rotorlab.bifurcation`, no cache; ``--quick`` runs 41 speeds and scales by 81/41);
 * ``slider_seconds``         - one slider update after the first call: a parameter changed, 100
   revolutions, then the orbit, the Poincare section and the spectrum;
+* ``chunk_overhead_percent`` - the cost of running the kernel in chunks of revolutions (issue 14): the
+  fixed cost of one chunk (``us_per_chunk``: a kernel call that runs no step, best of 5 x 2000) over
+  the time of one default chunk (``chunk_seconds``, ``CHUNK_STEPS`` steps); and, directly, a run of
+  ``chunk_run_revolutions`` in default chunks against the same run unbroken, medians of interleaved
+  repeats (``chunk_overhead_direct_percent``: noisier on a shared machine);
+* ``interrupt_latency_seconds`` - SIGINT sent to ``simulate(revolutions=40000)`` in a subprocess, until
+  the KeyboardInterrupt reaches the caller of ``simulate`` (in that process);
 * ``first_call_seconds``     - the first ``simulate`` in a fresh Python process, with the compiled
   kernels in the project's numba cache (``first_call_cold_seconds``: with an empty cache, i.e. the
   one-time compilation, full mode only).
@@ -45,7 +52,7 @@ from scipy.integrate import solve_ivp   # noqa: E402
 
 import rotorlab as rl                   # noqa: E402
 from rotorlab.newmark import RecordPlan, initial_acceleration, newmark_reference   # noqa: E402
-from rotorlab.newmark_fast import newmark_fast                                    # noqa: E402
+from rotorlab.newmark_fast import CHUNK_STEPS, newmark_fast                       # noqa: E402
 
 SPEED, H, SPR = 1000.0, 0.4, 256
 
@@ -192,6 +199,76 @@ def slider_seconds(rotor, repeats):
     return median_time(update, repeats)
 
 
+def empty_chunk_us(eom, q0, v0, dt, calls=2000):
+    """Fixed cost of one chunk, us: a call of the compiled kernel that runs no step (dispatch of its
+    arguments, its work arrays, the ball-angle reset), plus the Python loop of ``newmark_fast``."""
+    from rotorlab.newmark import NEWTON_MAX_ITER, NEWTON_RTOL
+    from rotorlab.newmark_fast import newmark_kernel, prepare
+
+    p = prepare(eom, dt, 0.25, 0.5, SPR)
+    nb = len(eom.contacts)
+    q, v = q0.copy(), v0.copy()
+    a = initial_acceleration(eom, q, v, np.zeros(nb))
+    rec = np.empty((1, 2))
+    F = [np.zeros(2 * nb) for _ in range(3)]
+    counters = np.zeros(2, dtype=np.int64)
+    dofs = np.array([4, 5], dtype=np.int64)
+
+    def call():
+        for _ in range(calls):
+            out = newmark_kernel(q, v, a, p["A"], p["g"], p["uc"], p["us"], p["W"], p["Wuu"], p["shaft"],
+                                 p["ring"], p["n_balls"], p["stiffness"], p["clearance"], np.zeros(nb),
+                                 p["cage_speed"], p["cos_tab"], p["sin_tab"], dt, 0.25, 0.5, SPR, SPR, SPR,
+                                 dofs, 0, 1, 0, rec, rec, rec, rec, NEWTON_RTOL, NEWTON_MAX_ITER, *F, counters)
+            min(out[1], 10 ** 9)
+    call()
+    return min(timings(call, 5)) / calls * 1e6
+
+
+def chunk_overhead(eom, q0, v0, dt, revolutions, repeats):
+    """Fixed cost per chunk (us) and the overhead of the default chunks, derived and direct (%)."""
+    plan = RecordPlan(n_steps=revolutions * SPR, start=0, decimate=1, steps_per_rev=SPR, first_rev=0,
+                      dofs=(4, 5))
+
+    def run(chunk):
+        return lambda: newmark_fast(eom, q0, v0, 0.0, dt, plan, chunk_revolutions=chunk)
+
+    unbroken, default = [], []
+    run(None)()
+    for _ in range(repeats):              # interleaved, so that a change of machine load hits both
+        unbroken += timings(run(revolutions), 1)
+        default += timings(run(None), 1)
+    t_unbroken, t_default = statistics.median(unbroken), statistics.median(default)
+    us_per_chunk = empty_chunk_us(eom, q0, v0, dt)
+    chunk_revs = max(1, CHUNK_STEPS // SPR)
+    chunk_seconds = min(unbroken) / plan.n_steps * SPR * chunk_revs
+    return {"us_per_chunk": us_per_chunk, "chunk_seconds": chunk_seconds,
+            "chunk_overhead_percent": 100 * us_per_chunk * 1e-6 / chunk_seconds,
+            "chunk_overhead_direct_percent": 100 * (t_default / t_unbroken - 1.0),
+            "chunk_run_revolutions": revolutions, "chunk_revolutions_default": chunk_revs}
+
+
+def interrupt_latency_seconds(cache_dir):
+    """Seconds from SIGINT to the end of a process busy in ``simulate(revolutions=40000)``."""
+    import signal
+
+    code = ("import time, rotorlab as rl; r = rl.paper_rotor('table3'); "
+            "rl.simulate(r, 1000.0, revolutions=3, discard=0); print('ready', flush=True)\n"
+            "try:\n    rl.simulate(r, 1000.0, H=0.4, revolutions=40000, discard=39990)\n"
+            "except KeyboardInterrupt:\n    print(repr(time.time()), flush=True); raise")
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache_dir))
+    proc = subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    proc.stdout.readline()
+    time.sleep(2.0)                       # well inside the run (about 10 s of work)
+    t = time.time()
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    if "KeyboardInterrupt" not in err or not out.strip():
+        raise RuntimeError(f"the run did not stop with KeyboardInterrupt: {err[-300:]}")
+    return float(out.strip().splitlines()[-1]) - t
+
+
 def first_call_seconds(cache_dir):
     code = ("import time, json; t0 = time.perf_counter(); import rotorlab as rl; t1 = time.perf_counter(); "
             "rl.simulate(rl.paper_rotor('table3'), 1000.0, revolutions=2, discard=0); "
@@ -227,6 +304,8 @@ def main(argv=None):
     res["sweep_seconds"] = sweep_seconds(rotor, n_sweep, 300, 200) * 81 / n_sweep
     res["sweep_speeds_measured"] = n_sweep
     res["slider_seconds"] = slider_seconds(rotor, 3 if quick else 7)
+    res.update(chunk_overhead(eom, q0, v0, dt, 400 if quick else 2000, 3 if quick else 5))
+    res["interrupt_latency_seconds"] = interrupt_latency_seconds(os.environ["NUMBA_CACHE_DIR"])
     warm = first_call_seconds(os.environ["NUMBA_CACHE_DIR"])
     res["import_seconds"] = warm["import"]
     res["first_call_seconds"] = warm["first_call"]
@@ -255,6 +334,10 @@ def main(argv=None):
     print(f"  sweep 81 x 300 rev   {res['sweep_seconds']:10.2f} s (2 cores"
           f"{'; 41 speeds measured, scaled' if quick else ''})")
     print(f"  slider update        {res['slider_seconds']:10.3f} s")
+    print(f"  chunks               {res['chunk_overhead_percent']:10.3f} % overhead "
+          f"({res['us_per_chunk']:.1f} us per chunk of {res['chunk_revolutions_default']} rev, "
+          f"{res['chunk_seconds']:.3f} s; direct comparison {res['chunk_overhead_direct_percent']:+.2f} %)")
+    print(f"  Ctrl-C latency       {res['interrupt_latency_seconds']:10.3f} s")
     print(f"  first call           {res['first_call_seconds']:10.2f} s (warm cache; import "
           f"{res['import_seconds']:.2f} s)")
     if "first_call_cold_seconds" in res:
