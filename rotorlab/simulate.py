@@ -32,7 +32,7 @@ MIN_STEPS_PER_REV = 16
 #: Fewest steps per varying-compliance period (``2 pi / (N_b omega_cage)``) accepted.
 MIN_STEPS_PER_VC_PERIOD = 8
 #: Largest record :func:`simulate` allocates, bytes (2 GiB). The record costs
-#: ``16 * n_dofs * (steps_per_rev // decimate + 1)`` bytes per recorded revolution
+#: ``16 * n_dofs * (steps_per_rev / decimate + 1)`` bytes per recorded revolution
 #: (displacements and velocities, float64): 112.4 KiB for all 28 DOFs of the paper's
 #: rotor at 256 steps, i.e. about 18 600 revolutions within the limit.
 MAX_RECORD_BYTES = 2 << 30
@@ -77,7 +77,7 @@ def _record_dofs(rotor, record):
 
 def _check_record_size(revolutions, discard, steps_per_rev, decimate, n_dofs):
     recorded = revolutions - discard
-    size = 16 * n_dofs * (recorded * steps_per_rev // decimate + recorded)
+    size = 16 * n_dofs * (-(-recorded * steps_per_rev // decimate) + recorded)
     if size > MAX_RECORD_BYTES:
         raise ValueError(
             f"the record of {recorded} revolutions (revolutions - discard) x {n_dofs} DOFs would take "
@@ -116,7 +116,7 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
         (cage angle 0), at rest.
     record : list of str, optional
         Parts to keep (all their directions); default all parts. The record costs
-        ``16 n_dofs (steps_per_rev // decimate + 1)`` bytes per revolution after
+        ``16 n_dofs (steps_per_rev / decimate + 1)`` bytes per revolution after
         ``discard`` (112.4 KiB for all 28 DOFs at 256 steps); above
         :data:`MAX_RECORD_BYTES` (2 GiB) the run is refused.
     decimate : int
