@@ -3,7 +3,7 @@
 Each case ends as one of
 
 * ``clear``  - the expected error (a ``ValueError``, or a ``ConvergenceError`` for solver
-  failures) whose message names the expected parameter; or a correct result where the
+  failures) whose message names the expected parameter, or a warning that names it; or a correct result where the
   case is a legitimate request (a sweep over ``damping_ratios``, a classification);
   or, for a cache fault, the correct arrays (recomputed or loaded) with at most a warning;
 * ``unclear`` - an error whose message does not name the parameter, or of another type;
@@ -11,8 +11,10 @@ Each case ends as one of
 * ``crash``  - a cache fault that raised;
 * ``hang``   - no answer within the time limit (``--timeout``, default 30 s).
 
-It is not a test (the tests are in ``tests/test_reliability.py``); it prints the counts
-before and after a change. Usage::
+It is not a test: the bad inputs are the table ``BAD_INPUTS`` of ``tests/test_reliability.py``
+(which asserts each of them), plus four requests that must succeed and the cache faults below.
+It prints the counts, and runs on older code too (``PYTHONPATH=/path/to/old/checkout``), which
+is how the "before" counts are measured. Usage::
 
     python benchmarks/probe_inputs.py            # table and counts
     python benchmarks/probe_inputs.py --json     # counts as one JSON line
@@ -39,10 +41,13 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 import numpy as np          # noqa: E402
 
 import rotorlab as rl       # noqa: E402
-from rotorlab import cache as cache_module   # noqa: E402
-from rotorlab.equilibrium import ConvergenceError   # noqa: E402
 
-SHORT = dict(revolutions=20, discard=10)
+sys.path.insert(0, str(ROOT / "tests"))
+from test_reliability import BAD_INPUTS, circle, sweep, t3   # noqa: E402
+
+
+def _is_quasi(m):
+    return m.kind == "quasi-periodic"
 
 
 class Timeout(Exception):
@@ -53,129 +58,16 @@ def _alarm(signum, frame):
     raise Timeout()
 
 
-def t3(**kw):
-    return rl.paper_rotor("table3", **kw)
-
-
-def sim(rotor=None, speed=1000.0, **kw):
-    kw = {**SHORT, **kw}
-    return rl.simulate(t3() if rotor is None else rotor, speed, **kw)
-
-
-def circle(n=200, scale=1.0):
-    k = np.arange(n)
-    return scale * np.c_[np.cos(2.4 * k), np.sin(2.4 * k)]
-
-
-def _sweep(**kw):
-    args = dict(revolutions=40, discard=20, cache=False, n_jobs=1, progress=False)
-    args.update(kw)
-    return rl.bifurcation(args.pop("rotor", t3()), args.pop("parameter"), args.pop("values"), **args)
-
-
-def _is_quasi(m):
-    return m.kind == "quasi-periodic"
-
-
-# (case, call, parameter the message must name, check of a returned result or None = any result is silent)
-INPUTS = [
-    # booleans where numbers are expected
-    ("clearance=True", lambda: t3(clearance=True), "clearance", None),
-    ("ring_mass=True", lambda: t3(ring_mass=True), "ring_mass", None),
-    ("support_stiffness=True", lambda: t3(support_stiffness=True), "support_stiffness", None),
-    ("contact_stiffness=True", lambda: t3(contact_stiffness=True), "contact_stiffness", None),
-    ("eccentricity=True", lambda: t3(eccentricity=True), "eccentricity", None),
-    ("gravity=True", lambda: t3(gravity=True), "gravity", None),
-    ("density=True", lambda: t3(density=True), "density", None),
-    ("n_balls=True", lambda: t3(n_balls=True), "n_balls", None),
-    ("simulate speed=True", lambda: sim(speed=True), "speed", None),
-    ("simulate H=True", lambda: sim(H=True), "H", None),
-    ("simulate revolutions=True", lambda: sim(revolutions=True), "revolutions", None),
-    ("Disc(mass=True)", lambda: rl.Disc(2, True, 0.1), "mass", None),
-    # flags
-    ('shaft_weight="no"', lambda: t3(shaft_weight="no"), "shaft_weight", None),
-    ("shaft_weight=None", lambda: t3(shaft_weight=None), "shaft_weight", None),
-    ("shaft_weight=nan", lambda: t3(shaft_weight=float("nan")), "shaft_weight", None),
-    ("shaft_weight=inf", lambda: t3(shaft_weight=float("inf")), "shaft_weight", None),
-    ("shaft_weight=1", lambda: t3(shaft_weight=1), "shaft_weight", None),
-    ('maneuver_on_shaft="no"', lambda: sim(maneuver_on_shaft="no"), "maneuver_on_shaft", None),
-    ('bifurcation lyapunov="no"', lambda: _sweep(parameter="speed", values=[900.0, 1000.0],
-                                                 lyapunov="no"), "lyapunov", None),
-    ('bifurcation progress="no"', lambda: _sweep(parameter="speed", values=[900.0, 1000.0],
-                                                 progress="no"), "progress", None),
-    # integer-valued floats, odd shapes, None, wrong types
-    ("disc_nodes=(2.0, 5.0)", lambda: sim(t3(disc_nodes=(2.0, 5.0))), "disc_nodes", None),
-    ("bearing_nodes=(1.0, 6.0)", lambda: sim(t3(bearing_nodes=(1.0, 6.0))), "bearing_nodes", None),
-    ("bearing_nodes=(1, 1)", lambda: sim(t3(bearing_nodes=(1, 1))), "bearing_nodes", None),
-    ("disc_nodes=(2, 9)", lambda: t3(disc_nodes=(2, 9)), "disc_nodes", None),
-    ('disc_nodes="25"', lambda: t3(disc_nodes="25"), "disc_nodes", None),
-    ("element_lengths=None", lambda: t3(element_lengths=None), "element_lengths", None),
-    ("element_lengths=0.5", lambda: t3(element_lengths=0.5), "element_lengths", None),
-    ('element_lengths=(0.1, "a")', lambda: t3(element_lengths=(0.1, "a", 0.1, 0.1, 0.1)),
-     "element_lengths", None),
-    ("damping_ratios=None", lambda: t3(damping_ratios=None), "damping_ratios", None),
-    ("damping_ratios=0.02", lambda: t3(damping_ratios=0.02), "damping_ratios", None),
-    ("eccentricity=(1e-5,)", lambda: t3(eccentricity=(1e-5,)), "eccentricity", None),
-    ("record=123", lambda: sim(record=123), "record", None),
-    ('record="nothing"', lambda: sim(record="nothing"), "record", None),
-    ("critical_speeds(speed_range=500)", lambda: rl.critical_speeds(rl.paper_rotor("table1"), 500),
-     "speed_range", None),
-    ("critical_speeds(speed_range=(900, 100))",
-     lambda: rl.critical_speeds(rl.paper_rotor("table1"), (900.0, 100.0)), "speed_range", None),
-    ('simulate("rotor")', lambda: rl.simulate("rotor", 1000.0), "rotor", None),
-    ("simulate(None)", lambda: rl.simulate(None, 1000.0), "rotor", None),
-    ('modal("rotor")', lambda: rl.modal("rotor"), "rotor", None),
-    ("modal(None)", lambda: rl.modal(None), "rotor", None),
-    ("static_equilibrium(None)", lambda: rl.static_equilibrium(None), "rotor", None),
-    ('static_equilibrium("x")', lambda: rl.static_equilibrium("x"), "rotor", None),
-    ('bifurcation("rotor")', lambda: rl.bifurcation("rotor", "speed", [1.0, 2.0]), "rotor", None),
-    ("bifurcation(None)", lambda: rl.bifurcation(None, "speed", [1.0, 2.0]), "rotor", None),
-    ('simulate(initial_state="x")', lambda: sim(initial_state="x"), "initial_state", None),
-    # huge finite values
-    ("support_stiffness=1e300", lambda: rl.modal(t3(support_stiffness=1e300)), "support_stiffness", None),
-    ("table1 support_stiffness=1e300", lambda: rl.modal(rl.paper_rotor("table1", support_stiffness=1e300)),
-     "support_stiffness", None),
-    ("density=1e300", lambda: t3(density=1e300), "density", None),
-    ("youngs_modulus=1e300", lambda: t3(youngs_modulus=1e300), "youngs_modulus", None),
-    ("element_lengths[0]=1e300", lambda: t3(element_lengths=(1e300, 0.2, 0.15, 0.05, 0.1)),
-     "element_lengths", None),
-    ("shaft_radius=1e300", lambda: t3(shaft_radius=1e300), "shaft_radius", None),
-    ("disc_masses[0]=1e300", lambda: sim(t3(disc_masses=(1e300, 20.0))), "disc_masses", None),
-    ("ring_mass=1e300", lambda: sim(t3(ring_mass=1e300)), "ring_mass", None),
-    ("gravity=1e300", lambda: sim(t3(gravity=1e300)), "gravity", None),
-    ("contact_stiffness=1e300", lambda: sim(t3(contact_stiffness=1e300)), "contact_stiffness", None),
-    ("clearance=1.0", lambda: t3(clearance=1.0), "clearance", None),
-    ("n_balls=10**6", lambda: t3(n_balls=10**6), "n_balls", None),
-    ("support_damping=1e300", lambda: sim(t3(support_damping=1e300)), "support_damping", None),
-    ("diametral_inertias[0]=1e300", lambda: sim(t3(diametral_inertias=(1e300, 0.2))), "diametral_inertias",
-     None),
-    ("yaw_rate=1e300", lambda: sim(t3(yaw_rate=1e300), H=0.4), "yaw_rate", None),
-    # physically absurd results
-    ("eccentricity=1.0", lambda: sim(t3(eccentricity=1.0)), "eccentricity", None),
-    ("H=1e6", lambda: sim(H=1e6), "H", None),
-    ("gravity=1e6", lambda: sim(t3(gravity=1e6)), "gravity", None),
-    ("speed=1e7", lambda: sim(speed=1e7), "speed", None),
-    ("eccentricity=1e-2 at 2e4 rad/s", lambda: sim(t3(eccentricity=1e-2), speed=2e4), "eccentricity", None),
-    ("H=100 on soft supports", lambda: sim(t3(support_stiffness=1e4), H=100.0), "H", None),
-    ("gravity=1000 on soft supports", lambda: sim(t3(support_stiffness=1e4, gravity=1000.0)), "gravity", None),
-    ("table1 eccentricity=1e-2 at 2e4 rad/s", lambda: sim(rl.paper_rotor("table1", eccentricity=1e-2),
-                                                           speed=2e4), "eccentricity", None),
-    # classify_motion
-    ("classify_motion x 1e160", lambda: rl.classify_motion(circle(scale=1e160)), "samples", _is_quasi),
-    ("classify_motion x 1e-170", lambda: rl.classify_motion(circle(scale=1e-170)), "samples", _is_quasi),
-    ("classify_motion complex", lambda: rl.classify_motion(circle() * (1 + 1j)), "samples", None),
-    ("classify_motion 3-D", lambda: rl.classify_motion(np.zeros((50, 2, 2))), "samples", None),
+# (case, call, parameter the message must name, expected error or None, check of a returned result):
+# the bad inputs of tests/test_reliability.py, where any returned result is silent, and requests
+# that must give a correct result
+INPUTS = [(case, call, name, error, None) for case, call, name, error in BAD_INPUTS] + [
+    ("classify_motion x 1e160", lambda: rl.classify_motion(circle(scale=1e160)), "samples", None, _is_quasi),
+    ("classify_motion x 1e-170", lambda: rl.classify_motion(circle(scale=1e-170)), "samples", None, _is_quasi),
     ("classify_motion n = 1e5", lambda: rl.classify_motion(
-        np.random.default_rng(1).standard_normal((100_000, 2))), "samples", lambda m: m.kind != "periodic"),
-    # low speed, divergence, sweeps
-    ("simulate at 1.5 rad/s", lambda: sim(speed=1.5, revolutions=3, discard=1), "steps_per_rev",
-     lambda r: True),
-    ("diverging sweep point", lambda: _sweep(parameter="speed", values=[1.5, 2.0], revolutions=20, discard=4),
-     "speed = 1.5", lambda r: True),
-    ("sweep damping_ratios", lambda: _sweep(parameter="damping_ratios", values=[0.02, 0.05], speed=1000.0),
-     "damping_ratios", lambda b: len(b.values) == 2),
-    ("simulate revolutions=10**6", lambda: sim(revolutions=10**6), "revolutions", None),
-    ("n_jobs=0", lambda: _sweep(parameter="speed", values=[900.0, 1000.0], n_jobs=0), "n_jobs", None),
+        np.random.default_rng(1).standard_normal((100_000, 2))), "samples", None, lambda m: m.kind != "periodic"),
+    ("sweep damping_ratios", lambda: sweep(parameter="damping_ratios", values=[0.02, 0.05], speed=1000.0),
+     "damping_ratios", None, lambda b: len(b.values) == 2),
 ]
 
 
@@ -406,7 +298,7 @@ FAULTS = [(f.__name__[6:], f) for f in (
     fault_npz_is_directory, fault_torn_reads, fault_stale_tmp, fault_versions_in_key)]
 
 
-def run_input(call, name, check, timeout):
+def run_input(call, name, error, check, timeout):
     signal.signal(signal.SIGALRM, _alarm)
     signal.alarm(timeout)
     try:
@@ -415,11 +307,9 @@ def run_input(call, name, check, timeout):
             result = call()
     except Timeout:
         return "hang", "no answer"
-    except (ValueError, ConvergenceError) as exc:
-        msg = str(exc)
-        return ("clear" if name in msg else "unclear"), f"{type(exc).__name__}: {msg[:150]}"
-    except BaseException as exc:  # noqa: BLE001
-        return "unclear", f"{type(exc).__name__}: {str(exc)[:150]}"
+    except Exception as exc:  # noqa: BLE001
+        msg = f"{type(exc).__name__}: {str(exc)[:150]}"
+        return ("clear" if error is not None and isinstance(exc, error) and name in str(exc) else "unclear"), msg
     finally:
         signal.alarm(0)
     named = [str(w.message) for w in caught if name in str(w.message)]
@@ -453,9 +343,9 @@ def main():
     kinds = ("clear", "unclear", "silent", "crash", "hang")
     counts = {"inputs": dict.fromkeys(kinds, 0), "faults": dict.fromkeys(kinds, 0)}
     tic = time.perf_counter()
-    for case, call, name, check in INPUTS:
+    for case, call, name, error, check in INPUTS:
         t = time.perf_counter()
-        outcome, detail = run_input(call, name, check, args.timeout)
+        outcome, detail = run_input(call, name, error, check, args.timeout)
         counts["inputs"][outcome] += 1
         if not args.json:
             print(f"{outcome:8s} {time.perf_counter() - t:6.2f} s  {case:40s} {detail}", flush=True)

@@ -2,7 +2,8 @@
 
 * ``BAD_INPUTS``: (case, call, parameter the message must name, expected error) - each call
   must raise that error, naming the parameter (``benchmarks/probe_inputs.py`` counts the
-  same table before and after a change);
+  same table before and after a change, so this module imports only names that existed
+  before issue 14 at its top);
 * cache faults as fixtures: an entry edited as a forger would (valid zip and JSON, our
   checksum untouched), a directory where the file should be, a cache that refuses writes;
   and two writers with one reader on one key (0 torn reads);
@@ -32,7 +33,6 @@ import rotorlab as rl
 from rotorlab import cache as cache_module
 from rotorlab import sweeps
 from rotorlab.cache import Cache, CacheWarning
-from rotorlab.classify import _cluster_births, cluster_births_reference
 from rotorlab.equilibrium import ConvergenceError
 from rotorlab.loads import equations_of_motion
 from rotorlab.newmark import RecordPlan
@@ -205,6 +205,8 @@ def test_classification_does_not_depend_on_the_units(factor):
 @pytest.mark.parametrize("dims", [1, 2, 5])
 @pytest.mark.parametrize("tol", [1e-3, 0.05, 0.7])
 def test_grid_clusters_agree_with_the_reference(dims, tol):
+    from rotorlab.classify import _cluster_births, cluster_births_reference
+
     s = np.random.default_rng(dims).standard_normal((1500, dims))
     s[::3] = s[0]                                               # repeated points too
     assert np.array_equal(_cluster_births(s, tol), cluster_births_reference(s, tol))
