@@ -120,25 +120,31 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
 
 
 def _die_with_parent(parent_pid: int):
-    """In a worker process: ask Linux to end this process when its parent dies (``PR_SET_PDEATHSIG``).
+    """In a loky worker: end this process when the sweep's process dies (Linux ``PR_SET_PDEATHSIG``).
 
     joblib's loky workers otherwise outlive a killed sweep until their idle timeout
-    (minutes). Only a direct child of the sweep's process (``parent_pid``) asks, so
-    the sweep's own process, threads and remote (dask) workers are left alone.
+    (minutes). Only a loky worker started by the sweep's process (``parent_pid``) asks;
+    the sweep's own process, threads and remote (dask) workers are left alone. A worker
+    that finds its parent already gone exits at once.
     """
     global _DEATH_SIGNAL_SET
-    if _DEATH_SIGNAL_SET or not sys.platform.startswith("linux") or os.getppid() != parent_pid:
+    import multiprocessing
+
+    if _DEATH_SIGNAL_SET or not sys.platform.startswith("linux") or os.getpid() == parent_pid or \
+            not multiprocessing.current_process().name.startswith("LokyProcess"):
         return
+    if os.getppid() != parent_pid:                          # the sweep died before this job arrived
+        os._exit(1)
     _DEATH_SIGNAL_SET = True
     try:
         import ctypes
         import signal
 
         ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM), 0, 0, 0)   # PR_SET_PDEATHSIG = 1
-        if os.getppid() != parent_pid:                       # the parent died before we asked
-            os._exit(1)
     except (OSError, AttributeError):
-        pass
+        return
+    if os.getppid() != parent_pid:                          # it died while we asked
+        os._exit(1)
 
 
 _DEATH_SIGNAL_SET = False

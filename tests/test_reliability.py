@@ -307,7 +307,7 @@ def child(parent):
     sweeps._die_with_parent(parent)
     time.sleep(600)
 if __name__ == "__main__":
-    p = mp.get_context("fork").Process(target=child, args=(os.getpid(),))
+    p = mp.get_context("fork").Process(target=child, args=(os.getpid(),), name="LokyProcess-1")
     p.start()
     print(p.pid, flush=True)
     time.sleep(600)
@@ -315,6 +315,7 @@ if __name__ == "__main__":
 
 
 def test_worker_ends_when_its_parent_is_killed():
+    """The mechanism, on a child named as a loky worker (the full loky case: see the report of issue 14)."""
     if not sys.platform.startswith("linux"):
         pytest.skip("PR_SET_PDEATHSIG is Linux only")
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
