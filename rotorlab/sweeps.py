@@ -266,6 +266,11 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
             raise ValueError("values of 'speed' must be > 0 rad/s")
     elif speed is None:
         raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
+    for v in vals.tolist():              # every value checked before any is computed
+        try:
+            _checks.plausible(parameter, v) if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
+        except ValueError as exc:
+            raise ValueError(f"values: {parameter} = {v!r} is not allowed: {exc}") from None
     settings = dict(
         H=None if parameter == "H" else _checks.finite("H", H),
         speed=None if parameter == "speed" else _checks.positive("speed", speed, "rad/s"),

@@ -154,6 +154,9 @@ BAD_INPUTS = [
      "speed = 1.5", ConvergenceError),
     ("simulate revolutions=10**6", lambda: sim(revolutions=10**6), "revolutions", V),
     ("n_jobs=0", lambda: sweep(parameter="speed", values=[900.0, 1000.0], n_jobs=0), "n_jobs", V),
+    ("sweep clearance to 1 m", lambda: sweep(parameter="clearance", values=[1e-5, 1.0], speed=1000.0),
+     "clearance = 1.0", V),
+    ("sweep speed to 1e6", lambda: sweep(parameter="speed", values=[1e3, 1e6]), "speed = 1000000.0", V),
 ]
 
 
