@@ -94,7 +94,7 @@ _PER_DISC = {"disc_masses": "mass", "diametral_inertias": "diametral_inertia",
              "polar_inertias": "polar_inertia", "eccentricity": "eccentricity", "eccentricity_phases": None}
 
 
-def _checked(name: str, p: dict) -> dict:
+def _checked(p: dict) -> dict:
     """Every preset value checked under its own name, before any part is built."""
     p = dict(p)
     for key, quantity in _SCALARS.items():
@@ -168,7 +168,7 @@ def paper_rotor(name: str = "table3", **overrides) -> Rotor:
         raise ValueError(f"unknown override(s) {sorted(unknown)} for preset {name!r}; "
                          f"allowed: {sorted(p)}")
     p.update(overrides)
-    p = _checked(name, p)
+    p = _checked(p)
 
     lengths = p["element_lengths"]
     elements = tuple(ShaftElement(L, p["shaft_radius"], p["shaft_inner_radius"], p["density"],

@@ -156,9 +156,9 @@ def _run_job(simulate, rotor, parameter, settings, job):
     return (job["index"],) + run_chunk(simulate, rotor, parameter, job["values"], settings)
 
 
-def effective_n_jobs(n_jobs: int, n_chunks: int) -> int:
+def effective_n_jobs(n_jobs: int, n_chunks: int, local: bool = True) -> int:
     """Processes a sweep starts: ``n_jobs`` (-1 = all cores, -2 = all but one ...), capped at the
-    number of chunks to compute and the number of cores.
+    number of chunks to compute and, for a ``local`` back end (not a Dask cluster), the cores.
 
     Examples
     --------
@@ -169,8 +169,21 @@ def effective_n_jobs(n_jobs: int, n_chunks: int) -> int:
     n = _checks.integer("n_jobs", n_jobs)
     if n == 0:
         raise ValueError("n_jobs must be a non-zero integer (-1 = all cores)")
+    if not local:                          # a cluster: its workers, at most one per chunk
+        return min(n, n_chunks) if n > 0 else n
     n = n if n > 0 else max(1, cores + 1 + n)
     return max(1, min(n, cores, n_chunks))
+
+
+def _local_backend() -> bool:
+    """Whether joblib's active back end runs on this machine (loky, processes, threads)."""
+    try:
+        from joblib.parallel import get_active_backend
+
+        return type(get_active_backend()[0]).__name__ in (
+            "LokyBackend", "MultiprocessingBackend", "ThreadingBackend", "SequentialBackend")
+    except (ImportError, AttributeError, TypeError):
+        return True
 
 
 def _valid_hit(hit, job, settings) -> bool:
@@ -196,7 +209,8 @@ def _valid_hit(hit, job, settings) -> bool:
 
 def _results(jobs, args, n_jobs):
     """Yield ``(index, arrays, motions)`` as chunks finish (in this process if one at a time)."""
-    n_jobs = effective_n_jobs(n_jobs, len(jobs))
+    if len(jobs) > 1:
+        n_jobs = effective_n_jobs(n_jobs, len(jobs), _local_backend())
     if n_jobs == 1 or len(jobs) <= 1:
         yield from (_run_job(*args, job) for job in jobs)
         return

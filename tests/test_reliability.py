@@ -298,6 +298,8 @@ def test_n_jobs_is_capped_at_chunks_and_cores():
     assert sweeps.effective_n_jobs(-1, 100) == cores
     assert sweeps.effective_n_jobs(1, 100) == 1
     assert sweeps.effective_n_jobs(-2, 100) == max(1, cores - 1)
+    assert sweeps.effective_n_jobs(64, 10, local=False) == 10          # a Dask cluster: not capped at our cores
+    assert sweeps.effective_n_jobs(-1, 10, local=False) == -1
     with pytest.raises(ValueError, match="n_jobs"):
         sweeps.effective_n_jobs(0, 3)
 
