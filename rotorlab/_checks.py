@@ -137,13 +137,13 @@ def node(name: str, value, n_nodes: int = None) -> int:
 #: outside it is rejected when the rotor is built: it would turn into inf or NaN inside the
 #: matrices, or describe no machine this model applies to. The ranges are wide (several
 #: decades around the paper's rotor, wide enough for the limiting cases the tests use: a
-#: nearly massless shaft, nearly rigid bearings).
+#: nearly massless shaft, nearly rigid bearings, a nearly rigid shaft).
 PLAUSIBLE = {
     "length": (1e-4, 10.0, "m"),
     "outer_radius": (1e-4, 2.0, "m"),
     "inner_radius": (0.0, 2.0, "m"),
     "density": (1e-6, 1e6, "kg/m^3"),
-    "youngs_modulus": (1e3, 1e14, "Pa"),
+    "youngs_modulus": (1e3, 1e18, "Pa"),
     "mass": (1e-6, 1e5, "kg"),
     "diametral_inertia": (1e-9, 1e5, "kg m^2"),
     "polar_inertia": (1e-9, 1e5, "kg m^2"),
