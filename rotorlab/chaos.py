@@ -194,7 +194,7 @@ def neighbour_divergence(samples, horizon: int = 4, floor: float = None) -> Neig
 
 @dataclass(frozen=True)
 class LyapunovEstimate:
-    """Outcome of :func:`largest_lyapunov`.
+    """Outcome of :func:`largest_lyapunov`, with the exponent's uncertainty.
 
     Attributes
     ----------
@@ -204,11 +204,63 @@ class LyapunovEstimate:
         The estimate after each renormalisation interval (to judge convergence).
     interval : float
         Time between renormalisations.
+
+    Notes
+    -----
+    The log growth of each interval, ``g_j = ln(d_j / d_0)``, follows from ``running``,
+    and the estimate is ``S_N / (N T)`` with ``S_k = g_1 + ... + g_k``. Write
+    ``S_k = lambda k T + R_k``. When the growth oscillates (a rotating separation in
+    the plane of a complex pair of exponents, or motion on a torus), ``R_k`` stays
+    bounded and the error of the estimate is at most ``max |R_k| / (N T)``; when it
+    fluctuates at random, ``R_k`` is a random walk whose largest excursion from the
+    straight line through its ends is about ``sigma_g sqrt(N)`` (a Brownian bridge),
+    and the same ratio is about the standard error ``sigma_g / sqrt(N)``. So
+    :meth:`uncertainty` is ``max_k |S_k - (k / N) S_N| / (N T)``, read as one standard
+    error in both cases (a spread over independent segments would overstate a bounded
+    oscillation by ``sqrt`` of the number of segments, and say nothing of its phase).
+    :meth:`drift` compares the exponents of the two halves of the record.
+
+    Examples
+    --------
+    >>> growth = np.r_[np.full(10, -0.2), np.full(10, -0.1)]       # ln(d_j / d_0), interval 1
+    >>> est = LyapunovEstimate(-0.15, np.cumsum(growth) / np.arange(1, 21), 1.0)
+    >>> round(est.uncertainty(), 6)                                  # |S_10 - S_20 / 2| / 20
+    0.025
+    >>> [round(v, 6) for v in est.drift()]
+    [0.1, 0.0]
     """
 
     exponent: float
     running: np.ndarray
     interval: float
+
+    @property
+    def growth(self) -> np.ndarray:
+        """Log growth ``ln(d_j / d_0)`` of each averaged interval."""
+        total = np.asarray(self.running, dtype=float) * np.arange(1, len(self.running) + 1) * self.interval
+        return np.diff(np.r_[0.0, total])
+
+    def uncertainty(self) -> float:
+        """Standard error of ``exponent``: the largest departure of the accumulated log growth
+        from its straight line, over the averaged time (see the notes)."""
+        return _bridge_error(self.growth, self.interval)
+
+    def drift(self) -> tuple:
+        """``(change, standard_error)``: the exponent of the second half of the record less that
+        of the first, and the combined :meth:`uncertainty` of the two (infinite below 8 intervals)."""
+        g = self.growth
+        if g.size < 8:
+            return 0.0, math.inf
+        first, second = g[:g.size // 2], g[g.size - g.size // 2:]
+        change = (np.mean(second) - np.mean(first)) / self.interval
+        return float(change), math.hypot(_bridge_error(first, self.interval), _bridge_error(second, self.interval))
+
+
+def _bridge_error(growth, interval):
+    """``max_k |S_k - (k / N) S_N| / (N T)`` for the log growths ``growth`` (see :class:`LyapunovEstimate`)."""
+    S = np.cumsum(growth)
+    k = np.arange(1, S.size + 1)
+    return float(np.max(np.abs(S - k / S.size * S[-1])) / (S.size * interval))
 
 
 def largest_lyapunov(advance, state, interval: float, n_intervals: int, separation: float = 1e-8,

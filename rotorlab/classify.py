@@ -56,7 +56,10 @@ import numpy as np
 from . import _checks
 from .chaos import neighbour_divergence, zero_one_test
 
-KINDS = ("periodic", "quasi-periodic", "vc-quasi-periodic", "chaotic", "indeterminate")
+#: Every kind of motion, defined here only. ``"unsettled"`` comes from the rotor-level
+#: rule only (:func:`rotorlab.classify_rotor.classify_response`): motion locked to its
+#: forcing (or with a decaying free line) that has not yet reached its steady state.
+KINDS = ("periodic", "quasi-periodic", "vc-quasi-periodic", "chaotic", "indeterminate", "unsettled")
 
 
 @dataclass(frozen=True)
@@ -85,6 +88,19 @@ class MotionClass:
         VC frequency in orders of ``f_r`` and the phase-function residual (rotor only).
     lyapunov : float or None
         Largest Lyapunov exponent per revolution, when computed (rotor only).
+    lyapunov_error : float or None
+        Its standard error per revolution
+        (:meth:`rotorlab.chaos.LyapunovEstimate.uncertainty`; rotor only).
+    free_line, free_line_decay : float or None
+        Order of the strongest spectral line that is no combination ``m f_r + n f_vc``,
+        and its amplitude in the second half of the record over the first (rotor only).
+    transient : bool
+        The evidence says the response is still changing (a decaying free line, a
+        drifting exponent, motion locked to its forcing but not yet periodic or a VC
+        torus): a longer run may change the verdict (rotor only).
+    extension : int
+        Revolutions a sweep ran beyond its ``revolutions`` before this verdict
+        (:func:`rotorlab.bifurcation`, ``max_extension``).
     settling : bool
         Periodic, but still converging: the recurrence error decays over the sample.
     alias_period : int or None
@@ -110,6 +126,11 @@ class MotionClass:
     settling: bool = False
     alias_period: int = None
     reason: str = ""
+    lyapunov_error: float = None
+    free_line: float = None
+    free_line_decay: float = None
+    transient: bool = False
+    extension: int = 0
 
     @property
     def label(self) -> str:

@@ -44,10 +44,25 @@ import numpy as np
 from . import _checks
 from .chaos import rotor_lyapunov
 from .classify import MotionClass, classify_motion
+from .spectrum import amplitude_spectrum, combination_orders
 
 #: A period ``p`` counts as explained by aliasing when a VC torus of the samples'
 #: spread drifts by less than this many clustering tolerances over ``p`` revolutions.
 ALIAS_TOLERANCES = 2.0
+#: Spectral lines below this share of the largest line are not candidate free lines (:func:`free_line`).
+FREE_LINE_THRESHOLD = 0.01
+#: A free line whose amplitude in the second half of the record is below this share of its
+#: amplitude in the first half is decaying: a damped free mode, 20 % or more weaker after half
+#: the record (a steady line keeps its amplitude; see :func:`free_line`).
+FREE_LINE_DECAY = 0.8
+#: ``(z, c)`` of :func:`lyapunov_verdict`: a Lyapunov exponent within ``z`` standard errors of 0 is
+#: consistent with 0; beyond ``c`` standard errors (the margin) it is clearly signed.
+LYAPUNOV_SIGMAS = (2.0, 3.0)
+#: Revolutions of renormalisation before the Lyapunov average starts. The separation turns
+#: into the least stable direction at the rate of the gap to the next exponent, which is small
+#: on the paper's rotor: at 2200 rad/s (clearance 5 um, H = 0) 20, 100 and 200 revolutions of
+#: alignment give -0.0092, -0.0068 and -0.0062 per revolution.
+LYAPUNOV_ALIGN = 200
 
 
 def _spread(points) -> float:
@@ -187,11 +202,137 @@ def classify_strobe(samples, vc_ratio: float = None, scale: float = None, rtol: 
     return _vc_torus(motion, s, vc_ratio, max_vc_period, vc_tolerance)
 
 
+def free_line(resp, part: str, directions=("x", "y"), ratios=(), max_combination: int = 2,
+              max_order: float = 5.0, threshold: float = FREE_LINE_THRESHOLD) -> tuple:
+    """The strongest spectral line of ``part`` that is no combination ``m f_r + n f_vc``, and its decay.
+
+    The continuous record (its last whole revolutions, one per Poincare point) is
+    analysed with a Hann window. Lines (:meth:`rotorlab.Spectrum.peaks`, at least
+    ``threshold`` of the largest, up to ``max_order``) farther than 1.5 bins from every
+    order ``|m + n_1 r_1 + ...|`` with ``|n_k| <= max_combination``
+    (:func:`rotorlab.spectrum.combination_orders`) are free: a frequency of the
+    rotor's own. For the strongest, over ``directions``, the record is cut in two
+    halves, and the decay is its amplitude in the second half over the first (the
+    two halves share their bin grid, so a steady line gives 1 whatever its
+    frequency; a damped free mode gives ``exp(lambda n / 2)`` over ``n`` revolutions).
+
+    Parameters
+    ----------
+    resp : TimeResponse
+    part : str
+    directions : sequence of str
+    ratios : sequence of float
+        Frequencies of the other forcing clocks in orders of ``f_r`` (the VC ratios,
+        :func:`vc_ratios`); empty: only the harmonics of ``f_r`` are forced.
+    max_combination : int
+        Largest ``|n_k|``.
+    max_order, threshold : float
+        Lines considered.
+
+    Returns
+    -------
+    (float or None, float or None)
+        ``(order, decay)`` of the strongest free line, or ``(None, None)`` if there is none
+        (or the record holds fewer than 8 samples per revolution or 8 revolutions).
+
+    Examples
+    --------
+    >>> class Record:                 # f_r = 1 Hz, a steady line at 0.3 f_r and a decaying one at 0.61 f_r
+    ...     speed = 2 * np.pi
+    ...     t = np.arange(64 * 32) / 32.0
+    ...     def displacement(self, part, direction="x"):
+    ...         return np.cos(2 * np.pi * self.t) + (0.2 * np.cos(0.6 * np.pi * self.t) if direction == "x"
+    ...                                               else 0.5 * np.exp(-0.03 * self.t) * np.cos(1.22 * np.pi * self.t))
+    ...     def poincare(self, part, directions=("x", "y")):
+    ...         return np.zeros((64, len(directions)))
+    >>> order, decay = free_line(Record(), "disc1")
+    >>> round(order, 2), round(decay, 2), round(float(np.exp(-0.03 * 32)), 2)
+    (0.61, 0.38, 0.38)
+    """
+    threshold = _checks.in_range("threshold", threshold, 0.0, 1.0, low_open=True)
+    max_order = _checks.positive("max_order", max_order)
+    combos = combination_orders(list(ratios), max_combination, max_order + 1.0)
+    best = (None, None, 0.0)
+    for d in directions:
+        x = np.asarray(resp.displacement(part, d), dtype=float)
+        n_rev = resp.poincare(part, (d,)).shape[0]
+        per_rev = x.size // n_rev if n_rev else 0
+        if per_rev < 8 or n_rev < 8:
+            continue
+        x = x[x.size - n_rev * per_rev:]
+        dt, f_r = 2.0 * np.pi / resp.speed / per_rev, resp.speed / (2.0 * np.pi)
+        lines = [pk for pk in amplitude_spectrum(x, dt, f_r).peaks(threshold, max_order=max_order)
+                 if np.min(np.abs(combos - pk.order)) > 1.5 / n_rev]
+        if not lines:
+            continue
+        line = max(lines, key=lambda pk: pk.amplitude)
+        if line.amplitude <= best[2]:
+            continue
+        half = n_rev // 2 * per_rev
+        amps = []
+        for seg in (x[:half], x[-half:]):
+            sp = amplitude_spectrum(seg, dt, f_r)
+            near = np.abs(sp.order - line.order) <= 1.5 * 2.0 / n_rev
+            amps.append(float(np.max(sp.amplitude[near])))
+        best = (line.order, amps[1] / amps[0] if amps[0] > 0.0 else 1.0, line.amplitude)
+    return best[0], best[1]
+
+
+def lyapunov_verdict(exponent: float, error: float, sigmas=LYAPUNOV_SIGMAS) -> str:
+    """Sign of a Lyapunov exponent known to a standard error: ``"negative"``, ``"zero"``, ``"positive"`` or ``"straddles"``.
+
+    With ``(z, c) = sigmas``: within ``z`` standard errors of 0 the exponent is
+    consistent with zero; beyond the margin ``c`` standard errors it is clearly
+    signed; in between, its ``z``-sigma interval excludes 0 but its ``c``-sigma
+    interval does not: it straddles the margin.
+
+    Examples
+    --------
+    >>> [lyapunov_verdict(lam, 0.001) for lam in (-0.009, -0.0025, 0.0015, 0.004)]
+    ['negative', 'straddles', 'zero', 'positive']
+    """
+    exponent = _checks.finite("exponent", exponent)
+    error = _checks.non_negative("error", error)
+    z, c = (_checks.positive("sigmas", v) for v in sigmas)
+    if not z < c:
+        raise ValueError(f"sigmas must be (zero, clear) standard errors with zero < clear, got {tuple(sigmas)}")
+    if abs(exponent) <= z * error:
+        return "zero"
+    if abs(exponent) > c * error:
+        return "negative" if exponent < 0.0 else "positive"
+    return "straddles"
+
+
 def classify_response(resp, part: str, directions=("x", "y"), scale: float = None, rtol: float = 1e-3,
                       velocities: bool = True, vc: bool = True, max_vc_period: int = 2,
                       vc_tolerance: float = 0.05, lyapunov: bool = False, lyapunov_revolutions: int = 100,
-                      lyapunov_margin: float = 0.005, **kw) -> MotionClass:
+                      lyapunov_align: int = LYAPUNOV_ALIGN, lyapunov_sigmas=LYAPUNOV_SIGMAS, **kw) -> MotionClass:
     """Classify the motion of one part of a rotor response, VC quasi-periodicity included.
+
+    The samples decide first (:func:`classify_strobe`): periodic motion and a VC torus
+    are locked to the forcing, and their verdict stands. Other motion is read with
+    the strongest free line of the spectrum (:func:`free_line`) and, with
+    ``lyapunov=True``, the largest Lyapunov exponent ``lambda`` with its standard
+    error ``sigma`` (:func:`lyapunov_verdict`):
+
+    ========================  ===================================================
+    ``lambda``                verdict
+    ========================  ===================================================
+    clearly < 0               locked to the forcing, yet neither periodic nor a VC
+                              torus: ``"unsettled"`` (a transient still dying out)
+    consistent with 0         ``"quasi-periodic"`` if a free line is present and
+                              steady; ``"unsettled"`` if it decays;
+                              ``"indeterminate"`` if there is none
+    clearly > 0               ``"chaotic"``
+    straddles the margin      ``"indeterminate"``
+    ========================  ===================================================
+
+    Without the exponent, a decaying free line makes the verdict ``"unsettled"``;
+    otherwise the sample-based verdict stands. ``transient`` is set when a longer
+    run may change the verdict: ``"unsettled"``, a drifting exponent
+    (:meth:`rotorlab.chaos.LyapunovEstimate.drift` beyond ``c`` standard errors), or
+    an aliased period that is not (yet) a VC torus. :func:`rotorlab.bifurcation`
+    runs such values longer (``max_extension``).
 
     Parameters
     ----------
@@ -214,13 +355,20 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
         Largest number of interleaved branches of such a torus (>= 1).
     vc_tolerance : float
         Largest :func:`phase_residual` of a VC torus.
-    lyapunov : bool
+    lyapunov : bool or callable
         For motion that is neither periodic nor a VC torus, also compute the largest
         Lyapunov exponent from ``resp.final_state`` (:func:`rotorlab.rotor_lyapunov`,
-        ``lyapunov_revolutions`` revolutions; about as costly as the response itself). An
-        exponent above ``lyapunov_margin`` per revolution makes the verdict chaotic, one
-        below ``-lyapunov_margin`` quasi-periodic (an attracting torus); in between, the
-        sample-based verdict stands.
+        ``lyapunov_revolutions`` revolutions, >= 10; about as costly as the response
+        itself) and its standard error (:meth:`rotorlab.chaos.LyapunovEstimate.uncertainty`).
+        A callable ``lyapunov(resp) -> LyapunovEstimate`` (time in seconds, or in the
+        units of ``2 pi / resp.speed``) replaces :func:`rotorlab.rotor_lyapunov`: the same
+        rule for any model and integrator (see :func:`rotorlab.largest_lyapunov`).
+    lyapunov_align : int
+        Revolutions with renormalisation before the averaging starts (``align`` of
+        :func:`rotorlab.rotor_lyapunov`; default :data:`LYAPUNOV_ALIGN`).
+    lyapunov_sigmas : (float, float)
+        ``(z, c)`` of :func:`lyapunov_verdict`: the band of zero and the margin, in
+        standard errors (default :data:`LYAPUNOV_SIGMAS`).
     **kw
         Passed to :func:`rotorlab.classify.classify_motion`.
 
@@ -242,21 +390,49 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     ratios = vc_ratios(resp.rotor)
     motion = classify_strobe(samples, ratios[0] if len(ratios) == 1 else None, scale=scale, rtol=rtol, vc=vc,
                              max_vc_period=max_vc_period, vc_tolerance=vc_tolerance, **kw)
-    if motion.kind == "periodic" or motion.n_samples < 16:
+    if motion.kind in ("periodic", "vc-quasi-periodic") or motion.n_samples < 16:
         return motion
-    if lyapunov and motion.kind != "vc-quasi-periodic":
-        margin = _checks.positive("lyapunov_margin", lyapunov_margin)
-        est = rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, revolutions=lyapunov_revolutions, discard=1,
-                             steps_per_rev=resp.steps_per_rev, initial_state=resp.final_state,
-                             solver=resp.solver, yaw_rate=resp.yaw_rate)
-        lam = est.exponent * 2.0 * np.pi / resp.speed
-        motion = replace(motion, lyapunov=lam)
-        if lam > margin:
-            motion = replace(motion, kind="chaotic", reason=f"largest Lyapunov exponent {lam:.3f} per revolution")
-        elif lam < -margin:
-            motion = replace(motion, kind="quasi-periodic",
-                             reason=f"no period; largest Lyapunov exponent {lam:.3f} per revolution (attracting)")
-    return motion
+    order, decay = free_line(resp, part, directions, ratios)
+    decaying = decay is not None and decay < FREE_LINE_DECAY
+    line = "no free line" if order is None else \
+        f"a free line at {order:.3f} f_r ({'decaying' if decaying else 'steady'}: x{decay:.2f} from the first " \
+        "half of the record to the second)"
+    motion = replace(motion, free_line=order, free_line_decay=decay,
+                     transient=motion.kind == "indeterminate" and motion.alias_period is not None)
+    if not lyapunov:
+        if decaying:
+            return replace(motion, kind="unsettled", period=None, transient=True,
+                           reason=f"{line}: a damped free mode, still dying out ({motion.kind} by the samples)")
+        return motion
+    n_rev = _checks.integer("lyapunov_revolutions", lyapunov_revolutions, minimum=10)
+    est = lyapunov(resp) if callable(lyapunov) else rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, revolutions=n_rev, discard=1,
+                         steps_per_rev=resp.steps_per_rev, initial_state=resp.final_state,
+                         solver=resp.solver, yaw_rate=resp.yaw_rate,
+                         align=_checks.integer("lyapunov_align", lyapunov_align, minimum=0))
+    per_rev = 2.0 * np.pi / resp.speed
+    lam, err = est.exponent * per_rev, est.uncertainty() * per_rev
+    change, change_err = (v * per_rev for v in est.drift())
+    sign = lyapunov_verdict(lam, err, lyapunov_sigmas)
+    drifting = abs(change) > lyapunov_sigmas[1] * change_err
+    text = (f"largest Lyapunov exponent {lam:.4f} +- {err:.4f} per revolution"
+            + (f", drifting by {change:+.4f} over the record" if drifting else ""))
+    motion = replace(motion, lyapunov=lam, lyapunov_error=err, transient=motion.transient or drifting)
+    if sign == "positive":
+        return replace(motion, kind="chaotic", period=None, reason=f"{text}: clearly positive")
+    if sign == "negative":
+        return replace(motion, kind="unsettled", period=None, transient=True,
+                       reason=f"{text}: locked to its forcing, but not yet periodic or a VC torus; {line}")
+    if sign == "straddles":     # leaning locked: a longer run may settle it
+        return replace(motion, kind="indeterminate", period=None, transient=motion.transient or lam < 0.0,
+                       reason=f"{text}: neither consistent with 0 nor beyond the margin; {line}")
+    if order is None:
+        return replace(motion, kind="indeterminate", period=None,
+                       reason=f"{text}: consistent with 0, but {line}, and the points are no VC torus")
+    if decaying:
+        return replace(motion, kind="unsettled", period=None, transient=True,
+                       reason=f"{text}: consistent with 0; {line}: a free mode still dying out")
+    return replace(motion, kind="quasi-periodic", period=None,
+                   reason=f"{text}: consistent with 0; {line}: a frequency of the rotor's own")
 
 
 def _vc_torus(motion, samples, ratio, max_vc_period, vc_tolerance):

@@ -10,7 +10,7 @@ import numpy as np
 
 #: Colour of each kind of motion in bifurcation diagrams.
 KIND_COLORS = {"periodic": "tab:blue", "quasi-periodic": "tab:orange", "vc-quasi-periodic": "tab:green",
-               "chaotic": "tab:red", "indeterminate": "0.5"}
+               "chaotic": "tab:red", "indeterminate": "0.5", "unsettled": "tab:purple"}
 
 _UNITS = {"speed": "rad/s", "contact_stiffness": "N/m$^{1.5}$", "clearance": "m", "H": "",
           "n_balls": ""}

@@ -22,7 +22,12 @@ continuation, and ``sweep="both"`` to see hysteresis.
 samples (:func:`rotorlab.classify_response`). ``lyapunov=True`` adds the largest
 Lyapunov exponent for the values that are neither periodic nor a VC torus; it
 settles verdicts that 100 samples of a 56-dimensional state cannot, at roughly
-twice the cost of those values.
+twice the cost of those values. A value whose verdict says it is still settling
+(``MotionClass.transient``: a decaying free line, a drifting exponent, motion locked
+to its forcing that is not yet periodic or a VC torus) runs on from where it is, in
+steps of ``revolutions``, up to ``max_extension`` extra revolutions
+(:data:`MAX_EXTENSION`); :meth:`Bifurcation.settling_counts` and the region tables say
+how many values needed it and how many ended ``"unsettled"``.
 
 **Cache.** Each chunk is one cache entry (:mod:`rotorlab.cache`), keyed by the
 rotor, the chunk's values and every other setting. A rerun loads finished chunks;
@@ -54,7 +59,7 @@ import importlib
 import math
 import time
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -64,6 +69,13 @@ from .classify import MotionClass
 from .classify_rotor import classify_response, orbit_radius
 from .regions import Region, RegionTable
 from .spectrum import Cascade, Spectrum, spectrum
+
+
+#: Default cap on the extra revolutions of a value that has not settled (:func:`bifurcation`):
+#: six more runs of the default 300 revolutions. On the paper's rotor (clearance 5 um, H = 0)
+#: the free mode near 0.08 f_r decays at about 0.006 per revolution, and at 2350 and 2450 rad/s
+#: the response passes the VC-torus test 1200-1500 revolutions after the default record.
+MAX_EXTENSION = 1800
 
 
 def default_chunk_size(n_values: int) -> int:
@@ -84,6 +96,12 @@ def _key(part, direction=None, what="points"):
 def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     """Compute one chunk: continuation over ``values`` from the static equilibrium.
 
+    A value whose verdict is ``transient`` (:func:`rotorlab.classify_response`: still
+    settling) for any part runs on from its final state, ``revolutions`` at a time
+    (the last ``revolutions - discard`` recorded), while the extra revolutions stay
+    within ``settings["max_extension"]``; the kept record and verdict are the last
+    ones, with ``extension`` set to the extra revolutions run.
+
     Returns ``(arrays, motions)``: the arrays to cache, and per part a list of
     :meth:`MotionClass.to_dict` results.
     """
@@ -92,13 +110,21 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     n_rec = settings["revolutions"] - settings["discard"]      # bins fall on multiples of f_r / n_rec
     orders = np.arange(int(math.floor(settings["max_order"] * n_rec + 1e-9)) + 1) / n_rec
     lists, motions, state = {}, {p: [] for p in parts}, None
+    cap = settings.get("max_extension", 0)
     for v in values:
         rot = rotor if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
         speed = v if parameter == "speed" else settings["speed"]
         H = v if parameter == "H" else settings["H"]
-        resp = simulate(rot, speed, H=H, revolutions=settings["revolutions"], discard=settings["discard"],
-                        steps_per_rev=settings["steps_per_rev"], solver=settings["solver"],
-                        initial_state=state, record=list(parts))
+        run = dict(H=H, revolutions=settings["revolutions"], discard=settings["discard"],
+                   steps_per_rev=settings["steps_per_rev"], solver=settings["solver"], record=list(parts))
+        resp = simulate(rot, speed, initial_state=state, **run)
+        verdicts = {p: classify_response(resp, p, directions, lyapunov=settings["lyapunov"]) for p in parts}
+        extension = 0
+        while any(m.transient for m in verdicts.values()) and extension + settings["revolutions"] <= cap:
+            resp = simulate(rot, speed, initial_state=resp.final_state, **run)
+            extension += settings["revolutions"]
+            verdicts = {p: replace(classify_response(resp, p, directions, lyapunov=settings["lyapunov"]),
+                                   extension=extension) for p in parts}
         state = resp.final_state
         for part in parts:
             for d in directions:
@@ -106,8 +132,7 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
                 s = spectrum(resp, part, d)
                 lists.setdefault(_key(part, d, "spectrum"), []).append(np.interp(orders, s.order, s.amplitude))
             lists.setdefault(_key(part, what="radius"), []).append(orbit_radius(resp, part, directions))
-            motion = classify_response(resp, part, directions, lyapunov=settings["lyapunov"])
-            motions[part].append(motion.to_dict())
+            motions[part].append(verdicts[part].to_dict())
     arrays.update({k: np.array(v) for k, v in lists.items()})
     arrays["orders"] = orders
     return arrays, motions
@@ -133,7 +158,8 @@ def _results(jobs, args, n_jobs):
 def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int = 300, discard: int = 200,
                 steps_per_rev: int = 256, speed: float = None, parts=("disc1",), directions=("x", "y"),
                 sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
-                solver: str = "fast", max_order: float = 5.0, lyapunov: bool = False) -> "Bifurcation":
+                solver: str = "fast", max_order: float = 5.0, lyapunov: bool = False,
+                max_extension: int = MAX_EXTENSION) -> "Bifurcation":
     """Bifurcation sweep over one parameter, with continuation, parallel chunks and a cache.
 
     Parameters
@@ -168,6 +194,11 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     lyapunov : bool
         Settle non-periodic verdicts with the largest Lyapunov exponent (see
         :func:`rotorlab.classify_response`; roughly doubles the cost of those values).
+    max_extension : int
+        Cap on the extra revolutions a value may run when its verdict says it is still
+        settling (``MotionClass.transient``), in steps of ``revolutions`` (>= 0; default
+        :data:`MAX_EXTENSION`; 0 turns the extension off). A value still unsettled at
+        the cap keeps its last verdict, typically ``"unsettled"``.
 
     Returns
     -------
@@ -191,7 +222,8 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         revolutions=_checks.integer("revolutions", revolutions, minimum=2),
         steps_per_rev=_checks.integer("steps_per_rev", steps_per_rev, minimum=1),
         solver=solver, parts=[str(p) for p in parts], directions=[str(d) for d in directions],
-        max_order=_checks.positive("max_order", max_order), lyapunov=bool(lyapunov))
+        max_order=_checks.positive("max_order", max_order), lyapunov=bool(lyapunov),
+        max_extension=_checks.integer("max_extension", max_extension, minimum=0))
     settings["discard"] = _checks.integer("discard", discard, minimum=0)
     if settings["discard"] > settings["revolutions"] - 16:
         raise ValueError(f"discard must leave at least 16 Poincare points: 0 <= discard <= revolutions - 16 "
@@ -338,6 +370,14 @@ class Bifurcation:
         """Motion label per value (``"period-1"``, ``"quasi-periodic"`` ...)."""
         return [m.label for m in self.motions[self._part(part)]]
 
+    def settling_counts(self, part: str = None) -> dict:
+        """How many values ran longer than ``revolutions`` (``"extended"``), and how many ended
+        ``"unsettled"`` (``"unsettled"``), of ``"values"``, for ``part`` (default the first)."""
+        ms = self.motions[self._part(part)]
+        return {"values": len(ms), "extended": sum(1 for m in ms if m.extension > 0),
+                "unsettled": sum(1 for m in ms if m.kind == "unsettled"),
+                "max_extension": int(self.settings.get("max_extension", 0))}
+
     def _part(self, part):
         return self.parts[0] if part is None else _checks.choice("part", part, set(self.parts))
 
@@ -383,7 +423,7 @@ class Bifurcation:
                 rows.append(Region(labels[start], m.kind, m.period, float(self.values[start]),
                                    float(self.values[i - 1]), i - start, content))
                 start = i
-        return RegionTable(self.parameter, rows, self.sweep, p, d)
+        return RegionTable(self.parameter, rows, self.sweep, p, d, **self.settling_counts(p))
 
     def coexistence(self, part: str = None, rtol: float = 0.01) -> list:
         """Values where the up and down sweeps (``sweep="both"``) end on different attractors.
