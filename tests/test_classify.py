@@ -275,15 +275,27 @@ def test_lyapunov_exponent_settles_the_verdict(monkeypatch):
     by_data = classify_response(resp, "disc1").kind
     assert by_data in ("quasi-periodic", "indeterminate")
     seen = {}
-    for per_rev, kind in ((0.05, "chaotic"), (-0.05, "quasi-periodic"), (0.001, by_data)):
+    n = 100
+    # (exponent per revolution, oscillation of the log growth): the oscillation 0.5 cos(2 pi 0.37 j)
+    # makes the standard error about 0.5 / (pi 0.37) / n ~ 0.004 per revolution
+    for per_rev, wobble, kind in ((0.05, 0.0, "chaotic"), (-0.05, 0.0, "unsettled"),
+                                  (0.001, 0.5, "indeterminate"),      # zero, but no free line
+                                  (-0.011, 0.5, "indeterminate")):    # straddles the margin
         def fake(rotor, speed, **kw):
             seen.update(kw)
-            return rl.chaos.LyapunovEstimate(per_rev / TWO_PI, np.array([per_rev / TWO_PI]), TWO_PI)
+            g = per_rev + wobble * np.cos(TWO_PI * 0.37 * np.arange(n))
+            return rl.chaos.LyapunovEstimate(float(np.mean(g)) / TWO_PI, np.cumsum(g) / np.arange(1, n + 1) / TWO_PI,
+                                             TWO_PI)
 
         monkeypatch.setattr(classify_rotor, "rotor_lyapunov", fake)
         m = classify_response(resp, "disc1", lyapunov=True)
-        assert m.kind == kind and m.lyapunov == pytest.approx(per_rev)
+        est = fake(None, 1.0)
+        assert m.kind == kind and m.lyapunov == pytest.approx(per_rev, abs=wobble / n + 1e-12)
+        assert m.lyapunov_error == pytest.approx(est.uncertainty() * TWO_PI)
+        assert m.free_line is None                  # one sample per revolution: no spectrum to read
+        assert m.transient == (kind == "unsettled" or per_rev < 0)
     assert seen["initial_state"] is None and seen["steps_per_rev"] == 1
+    assert seen["align"] == classify_rotor.LYAPUNOV_ALIGN
 
 
 def test_linear_rotor_response_is_period_1():
