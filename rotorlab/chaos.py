@@ -15,7 +15,9 @@ Three instruments, from the cheapest to the most expensive:
     dynamics preserves the cyclic order of points; it does not under chaos).
 :func:`largest_lyapunov`
     The largest Lyapunov exponent by the two-trajectory (Benettin) method, for any
-    integrator given as a callback ``advance(state, t0, t1) -> state``.
+    integrator given as a callback ``advance(state, t0, t1) -> state``, with its
+    standard error (:meth:`LyapunovEstimate.uncertainty`) and its drift over the
+    record (:meth:`LyapunovEstimate.drift`).
 
 Examples
 --------
@@ -263,6 +265,29 @@ def _bridge_error(growth, interval):
     return float(np.max(np.abs(S - k / S.size * S[-1])) / (S.size * interval))
 
 
+def combined_exponent(estimates) -> tuple:
+    """``(exponent, standard_error)`` from estimates of one exponent started along different directions.
+
+    The exponent is their mean. They share the reference trajectory, so their
+    :meth:`LyapunovEstimate.uncertainty` values are not averaged down: the error is
+    the root mean square of those, combined with half the spread of the estimates,
+    which measures what the start of the separation (its alignment with the least
+    stable direction) leaves in them.
+
+    Examples
+    --------
+    >>> grow = lambda lam: LyapunovEstimate(lam, np.full(10, lam), 1.0)      # exact, no spread
+    >>> [round(v, 6) for v in combined_exponent([grow(-0.0062), grow(-0.0070)])]
+    [-0.0066, 0.0004]
+    """
+    est = list(estimates) if not isinstance(estimates, LyapunovEstimate) else [estimates]
+    if not est:
+        raise ValueError("estimates must hold at least one LyapunovEstimate")
+    lams = np.array([e.exponent for e in est], dtype=float)
+    errs = np.array([e.uncertainty() for e in est], dtype=float)
+    return float(np.mean(lams)), float(math.sqrt(np.mean(errs ** 2) + (0.5 * np.ptp(lams)) ** 2))
+
+
 def largest_lyapunov(advance, state, interval: float, n_intervals: int, separation: float = 1e-8,
                      t0: float = 0.0, transient_intervals: int = 0, norm=None,
                      direction=None) -> LyapunovEstimate:
@@ -341,7 +366,7 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
 
 def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, discard: int = 200,
                    steps_per_rev: int = 256, separation: float = 1e-9, initial_state=None,
-                   align: int = 20, **simulate_kw) -> LyapunovEstimate:
+                   align: int = 20, direction=None, **simulate_kw) -> LyapunovEstimate:
     """Largest Lyapunov exponent of the rotor's response, per second (two-trajectory method).
 
     The state is ``(q, v / speed)``, so that both halves are lengths; the cage angle
@@ -363,6 +388,8 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
         Revolutions with renormalisation before averaging (``transient_intervals``).
     initial_state : State, optional
         Start (default static equilibrium).
+    direction : array_like, optional
+        Initial separation of ``(q, v / speed)``, shape ``(2 n_dof,)``; default all ones.
     **simulate_kw
         Passed on to :func:`rotorlab.simulate` (``solver``, ``yaw_rate``, ...).
 
@@ -393,6 +420,9 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
         cage = z[2 * n:] if n_cage > 1 else float(z[2 * n])
         return pack(run(State(z[:n], z[n:2 * n] * speed, cage), 1))
 
-    direction = np.concatenate([np.ones(2 * n), np.zeros(n_cage)])
+    e = np.ones(2 * n) if direction is None else _checks.finite_array("direction", direction, ndim=1)
+    if e.shape != (2 * n,):
+        raise ValueError(f"direction must have 2 n_dof = {2 * n} entries, got shape {e.shape}")
+    direction = np.concatenate([e, np.zeros(n_cage)])
     return largest_lyapunov(advance, z0, 2 * math.pi / speed, revolutions, separation=separation,
                             transient_intervals=_checks.integer("align", align, minimum=0), norm=lambda d: float(np.linalg.norm(d[:2 * n])), direction=direction)

@@ -1,8 +1,8 @@
-"""Motion classification of a rotor response: the varying-compliance (VC) torus.
+"""Motion classification of a rotor response: the varying-compliance (VC) torus and the Lyapunov rule.
 
 :func:`classify_response` is the rotor-level version of
 :func:`rotorlab.classify.classify_motion`. It sets ``scale`` to the orbit's radius and
-adds the kind ``"vc-quasi-periodic"``. A ball bearing's stiffness varies at the VC
+adds the kinds ``"vc-quasi-periodic"`` and ``"unsettled"``. A ball bearing's stiffness varies at the VC
 frequency ``f_vc = N_b f_cage``, which is in general incommensurate with the
 rotation ``f_r`` (``f_vc / f_r = N_b R_i / (R_i + R_o)`` = 2.8266 for the paper's
 bearing). A response entrained by both forcing phases is a function of those two
@@ -23,6 +23,18 @@ aliasing explains into ``"vc-quasi-periodic"`` when the points are a smooth
 function of the VC phase, and into ``"indeterminate"`` when they are not (yet):
 typically a torus still settling, for which a longer transient is the cure.
 
+**The rule for the rest.** Motion that the samples find neither periodic nor a VC
+torus is read with the largest Lyapunov exponent ``lambda`` and its standard error
+(``lyapunov=True``; :func:`lyapunov_verdict`), and with the strongest spectral line
+that is no combination ``m f_r + n f_vc`` (:func:`free_line`). The rotor is driven by
+two clocks, so ``lambda`` clearly below 0 means the motion is locked to them: it is
+a forced torus (periodic or VC) or on its way to one, never quasi-periodic; since
+the samples did not confirm a torus, it is ``"unsettled"``. A quasi-periodic motion
+with a frequency of its own has ``lambda`` = 0 and a steady free line; chaos has
+``lambda`` > 0; an exponent that straddles the margin is ``"indeterminate"``. A
+decaying free line (a damped free mode) or a drifting exponent marks the verdict
+``transient``, and :func:`rotorlab.bifurcation` runs such values longer.
+
 Examples
 --------
 >>> import numpy as np
@@ -42,7 +54,7 @@ from dataclasses import replace
 import numpy as np
 
 from . import _checks
-from .chaos import rotor_lyapunov
+from .chaos import LyapunovEstimate, combined_exponent, rotor_lyapunov
 from .classify import MotionClass, classify_motion
 from .spectrum import amplitude_spectrum, combination_orders
 
@@ -319,7 +331,10 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     ``lambda``                verdict
     ========================  ===================================================
     clearly < 0               locked to the forcing, yet neither periodic nor a VC
-                              torus: ``"unsettled"`` (a transient still dying out)
+                              torus: ``"unsettled"`` (a transient still dying out);
+                              ``"indeterminate"`` if a free line keeps an amplitude
+                              that a locked motion would have lost (its free modes
+                              decay at least as fast as ``exp(lambda t)``)
     consistent with 0         ``"quasi-periodic"`` if a free line is present and
                               steady; ``"unsettled"`` if it decays;
                               ``"indeterminate"`` if there is none
@@ -359,10 +374,12 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
         For motion that is neither periodic nor a VC torus, also compute the largest
         Lyapunov exponent from ``resp.final_state`` (:func:`rotorlab.rotor_lyapunov`,
         ``lyapunov_revolutions`` revolutions, >= 10; about as costly as the response
-        itself) and its standard error (:meth:`rotorlab.chaos.LyapunovEstimate.uncertainty`).
-        A callable ``lyapunov(resp) -> LyapunovEstimate`` (time in seconds, or in the
-        units of ``2 pi / resp.speed``) replaces :func:`rotorlab.rotor_lyapunov`: the same
-        rule for any model and integrator (see :func:`rotorlab.largest_lyapunov`).
+        itself, twice: the separation starts along ``(1, 1, ...)`` and along
+        ``(1, -1, 1, ...)``), and its standard error from the two
+        (:func:`rotorlab.chaos.combined_exponent`). A callable
+        ``lyapunov(resp) -> LyapunovEstimate`` (or a list of them; time in seconds, or in
+        the units of ``2 pi / resp.speed``) replaces :func:`rotorlab.rotor_lyapunov`: the
+        same rule for any model and integrator (see :func:`rotorlab.largest_lyapunov`).
     lyapunov_align : int
         Revolutions with renormalisation before the averaging starts (``align`` of
         :func:`rotorlab.rotor_lyapunov`; default :data:`LYAPUNOV_ALIGN`).
@@ -405,13 +422,20 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
                            reason=f"{line}: a damped free mode, still dying out ({motion.kind} by the samples)")
         return motion
     n_rev = _checks.integer("lyapunov_revolutions", lyapunov_revolutions, minimum=10)
-    est = lyapunov(resp) if callable(lyapunov) else rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, revolutions=n_rev, discard=1,
-                         steps_per_rev=resp.steps_per_rev, initial_state=resp.final_state,
-                         solver=resp.solver, yaw_rate=resp.yaw_rate,
-                         align=_checks.integer("lyapunov_align", lyapunov_align, minimum=0))
+    if callable(lyapunov):
+        estimates = lyapunov(resp)
+    else:
+        align = _checks.integer("lyapunov_align", lyapunov_align, minimum=0)
+        n2 = 2 * resp.rotor.n_dof
+        estimates = [rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, revolutions=n_rev, discard=1,
+                                    steps_per_rev=resp.steps_per_rev, initial_state=resp.final_state,
+                                    solver=resp.solver, yaw_rate=resp.yaw_rate, align=align, direction=e)
+                     for e in (np.ones(n2), np.where(np.arange(n2) % 2 == 0, 1.0, -1.0))]
+    estimates = [estimates] if isinstance(estimates, LyapunovEstimate) else list(estimates)
     per_rev = 2.0 * np.pi / resp.speed
-    lam, err = est.exponent * per_rev, est.uncertainty() * per_rev
-    change, change_err = (v * per_rev for v in est.drift())
+    lam, err = (v * per_rev for v in combined_exponent(estimates))
+    drifts = [e.drift() for e in estimates]
+    change, change_err = (per_rev * float(np.mean([d[i] for d in drifts])) for i in (0, 1))
     sign = lyapunov_verdict(lam, err, lyapunov_sigmas)
     drifting = abs(change) > lyapunov_sigmas[1] * change_err
     text = (f"largest Lyapunov exponent {lam:.4f} +- {err:.4f} per revolution"
@@ -419,6 +443,12 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     motion = replace(motion, lyapunov=lam, lyapunov_error=err, transient=motion.transient or drifting)
     if sign == "positive":
         return replace(motion, kind="chaotic", period=None, reason=f"{text}: clearly positive")
+    if sign == "negative" and decay is not None and not decaying and \
+            np.exp(lam * motion.n_samples / 2.0) < FREE_LINE_DECAY:
+        # a locked motion's free modes decay at least at the exponent's rate: this line does not
+        return replace(motion, kind="indeterminate", period=None, transient=True,
+                       reason=f"{text}, which says locked, but {line}, where a locked motion would keep "
+                              f"x{np.exp(lam * motion.n_samples / 2.0):.2f} of it: the readings disagree")
     if sign == "negative":
         return replace(motion, kind="unsettled", period=None, transient=True,
                        reason=f"{text}: locked to its forcing, but not yet periodic or a VC torus; {line}")

@@ -58,6 +58,7 @@ class FakeBearing:
 
 class FakeRotor:
     ball_bearings = (FakeBearing(), FakeBearing())
+    n_dof = 1
 
 
 class SampledResponse:

@@ -188,11 +188,13 @@ def test_linear_oscillator_forced_at_two_frequencies_is_locked_never_quasi_perio
     assert lyapunov_verdict(m.lyapunov, m.lyapunov_error) == "negative"
     assert m.lyapunov == pytest.approx(-zeta * TWO_PI, abs=TWO_PI * zeta ** 2)
     assert m.free_line is None                  # every line is m f_1 + n f_2
-    # a model without the second clock: the sqrt(2) line is free, but steady, and still locked
+    # told nothing of the second clock, the sqrt(2) line looks free, yet it is steady where a free
+    # mode of a locked motion would lose exp(-zeta 50 T) of its amplitude: the readings disagree,
+    # and the verdict is indeterminate, still not quasi-periodic
     other = Record(linear_two_tone(zeta), Model(), 1.0, (0.0, 0.0), 100, 150)
     m2 = classify_response(other, "x", lyapunov=lyap)
     assert m2.free_line == pytest.approx(math.sqrt(2), abs=0.02) and m2.free_line_decay > 0.95
-    assert m2.kind == "unsettled" and "locked" in m2.reason
+    assert m2.kind == "indeterminate" and "disagree" in m2.reason
 
 
 # ----------------------------------------------------------------- (b) quasi-periodic

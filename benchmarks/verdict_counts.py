@@ -1,0 +1,83 @@
+"""Verdict counts of the study chapters' sweeps, for comparing two versions of the classifier.
+
+Runs the sweeps of book/study1_global.ipynb, study2_load_factor.ipynb and
+study3_bearing_parameters.ipynb with the settings those chapters use (read from them by
+hand; n_jobs is the only change, and it does not change the result), and writes, per
+sweep, the count of each motion label, the values that needed a longer run
+(``MotionClass.extension > 0``) and those that ended ``"unsettled"``, as JSON.
+
+Usage (the "before" column with an older rotorlab on ``PYTHONPATH``)::
+
+    python benchmarks/verdict_counts.py OUT.json [--studies 1,2,3] [--n-jobs 1]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from collections import Counter
+
+import numpy as np
+
+import rotorlab as rl
+
+BASE = dict(revolutions=300, discard=200, steps_per_rev=256, parts=("disc1",), cache=True, progress=False)
+
+
+def study1():
+    speeds = np.arange(500.0, 2501.0, 25.0)
+    for clearance in (5e-6, 5e-5):           # Study 1's priority: the small clearance first
+        for H in (0.0, 0.4):
+            yield (f"S1 speed, clearance {clearance * 1e6:g} um, H = {H:g}",
+                   (rl.paper_rotor("table3", clearance=clearance), "speed", speeds), dict(H=H, lyapunov=True))
+    yield ("S1 clearance 0-50 um, 1000 rad/s, H = 0",
+           (rl.paper_rotor("table3"), "clearance", np.round(np.arange(0.0, 5.01e-5, 2.5e-6), 12)),
+           dict(speed=1000.0, H=0.0, lyapunov=True))
+
+
+def study2():
+    speeds = np.arange(1000.0, 2001.0, 25.0)
+    for clearance in (5e-6, 5e-5):
+        for H in (0.0, 0.4, 1.0, 1.5):
+            yield (f"S2 speed, clearance {clearance * 1e6:g} um, H = {H:g}",
+                   (rl.paper_rotor("table3", clearance=clearance), "speed", speeds),
+                   dict(H=H, lyapunov=clearance == 5e-6, chunk_size=21))
+
+
+def study3():
+    rotor = rl.paper_rotor("table3", clearance=5e-6)
+    studies = {"contact_stiffness": (np.round(np.r_[0.1e9, np.arange(0.25e9, 8.01e9, 0.25e9)], 3), (0.0, 1.0)),
+               "clearance": (np.round(np.arange(0.0, 2.001e-5, 0.625e-6), 12), (0.0, 2.0)),
+               "n_balls": (np.arange(4.0, 31.0), (0.0, 1.5))}
+    for name, (values, loads) in studies.items():
+        for H in loads:
+            yield (f"S3 {name}, 1325 rad/s, H = {H:g}", (rotor, name, values), dict(speed=1325.0, H=H, lyapunov=True))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("out")
+    ap.add_argument("--studies", default="1,2,3")
+    ap.add_argument("--n-jobs", type=int, default=1)
+    args = ap.parse_args()
+    makers = {"1": study1, "2": study2, "3": study3}
+    out = {}
+    for key in args.studies.split(","):
+        for name, (rotor, parameter, values), kw in makers[key]():
+            tic = time.perf_counter()
+            bif = rl.bifurcation(rotor, parameter, values, n_jobs=args.n_jobs, **BASE, **kw)
+            ms = bif.motion
+            out[name] = {"labels": dict(Counter(m.label for m in ms)), "values": len(ms),
+                         "extended": sum(1 for m in ms if getattr(m, "extension", 0) > 0),
+                         "unsettled": sum(1 for m in ms if m.kind == "unsettled"),
+                         "extension_revolutions": sum(getattr(m, "extension", 0) for m in ms),
+                         "per_value": [[float(v), m.label, getattr(m, "extension", 0)] for v, m in zip(bif.values, ms)],
+                         "seconds": time.perf_counter() - tic}
+            print(name, out[name]["labels"], "extended", out[name]["extended"], "unsettled", out[name]["unsettled"],
+                  f"{out[name]['seconds']:.0f} s", flush=True)
+            with open(args.out, "w") as f:
+                json.dump(out, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
