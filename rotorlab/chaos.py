@@ -405,6 +405,9 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
     speed = _checks.positive("speed", speed, "rad/s")
     record = [rotor.dofs.parts[0]]
     n = rotor.n_dof
+    e = np.ones(2 * n) if direction is None else _checks.finite_array("direction", direction, ndim=1)
+    if e.shape != (2 * n,) or not np.any(e):
+        raise ValueError(f"direction must be a non-zero vector of 2 n_dof = {2 * n} entries, got shape {e.shape}")
 
     def run(st, revs):
         return sim(rotor, speed, H=H, revolutions=revs, discard=0, steps_per_rev=steps_per_rev,
@@ -420,9 +423,6 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
         cage = z[2 * n:] if n_cage > 1 else float(z[2 * n])
         return pack(run(State(z[:n], z[n:2 * n] * speed, cage), 1))
 
-    e = np.ones(2 * n) if direction is None else _checks.finite_array("direction", direction, ndim=1)
-    if e.shape != (2 * n,):
-        raise ValueError(f"direction must have 2 n_dof = {2 * n} entries, got shape {e.shape}")
     direction = np.concatenate([e, np.zeros(n_cage)])
     return largest_lyapunov(advance, z0, 2 * math.pi / speed, revolutions, separation=separation,
                             transient_intervals=_checks.integer("align", align, minimum=0), norm=lambda d: float(np.linalg.norm(d[:2 * n])), direction=direction)

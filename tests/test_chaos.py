@@ -135,3 +135,25 @@ def test_neighbour_divergence_of_circle_and_of_chaos():
         neighbour_divergence(np.ones((5, 2)))
     with pytest.raises(ValueError, match="pairs"):
         neighbour_divergence(np.tile([[1.0, 0.0], [0.0, 1.0]], (20, 1)))     # all duplicates
+
+
+def test_combined_exponent_of_two_directions():
+    from rotorlab.chaos import LyapunovEstimate, combined_exponent
+
+    def exact(lam, n=10):           # a constant growth: no spread, uncertainty 0
+        return LyapunovEstimate(lam, np.full(n, lam), 1.0)
+
+    assert exact(-0.3).uncertainty() == pytest.approx(0.0, abs=1e-12)
+    lam, err = combined_exponent([exact(-0.30), exact(-0.26)])
+    assert lam == pytest.approx(-0.28) and err == pytest.approx(0.02)       # half the spread
+    assert combined_exponent(exact(0.1)) == (pytest.approx(0.1), pytest.approx(0.0, abs=1e-12))
+    with pytest.raises(ValueError, match="estimates"):
+        combined_exponent([])
+
+
+def test_rotor_lyapunov_direction_is_checked_before_any_run():
+    rotor = rl.paper_rotor("table1", eccentricity=2e-5)
+    with pytest.raises(ValueError, match="direction"):
+        rl.rotor_lyapunov(rotor, 800.0, revolutions=10, direction=[1.0, 2.0])
+    with pytest.raises(ValueError, match="direction"):
+        rl.rotor_lyapunov(rotor, 800.0, revolutions=10, direction=np.zeros(2 * rotor.n_dof))

@@ -307,3 +307,16 @@ def test_table3_sweep_is_bitwise_identical_for_n_jobs_1_and_2():
         assert np.array_equal(runs[0].points["disc1"][d], runs[1].points["disc1"][d])
     assert [m.to_dict() for m in runs[0].motion] == [m.to_dict() for m in runs[1].motion]
     assert all(m.kind in rl.classify.KINDS for m in runs[0].motion)
+
+
+def test_max_extension_is_checked_and_counts_are_reported():
+    rotor = rl.paper_rotor("table1", eccentricity=2e-5)
+    with pytest.raises(ValueError, match="max_extension"):
+        rl.bifurcation(rotor, "speed", [600.0], max_extension=-1, cache=False, progress=False, n_jobs=1)
+    bif = rl.bifurcation(rotor, "speed", [400.0, 600.0], revolutions=100, discard=60, cache=False,
+                         progress=False, n_jobs=1, max_extension=100)
+    # the linear rotor is period-1 at once (closed form: tests/test_simulate.py): nothing to extend
+    assert bif.settling_counts() == {"values": 2, "extended": 0, "unsettled": 0, "max_extension": 100}
+    table = bif.regions()
+    assert (table.values, table.extended, table.unsettled) == (2, 0, 0)
+    assert "0 of 2 values had not settled" in table.to_markdown()
