@@ -56,9 +56,9 @@ import numpy as np
 from . import _checks
 from .chaos import neighbour_divergence, zero_one_test
 
-#: Every kind of motion, defined here only. ``"unsettled"`` comes from the rotor-level
-#: rule only (:func:`rotorlab.classify_rotor.classify_response`): motion locked to its
-#: forcing (or with a decaying free line) that has not yet reached its steady state.
+# Every kind of motion, defined here only. ``"unsettled"`` comes from the rotor-level
+# rule only (:func:`rotorlab.classify_rotor.classify_response`): motion locked to its
+# forcing (or with a decaying free line) that has not yet reached its steady state.
 KINDS = ("periodic", "quasi-periodic", "vc-quasi-periodic", "chaotic", "indeterminate", "unsettled")
 
 
