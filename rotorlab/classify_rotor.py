@@ -342,8 +342,8 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     straddles the margin      ``"indeterminate"``
     ========================  ===================================================
 
-    Without the exponent, a decaying free line makes the verdict ``"unsettled"``;
-    otherwise the sample-based verdict stands. ``transient`` is set when a longer
+    Without the exponent, a decaying free line makes the verdict ``"unsettled"``
+    unless the samples say chaotic; otherwise the sample-based verdict stands. ``transient`` is set when a longer
     run may change the verdict: ``"unsettled"``, a drifting exponent
     (:meth:`rotorlab.chaos.LyapunovEstimate.drift` beyond ``c`` standard errors), or
     an aliased period that is not (yet) a VC torus. :func:`rotorlab.bifurcation`
@@ -417,7 +417,7 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     motion = replace(motion, free_line=order, free_line_decay=decay,
                      transient=motion.kind == "indeterminate" and motion.alias_period is not None)
     if not lyapunov:
-        if decaying:
+        if decaying and motion.kind != "chaotic":   # a broadband spectrum's lines come and go
             return replace(motion, kind="unsettled", period=None, transient=True,
                            reason=f"{line}: a damped free mode, still dying out ({motion.kind} by the samples)")
         return motion
