@@ -6,9 +6,14 @@ hand; n_jobs is the only change, and it does not change the result), and writes,
 sweep, the count of each motion label, the values that needed a longer run
 (``MotionClass.extension > 0``) and those that ended ``"unsettled"``, as JSON.
 
-Usage (the "before" column with an older rotorlab on ``PYTHONPATH``)::
+Usage (for the "before" counts, import an older rotorlab first: the editable install's
+finder comes before ``PYTHONPATH``, so remove it from ``sys.meta_path``)::
 
     python benchmarks/verdict_counts.py OUT.json [--studies 1,2,3] [--n-jobs 1]
+    python benchmarks/verdict_counts.py --compare BEFORE.json AFTER.json [AFTER2.json ...]
+
+``--compare`` prints a Markdown table: per sweep, each label's count before -> after, the
+values whose label changed, those that ran longer, those that ended unsettled.
 """
 from __future__ import annotations
 
@@ -54,12 +59,38 @@ def study3():
             yield (f"S3 {name}, 1325 rad/s, H = {H:g}", (rotor, name, values), dict(speed=1325.0, H=H, lyapunov=True))
 
 
+LABELS = ("period-1", "period-2", "vc-quasi-periodic", "vc-quasi-periodic, period-2", "quasi-periodic",
+          "chaotic", "indeterminate", "unsettled")
+
+
+def compare(before_path, after_paths):
+    before = json.load(open(before_path))
+    after = {}
+    for path in after_paths:
+        after.update(json.load(open(path)))
+    print("| sweep | values | labels, before -> after | changed | extended | unsettled |")
+    print("|---|---|---|---|---|---|")
+    for name, a in after.items():
+        b = before[name]
+        labels = list(LABELS) + sorted((set(b["labels"]) | set(a["labels"])) - set(LABELS))
+        cells = []
+        for label in labels:
+            x, y = b["labels"].get(label, 0), a["labels"].get(label, 0)
+            if x or y:
+                cells.append(f"{label} {x} -> {y}" if x != y else f"{label} {x}")
+        changed = sum(1 for p, q in zip(b["per_value"], a["per_value"]) if p[1] != q[1])
+        print(f"| {name} | {a['values']} | " + "; ".join(cells) + f" | {changed} | {a['extended']} | {a['unsettled']} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("out")
+    ap.add_argument("out", nargs="?")
+    ap.add_argument("--compare", nargs="+", metavar="JSON")
     ap.add_argument("--studies", default="1,2,3")
     ap.add_argument("--n-jobs", type=int, default=1)
     args = ap.parse_args()
+    if args.compare:
+        return compare(args.compare[0], args.compare[1:])
     makers = {"1": study1, "2": study2, "3": study3}
     out = {}
     for key in args.studies.split(","):
