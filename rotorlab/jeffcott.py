@@ -1,0 +1,431 @@
+"""The Jeffcott rotor, built up to the paper's ball bearing: the book's on-ramp model.
+
+A disc of mass ``m`` sits at the middle of a massless shaft of lateral stiffness
+``k`` (per direction, so that the supports may be anisotropic), with its centre of
+mass ``e`` off the shaft axis. Three steps, all as :class:`JeffcottRotor`:
+
+1. **linear** (``bearing=None``): the shaft's ends are held rigidly; two DOFs
+   ``disc.x, disc.y``. Closed forms: the critical speed ``sqrt(k/m)`` and the
+   unbalance response ``X = e r^2 / (1 - r^2 + 2 i zeta r)`` with ``r = Omega / omega_n``
+   (:meth:`JeffcottRotor.unbalance_response`).
+2. **on a ball bearing** (``bearing=`` a :class:`rotorlab.bearing.BallBearing`,
+   ``cage="frozen"``): the shaft end becomes a journal of mass ``m_j`` that
+   touches an outer ring of mass ``m_b`` through the Hertz law with clearance of
+   :mod:`rotorlab.bearing`; the ring sits on the support ``k_b, c_b``. Six DOFs
+   ``disc, journal, ring`` (``x, y`` each). With the cage frozen the balls stay
+   where they are and the forcing is periodic in the rotation.
+3. **varying compliance** (``cage="running"``, the default): the balls roll at the
+   cage speed and the stiffness of the bearing pulses at ``N_b omega_cage``.
+
+Each step gives a :class:`rotorlab.loads.EquationsOfMotion` (:meth:`JeffcottRotor.equations`),
+which the same Newmark solvers integrate as the paper's rotor (:mod:`rotorlab.newmark`,
+:mod:`rotorlab.newmark_fast`); :meth:`JeffcottRotor.simulate` wraps the result in a
+:class:`rotorlab.TimeResponse`, so that the same instruments (spectrum, orbit,
+Poincare section, classification) read it. :func:`paper_jeffcott` builds the
+Jeffcott rotor that stands in for the paper's 28-DOF rotor (the bridge).
+
+Examples
+--------
+>>> import numpy as np
+>>> rotor = JeffcottRotor(mass=10.0, stiffness=1e6, damping_ratio=0.05, eccentricity=1e-5)
+>>> rotor.critical_speeds()
+(316.22776601683796, 316.22776601683796)
+>>> X, Y = rotor.unbalance_response(rotor.critical_speeds()[0])
+>>> round(float(abs(X)) / rotor.eccentricity, 6), round(float(np.degrees(-np.angle(X))), 3)   # 1/(2 zeta), 90 deg
+(10.0, 90.0)
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from . import _checks
+from .bearing import BallBearing
+from .equilibrium import ConvergenceError
+from .loads import BearingContact, EquationsOfMotion
+from .newmark import RecordPlan, check_newmark_parameters, newmark_reference
+from .newmark_fast import newmark_fast
+from .response import State, TimeResponse
+
+DIRECTIONS = ("x", "y")
+CAGES = ("running", "frozen")
+
+
+class JeffcottDofs:
+    """Names to indices for a Jeffcott rotor: parts ``disc`` (and ``journal``, ``ring``), directions ``x, y``.
+
+    ``bearing`` is another name of the journal (the shaft at the bearing, as in the paper's rotor).
+
+    Examples
+    --------
+    >>> d = JeffcottDofs(("disc", "journal", "ring"))
+    >>> d.index("ring", "y"), d.index("bearing", "x"), d.label(3)
+    (5, 2, 'journal.y')
+    """
+
+    def __init__(self, parts):
+        self._parts = {p: k for k, p in enumerate(parts)}
+        if "journal" in self._parts:
+            self._parts["bearing"] = self._parts["journal"]
+        self._names = tuple(parts)
+        self.n_dof = 2 * len(parts)
+
+    @property
+    def parts(self) -> list:
+        """Part names (without the alias ``bearing``)."""
+        return list(self._names)
+
+    def index(self, part: str, direction: str) -> int:
+        """Global index of ``direction`` of ``part``."""
+        if part not in self._parts:
+            raise ValueError(f"part must be one of {list(self._parts)}, got {part!r}")
+        _checks.choice("direction", direction, DIRECTIONS)
+        return 2 * self._parts[part] + DIRECTIONS.index(direction)
+
+    def indices(self, part: str) -> np.ndarray:
+        """Both indices ``(x, y)`` of ``part``."""
+        return np.array([self.index(part, d) for d in DIRECTIONS])
+
+    def label(self, k: int) -> str:
+        """Name of DOF ``k``, e.g. ``'disc.x'``."""
+        return f"{self._names[k // 2]}.{DIRECTIONS[k % 2]}"
+
+
+def jeffcott_bearing(clearance: float = 5e-5, contact_stiffness: float = 5e9, n_balls: int = 9,
+                     inner_race_radius: float = 0.0201, outer_race_radius: float = 0.0439) -> BallBearing:
+    """The ball bearing of a Jeffcott rotor (defaults: the paper's Table 3 bearing).
+
+    Examples
+    --------
+    >>> b = jeffcott_bearing(clearance=5e-6)
+    >>> b.clearance, b.n_balls, round(b.vc_ratio(), 4)
+    (5e-06, 9, 2.8266)
+    """
+    return BallBearing(node=2, ring="ring", n_balls=n_balls, contact_stiffness=contact_stiffness,
+                       clearance=clearance, inner_race_radius=inner_race_radius,
+                       outer_race_radius=outer_race_radius, name="bearing")
+
+
+@dataclass(frozen=True)
+class JeffcottRotor:
+    """A disc on a massless elastic shaft; optionally on a Hertzian ball bearing.
+
+    Parameters
+    ----------
+    mass : float
+        Disc mass ``m``, kg (> 0).
+    stiffness : float
+        Lateral stiffness ``k`` of the shaft at the disc, N/m (> 0), along ``x``.
+    damping_ratio : float
+        ``zeta`` of the shaft (in ``[0, 1)``); the damper ``c = 2 zeta sqrt(k m)`` acts
+        per direction with that direction's stiffness.
+    eccentricity : float
+        Mass eccentricity ``e`` of the disc, m (>= 0).
+    stiffness_y : float, optional
+        Stiffness along ``y``, N/m (> 0); default ``stiffness`` (isotropic).
+    gravity : float
+        ``g`` along ``-y``, m/s^2 (>= 0); default 0 (the textbook Jeffcott rotor is weightless).
+    bearing : BallBearing, optional
+        The ball bearing between the shaft end (journal) and the outer ring
+        (:func:`jeffcott_bearing`); ``None`` holds the shaft end rigidly.
+    journal_mass, ring_mass : float
+        Masses of the journal and of the outer ring, kg (> 0; used with a bearing).
+    support_stiffness, support_damping : float
+        The ring's support to ground, N/m (> 0) and N s/m (>= 0).
+    name : str
+    """
+
+    mass: float
+    stiffness: float
+    damping_ratio: float = 0.02
+    eccentricity: float = 2e-5
+    stiffness_y: float = None
+    gravity: float = 0.0
+    bearing: BallBearing = None
+    journal_mass: float = 1.0
+    ring_mass: float = 2.0
+    support_stiffness: float = 2.5e7
+    support_damping: float = 1050.0
+    name: str = "jeffcott"
+    dofs: JeffcottDofs = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        _checks.positive("mass", self.mass, "kg")
+        _checks.positive("stiffness", self.stiffness, "N/m")
+        _checks.in_range("damping_ratio", self.damping_ratio, 0.0, 1.0, high_open=True)
+        _checks.non_negative("eccentricity", self.eccentricity, "m")
+        if self.stiffness_y is None:
+            object.__setattr__(self, "stiffness_y", float(self.stiffness))
+        _checks.positive("stiffness_y", self.stiffness_y, "N/m")
+        _checks.non_negative("gravity", self.gravity, "m/s^2")
+        if self.bearing is not None and not isinstance(self.bearing, BallBearing):
+            raise ValueError(f"bearing must be a BallBearing or None, got {type(self.bearing).__name__}")
+        _checks.positive("journal_mass", self.journal_mass, "kg")
+        _checks.positive("ring_mass", self.ring_mass, "kg")
+        _checks.positive("support_stiffness", self.support_stiffness, "N/m")
+        _checks.non_negative("support_damping", self.support_damping, "N s/m")
+        parts = ("disc",) if self.bearing is None else ("disc", "journal", "ring")
+        object.__setattr__(self, "dofs", JeffcottDofs(parts))
+
+    # ----------------------------------------------------------- properties
+    @property
+    def n_dof(self) -> int:
+        return self.dofs.n_dof
+
+    @property
+    def ball_bearings(self) -> tuple:
+        """The ball bearings (zero or one), as on :class:`rotorlab.Rotor`."""
+        return () if self.bearing is None else (self.bearing,)
+
+    def with_changes(self, **changes) -> "JeffcottRotor":
+        """A copy with some fields replaced; ``clearance``, ``contact_stiffness``, ``n_balls`` change the bearing.
+
+        Examples
+        --------
+        >>> r = paper_jeffcott().with_changes(clearance=1e-5, damping_ratio=0.05)
+        >>> r.bearing.clearance, r.damping_ratio
+        (1e-05, 0.05)
+        """
+        bearing_keys = {"clearance", "contact_stiffness", "n_balls", "inner_race_radius", "outer_race_radius"}
+        bearing_changes = {k: changes.pop(k) for k in list(changes) if k in bearing_keys}
+        if bearing_changes:
+            if self.bearing is None:
+                raise ValueError(f"{sorted(bearing_changes)} need a rotor with a bearing (this one has none)")
+            changes["bearing"] = replace(self.bearing, **bearing_changes)
+        return replace(self, **changes)
+
+    def natural_frequencies(self) -> tuple:
+        """Undamped natural frequencies ``sqrt(k_x/m), sqrt(k_y/m)`` of the linear rotor, rad/s."""
+        return math.sqrt(self.stiffness / self.mass), math.sqrt(self.stiffness_y / self.mass)
+
+    def critical_speeds(self) -> tuple:
+        """Critical speeds of the linear rotor, rad/s: the natural frequencies (no gyroscopic effect)."""
+        return self.natural_frequencies()
+
+    def shaft_damping(self) -> tuple:
+        """Dampers ``c = 2 zeta sqrt(k m)`` along ``x`` and ``y``, N s/m."""
+        return tuple(2.0 * self.damping_ratio * math.sqrt(k * self.mass)
+                     for k in (self.stiffness, self.stiffness_y))
+
+    # ------------------------------------------------------------ linear oracles
+    def unbalance_response(self, speed):
+        """Complex amplitudes ``(X, Y)`` of the steady unbalance orbit of the linear rotor, m.
+
+        ``x(t) = Re(X e^{i Omega t})``, ``y(t) = Re(Y e^{i Omega t})`` under the force
+        ``m e Omega^2 (cos Omega t, sin Omega t)``: with ``r = Omega / omega_n`` per direction,
+        ``X = e r^2 / (1 - r^2 + 2 i zeta r)`` and ``Y = -i e r_y^2 / (1 - r_y^2 + 2 i zeta r_y)``.
+        ``|X| = e r^2 / sqrt((1 - r^2)^2 + (2 zeta r)^2)``; ``-arg X`` is the phase lag,
+        90 degrees at ``r = 1``.
+
+        Examples
+        --------
+        >>> r = JeffcottRotor(mass=1.0, stiffness=1.0, damping_ratio=0.1, eccentricity=1.0)
+        >>> X, Y = r.unbalance_response(1e3)        # far above resonance the disc centre of mass stays put
+        >>> round(float(abs(X)), 4), round(float(np.degrees(-np.angle(X))), 1)
+        (1.0, 180.0)
+        """
+        speed = np.asarray(speed, dtype=float)
+        if np.any(~np.isfinite(speed)) or np.any(speed < 0):
+            raise ValueError(f"speed must be finite and >= 0 rad/s, got {speed!r}")
+        wx, wy = self.natural_frequencies()
+        z, e = self.damping_ratio, self.eccentricity
+        rx, ry = speed / wx, speed / wy
+        X = e * rx**2 / (1.0 - rx**2 + 2j * z * rx)
+        Y = -1j * e * ry**2 / (1.0 - ry**2 + 2j * z * ry)
+        return X, Y
+
+    def whirl(self, speed: float) -> str:
+        """``"forward"`` or ``"backward"``: the sense of the linear unbalance orbit at ``speed``.
+
+        Writing ``x + i y = W_f e^{i Omega t} + W_b e^{-i Omega t}``, the orbit whirls
+        forward (with the rotation) when ``|W_f| > |W_b|``. An isotropic rotor always
+        whirls forward; with ``k_x < k_y`` it whirls backward between the two critical speeds.
+
+        Examples
+        --------
+        >>> r = JeffcottRotor(mass=1.0, stiffness=1.0, stiffness_y=2.0, damping_ratio=0.01)
+        >>> r.whirl(0.5), r.whirl(1.2), r.whirl(3.0)
+        ('forward', 'backward', 'forward')
+        """
+        X, Y = self.unbalance_response(_checks.non_negative("speed", speed, "rad/s"))
+        forward = abs(X + 1j * Y) / 2
+        backward = abs(np.conj(X) + 1j * np.conj(Y)) / 2
+        return "forward" if forward >= backward else "backward"
+
+    # ------------------------------------------------------------ equations
+    def equations(self, speed: float, cage: str = "running") -> EquationsOfMotion:
+        """The equations of motion at spin speed ``speed`` (rad/s), for the shared Newmark solvers.
+
+        ``cage="frozen"`` holds the balls at their angles at ``t = 0`` (no varying
+        compliance; the forcing is then periodic in the rotation); ``"running"`` lets
+        them roll at the cage speed.
+
+        Examples
+        --------
+        >>> eom = paper_jeffcott().equations(1000.0)
+        >>> eom.n_dof, round(eom.contacts[0].cage_speed, 3)
+        (6, 314.062)
+        """
+        speed = _checks.non_negative("speed", speed, "rad/s")
+        _checks.choice("cage", cage, CAGES)
+        n = self.n_dof
+        cx, cy = self.shaft_damping()
+        spring = np.diag([self.stiffness, self.stiffness_y])
+        damper = np.diag([cx, cy])
+        masses = [self.mass] if self.bearing is None else [self.mass, self.journal_mass, self.ring_mass]
+        M = np.diag(np.repeat(masses, 2))
+        K = np.zeros((n, n))
+        C = np.zeros((n, n))
+        d, j = slice(0, 2), slice(2, 4)
+        if self.bearing is None:                  # shaft end held: the spring goes to ground
+            K[d, d], C[d, d] = spring, damper
+        else:                                      # shaft spring between disc and journal
+            for mat, el in ((K, spring), (C, damper)):
+                mat[d, d] += el
+                mat[j, j] += el
+                mat[d, j] -= el
+                mat[j, d] -= el
+            K[4:6, 4:6] += self.support_stiffness * np.eye(2)
+            C[4:6, 4:6] += self.support_damping * np.eye(2)
+        f_static = np.zeros(n)
+        f_static[1::2] = -np.array(masses) * self.gravity
+        u_c, u_s = np.zeros(n), np.zeros(n)
+        u_c[0] = u_s[1] = self.mass * self.eccentricity * speed**2
+        contacts = ()
+        if self.bearing is not None:
+            b = self.bearing
+            cage_speed = b.cage_speed(speed) if cage == "running" else 0.0
+            contacts = (BearingContact("bearing", (2, 3), (4, 5), b.n_balls, float(b.contact_stiffness),
+                                       float(b.clearance), float(cage_speed)),)
+        return EquationsOfMotion(rotor=self, speed=speed, H=0.0, yaw_rate=0.0, flight_speed=0.0, M=M, C=C,
+                                 K=K, f_static=f_static, unbalance_cos=u_c, unbalance_sin=u_s,
+                                 contacts=contacts)
+
+    def static_state(self, cage_angle: float = 0.0) -> State:
+        """The static equilibrium under gravity (cage frozen at ``cage_angle``), at rest.
+
+        Without gravity (or without a bearing) this is the centred position. With a
+        bearing and gravity, Newton's method starts with the journal resting on the
+        bottom of the clearance.
+
+        Examples
+        --------
+        >>> s = paper_jeffcott().static_state()
+        >>> bool(s.q[3] < -paper_jeffcott().bearing.clearance)    # the journal sits below the clearance
+        True
+        """
+        eom = self.equations(0.0, cage="frozen")
+        n = self.n_dof
+        if self.bearing is None or self.gravity == 0.0:
+            q = np.linalg.solve(eom.K, eom.f_static) if self.bearing is None else np.zeros(n)
+            return State(q, np.zeros(n), cage_angle)
+        weight = float(-eom.f_static.sum())
+        ring_drop = weight / self.support_stiffness
+        q = np.zeros(n)
+        q[5] = -ring_drop
+        q[3] = q[5] - self.bearing.clearance - (weight / self.bearing.contact_stiffness) ** (2 / 3)
+        q[1] = q[3] + self.mass * self.gravity / self.stiffness_y
+        scale = max(abs(q[1]), 1e-9)
+        for _ in range(100):
+            f_c, K_c = eom.contact(q, 0.0, cage_angle)
+            r = eom.K @ q - eom.f_static - f_c
+            dq = np.linalg.solve(eom.K + K_c, -r)
+            q = q + dq
+            if np.max(np.abs(dq)) < 1e-13 * scale:
+                return State(q, np.zeros(n), cage_angle)
+        raise ConvergenceError("the static equilibrium of the Jeffcott rotor did not converge in 100 Newton steps")
+
+    # ------------------------------------------------------------ time response
+    def simulate(self, speed: float, revolutions: int = 200, discard: int = 150, steps_per_rev: int = 128,
+                 cage: str = "running", solver: str = "fast", initial_state: State = None,
+                 beta: float = 0.25, gamma: float = 0.5) -> TimeResponse:
+        """Time response at a constant spin speed, by the shared Newmark solvers.
+
+        Parameters as :func:`rotorlab.simulate` (all parts are recorded); ``cage`` as
+        :meth:`equations`. The default start is :meth:`static_state`.
+
+        Examples
+        --------
+        >>> r = JeffcottRotor(mass=10.0, stiffness=1e6, damping_ratio=0.05, eccentricity=1e-5)
+        >>> resp = r.simulate(150.0, revolutions=200, discard=190)
+        >>> X, _ = r.unbalance_response(150.0)
+        >>> round(float(np.max(resp.displacement("disc", "x")) / abs(X)), 3)
+        1.0
+        """
+        speed = _checks.positive("speed", speed, "rad/s")
+        revolutions = _checks.integer("revolutions", revolutions, minimum=1)
+        discard = _checks.integer("discard", discard, minimum=0, maximum=revolutions - 1)
+        vc = max([b.vc_ratio() for b in self.ball_bearings], default=0.0)
+        steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=max(16, math.ceil(8 * vc)))
+        _checks.choice("solver", solver, {"fast", "reference"})
+        beta, gamma = check_newmark_parameters(beta, gamma)
+        eom = self.equations(speed, cage)
+        if initial_state is None:
+            initial_state = self.static_state()
+        if not isinstance(initial_state, State) or initial_state.q.shape != (self.n_dof,):
+            raise ValueError(f"initial_state must be a rotorlab State with {self.n_dof} DOFs or None")
+        cage0 = initial_state.cage_angles(len(eom.contacts))
+        dt = 2.0 * math.pi / speed / steps_per_rev
+        n_steps = revolutions * steps_per_rev
+        plan = RecordPlan(n_steps=n_steps, start=discard * steps_per_rev, decimate=1,
+                          steps_per_rev=steps_per_rev, first_rev=discard)
+        integrate = newmark_fast if solver == "fast" else newmark_reference
+        out = integrate(eom, initial_state.q, initial_state.v, cage0, dt, plan, beta, gamma)
+        cage_end = float(np.fmod(cage0[0] + eom.contacts[0].cage_speed * n_steps * dt, 2 * math.pi)) \
+            if eom.contacts else float(np.atleast_1d(initial_state.cage_angle)[0])
+        return TimeResponse(
+            t=dt * (plan.start + np.arange(plan.n_record)), speed=speed, H=0.0, yaw_rate=0.0,
+            steps_per_rev=steps_per_rev, revolutions=revolutions, discard=discard, decimate=1, rotor=self,
+            parts=self.dofs.parts, dof_indices=np.arange(self.n_dof), q_record=out.q_record,
+            v_record=out.v_record, q_per_rev=out.q_per_rev, v_per_rev=out.v_per_rev,
+            final_state=State(out.q, out.v, cage_end), n_newton_max=out.newton_max,
+            n_newton_mean=out.newton_mean, solver=solver, beta=beta, gamma=gamma)
+
+
+def pinned_shaft_frequency(rotor) -> float:
+    """First natural frequency (rad/s) of a rotor's shaft and discs with the bearing nodes pinned.
+
+    The translations ``x, y`` of every bearing node are held; the shaft bends, the
+    discs add their mass and inertia, rings and supports are left out, no spin.
+    This is the ``sqrt(k/m)`` that a Jeffcott rotor standing in for ``rotor`` should have.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> round(pinned_shaft_frequency(rl.paper_rotor("table3")), 1)
+    587.2
+    """
+    from scipy import linalg
+
+    held = [rotor.dofs.index(b.name, d) for b in list(rotor.linear_bearings) + list(rotor.ball_bearings)
+            for d in DIRECTIONS]
+    ring_dofs = [k for r in rotor.rings for k in rotor.dofs.indices(r.name)]
+    free = [k for k in range(rotor.n_dof) if k not in held and k not in ring_dofs]
+    K = rotor.K_shaft[np.ix_(free, free)]
+    M = rotor.M_rotor[np.ix_(free, free)]
+    return float(np.sqrt(linalg.eigh(K, M, eigvals_only=True)[0]))
+
+
+def paper_jeffcott(**changes) -> JeffcottRotor:
+    """The Jeffcott rotor that stands in for the paper's rotor (half of it, on one of its two bearings).
+
+    The paper's bearing (Table 3: ``K_b = 5e9`` N/m^1.5, clearance 0.05 mm, 9 balls),
+    ring (2 kg on 2.5e7 N/m and 1050 N s/m), eccentricity (0.02 mm) and gravity; a
+    disc of half the two discs' mass (17.5 kg) on a shaft stiffness chosen so that
+    ``sqrt(k/m)`` is the first critical speed of the paper's shaft on rigid supports
+    (:func:`pinned_shaft_frequency`, 587.2 rad/s), ``zeta = 0.02`` (the paper's ``xi_1``) and a journal of
+    a quarter of the shaft's mass. Keyword arguments change any field (or the
+    bearing's ``clearance``, ``contact_stiffness``, ``n_balls``).
+
+    Examples
+    --------
+    >>> r = paper_jeffcott()
+    >>> r.mass, r.bearing.n_balls, round(r.critical_speeds()[0], 1)
+    (17.5, 9, 587.2)
+    """
+    base = JeffcottRotor(mass=17.5, stiffness=17.5 * 587.168**2, damping_ratio=0.02, eccentricity=2e-5,
+                         gravity=9.8, bearing=jeffcott_bearing(), journal_mass=1.48, ring_mass=2.0,
+                         support_stiffness=2.5e7, support_damping=1050.0, name="paper_jeffcott")
+    return base.with_changes(**changes)
