@@ -1,0 +1,476 @@
+"""Periodic orbits by shooting on the Newmark map, their Floquet multipliers, and two Lyapunov exponents.
+
+For equations whose forcing repeats every rotation period ``T = 2 pi / Omega``
+(linear rotors, Jeffcott rotors, the paper's rotor with the cage frozen), the
+Newmark scheme of :mod:`rotorlab.newmark` with ``steps_per_rev`` steps per
+revolution defines the **p-revolution map** ``P: z_0 -> z_{p N}`` on the state
+``z = (q, v)``. A period-p orbit is a fixed point ``P(z) = z``, found by Newton's
+method (**shooting**) with the Jacobian ``Phi - I``, where ``Phi = dP/dz`` is
+the **monodromy matrix**. Its eigenvalues are the **Floquet multipliers**; the
+orbit is stable while all lie inside the unit circle, and the way the first one
+leaves names the bifurcation (:func:`name_crossing`):
+
+* through ``+1``: a fold (saddle-node) or a symmetry-breaking pitchfork;
+* through ``-1``: a period doubling;
+* as a complex pair: a Neimark-Sacker bifurcation (a torus is born).
+
+**The linearisation of one Newmark step** (:func:`newmark_tangent`). With
+``a_n = M^-1 (f(t_n) + f_c(q_n, t_n) - C v_n - K q_n)`` and ``K_c = -d f_c / d q``::
+
+    da_n  = -M^-1 ((K + K_c(q_n)) dq_n + C dv_n)
+    dq~   = dq_n + dt dv_n + dt^2 (1/2 - beta) da_n ,   dv~ = dv_n + dt (1 - gamma) da_n
+    K_T(q_{n+1}) dq_{n+1} = (M / (beta dt^2) + gamma C / (beta dt)) dq~ - C dv~
+    da_{n+1} = (dq_{n+1} - dq~) / (beta dt^2) ,         dv_{n+1} = dv~ + gamma dt da_{n+1}
+
+which is the derivative of the step that Newton's method in
+:func:`rotorlab.newmark.newmark_reference` solves (same tangent ``K_T``).
+``Phi`` is the product of these step Jacobians along the orbit; the tests check
+it against finite differences of the map. For a linear system with the average
+acceleration (``beta = 1/4, gamma = 1/2``) the scheme is the trapezoidal rule,
+so each eigenvalue ``lambda`` of the system becomes the multiplier
+``((1 + lambda dt / 2) / (1 - lambda dt / 2))^N``, which tends to ``exp(lambda T)``.
+
+**With the varying compliance running** the forcing has two incommensurate
+periods (rotation and ball passing) and a response that follows both lies on a
+torus, not on a periodic orbit: there is no fixed point to shoot for. There
+:func:`lyapunov_exponents` gives the largest Lyapunov exponents of the Newmark
+map by the QR method (Benettin et al., 1980): negative for an attracting torus,
+positive for chaos.
+
+Examples
+--------
+>>> import numpy as np
+>>> from rotorlab.newmark import oscillator_equations
+>>> eom = oscillator_equations(mass=1.0, damping=0.2, stiffness=4.0, force=1.0, frequency=1.0)
+>>> orbit = shoot(eom, np.zeros(2), steps_per_rev=200)
+>>> orbit.converged, orbit.stable
+(True, True)
+>>> lam, h = -0.1 + 1j * np.sqrt(4 - 0.01), 2 * np.pi / 200   # eigenvalue of the oscillator, time step
+>>> cayley = ((1 + lam * h / 2) / (1 - lam * h / 2)) ** 200
+>>> bool(np.min(np.abs(orbit.multipliers - cayley)) < 1e-12)     # the trapezoidal rule, exactly
+True
+>>> round(float(abs(orbit.leading)), 4), round(float(abs(np.exp(lam * 2 * np.pi))), 4)  # exp(lambda T), to O(dt^2)
+(0.5338, 0.5335)
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from . import _checks
+from .equilibrium import ConvergenceError
+from .loads import EquationsOfMotion
+from .newmark import RecordPlan, check_newmark_parameters, newmark_reference
+from .newmark_fast import newmark_fast
+
+#: A multiplier counts as on the unit circle within this distance (for naming only).
+UNIT_CIRCLE_TOL = 1e-6
+
+
+# ------------------------------------------------------------------ models
+@dataclass(frozen=True)
+class CubicSpringEquations(EquationsOfMotion):
+    """``M a + C v + K q + k_3 q^3 = f(t)``: a Duffing oscillator (or one per DOF) for the Newmark solvers.
+
+    The cubic spring enters as the "contact" force ``-k_3 q^3`` with tangent ``3 k_3 q^2``;
+    only :func:`rotorlab.newmark.newmark_reference` integrates it (the fast solver knows ball bearings only).
+    """
+
+    cubic_stiffness: float = 0.0
+
+    def contact(self, q, t, cage_angle0=0.0):
+        return -self.cubic_stiffness * q**3, np.diag(3.0 * self.cubic_stiffness * q**2)
+
+
+def duffing_equations(damping: float, stiffness: float, cubic_stiffness: float, force: float,
+                      frequency: float, mass: float = 1.0) -> CubicSpringEquations:
+    """Duffing's equation ``m x'' + c x' + k x + k_3 x^3 = F cos(w t)`` as equations of motion.
+
+    Examples
+    --------
+    >>> eom = duffing_equations(0.3, -1.0, 1.0, 0.3, 1.2)
+    >>> [float(f) for f in eom.contact(np.array([2.0]), 0.0)[0]]
+    [-8.0]
+    """
+    one = lambda x: np.array([[float(x)]])
+    return CubicSpringEquations(
+        rotor=None, speed=_checks.positive("frequency", frequency, "rad/s"), H=0.0, yaw_rate=0.0,
+        flight_speed=0.0, M=one(_checks.positive("mass", mass, "kg")), C=one(_checks.finite("damping", damping)),
+        K=one(_checks.finite("stiffness", stiffness)), f_static=np.zeros(1),
+        unbalance_cos=np.array([_checks.finite("force", force)]), unbalance_sin=np.zeros(1), contacts=(),
+        cubic_stiffness=_checks.finite("cubic_stiffness", cubic_stiffness))
+
+
+def frozen_cage(eom: EquationsOfMotion) -> EquationsOfMotion:
+    """The same equations with every cage held still (a named model simplification: no varying compliance).
+
+    The balls stay at their angles at ``t = 0`` (the run's ``cage_angles``), so the
+    forcing repeats every revolution and periodic orbits exist.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> eom = frozen_cage(rl.equations_of_motion(rl.paper_rotor("table3"), 1000.0))
+    >>> [b.cage_speed for b in eom.contacts]
+    [0.0, 0.0]
+    """
+    return replace(eom, contacts=tuple(replace(b, cage_speed=0.0) for b in eom.contacts))
+
+
+# ------------------------------------------------------------------ the map and its Jacobian
+def newmark_tangent(eom, q_path, dt: float, vectors, cage_angles=0.0, beta: float = 0.25,
+                    gamma: float = 0.5) -> np.ndarray:
+    """Carry tangent vectors ``(dq, dv)`` along a Newmark trajectory: the linearised scheme (reference).
+
+    Parameters
+    ----------
+    eom : EquationsOfMotion
+    q_path : ndarray, shape (n_steps + 1, n_dof)
+        Displacements at ``t = 0, dt, ..., n_steps dt`` of the trajectory.
+    dt : float
+        Time step, s.
+    vectors : ndarray, shape (2 n_dof, k)
+        Tangent vectors at ``t = 0`` (``dq`` stacked over ``dv``).
+    cage_angles, beta, gamma
+        As :func:`rotorlab.newmark.newmark_reference`.
+
+    Returns
+    -------
+    ndarray, shape (2 n_dof, k)
+        The vectors at ``t = n_steps dt``; with ``vectors = I`` this is the Jacobian of the map.
+    """
+    beta, gamma = check_newmark_parameters(beta, gamma)
+    M, C, K = eom.M, eom.C, eom.K
+    n = eom.n_dof
+    X = np.array(vectors, dtype=float).reshape(2 * n, -1)
+    dq, dv = X[:n].copy(), X[n:].copy()
+    M_inv = np.linalg.inv(M)
+    lead = M / (beta * dt**2) + gamma / (beta * dt) * C
+    K_c = eom.contact(q_path[0], 0.0, cage_angles)[1]
+    da = -M_inv @ ((K + K_c) @ dq + C @ dv)
+    for k in range(len(q_path) - 1):
+        t = (k + 1) * dt
+        dq_pred = dq + dt * dv + dt**2 * (0.5 - beta) * da
+        dv_pred = dv + dt * (1.0 - gamma) * da
+        K_c = eom.contact(q_path[k + 1], t, cage_angles)[1]
+        dq = np.linalg.solve(lead + K + K_c, lead @ dq_pred - C @ dv_pred)
+        da = (dq - dq_pred) / (beta * dt**2)
+        dv = dv_pred + gamma * dt * da
+    return np.vstack([dq, dv])
+
+
+def _integrate(eom, z, n_steps, dt, steps_per_rev, cage_angles, beta, gamma, solver, record):
+    n = eom.n_dof
+    plan = RecordPlan(n_steps=n_steps, start=0 if record else n_steps, decimate=1,
+                      steps_per_rev=steps_per_rev, first_rev=n_steps // steps_per_rev + 1)
+    compiled = solver == "fast" and type(eom).contact is EquationsOfMotion.contact   # ball bearings only
+    run = newmark_fast if compiled else newmark_reference
+    out = run(eom, z[:n], z[n:], cage_angles, dt, plan, beta, gamma)
+    z_end = np.concatenate([out.q, out.v])
+    if not record:
+        return z_end, None
+    return z_end, np.vstack([out.q_record, out.q[None, :]])
+
+
+def period_map(eom, z, periods: int = 1, steps_per_rev: int = 256, cage_angles=0.0, jacobian: bool = True,
+               beta: float = 0.25, gamma: float = 0.5, solver: str = "fast"):
+    """The p-revolution Newmark map ``z -> P(z)`` and, if asked, its Jacobian ``Phi`` (the monodromy matrix).
+
+    Parameters
+    ----------
+    eom : EquationsOfMotion
+        Forcing periodic in ``T = 2 pi / eom.speed`` (use :func:`frozen_cage` for ball bearings).
+    z : array_like, shape (2 n_dof,)
+        ``(q, v)`` at ``t = 0``.
+    periods : int
+        ``p``: revolutions of the map (>= 1).
+    steps_per_rev : int
+        Newmark steps per revolution (>= 8).
+    cage_angles : float or array_like
+        Angle of ball 1 of each bearing (held, with a frozen cage).
+    jacobian : bool
+        Also return ``Phi`` (``None`` otherwise).
+    solver : {"fast", "reference"}
+        Integrator of the trajectory (the fast one for ball-bearing rotors; other
+        nonlinear forces always use the reference one). The tangent is always
+        :func:`newmark_tangent`.
+
+    Returns
+    -------
+    (ndarray, ndarray or None)
+
+    Examples
+    --------
+    >>> from rotorlab.newmark import oscillator_equations
+    >>> eom = oscillator_equations(mass=1.0, damping=0.0, stiffness=4.0, frequency=2.0)
+    >>> z, Phi = period_map(eom, [1.0, 0.0], steps_per_rev=400)
+    >>> np.round(z, 2).tolist(), np.round(np.abs(np.linalg.eigvals(Phi)), 12).tolist()   # undamped: |mu| = 1
+    ([1.0, 0.0], [1.0, 1.0])
+    """
+    if eom.speed <= 0:
+        raise ValueError(f"eom.speed must be > 0 rad/s (the forcing period is 2 pi / speed), got {eom.speed!r}")
+    periods = _checks.integer("periods", periods, minimum=1)
+    steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=8)
+    _checks.choice("solver", solver, {"fast", "reference"})
+    beta, gamma = check_newmark_parameters(beta, gamma)
+    z = _checks.finite_array("z", z, ndim=1)
+    if z.shape != (2 * eom.n_dof,):
+        raise ValueError(f"z must hold 2 n_dof = {2 * eom.n_dof} entries, got {z.size}")
+    dt = 2.0 * math.pi / eom.speed / steps_per_rev
+    n_steps = periods * steps_per_rev
+    z_end, path = _integrate(eom, z, n_steps, dt, steps_per_rev, cage_angles, beta, gamma, solver, jacobian)
+    if not jacobian:
+        return z_end, None
+    return z_end, newmark_tangent(eom, path, dt, np.eye(z.size), cage_angles, beta, gamma)
+
+
+# ------------------------------------------------------------------ shooting
+@dataclass(frozen=True)
+class PeriodicOrbit:
+    """A fixed point of the p-revolution Newmark map, with its Floquet multipliers.
+
+    Attributes
+    ----------
+    z : ndarray
+        ``(q, v)`` at ``t = 0`` (mod ``p T``).
+    periods : int
+    multipliers : ndarray of complex
+        Eigenvalues of the monodromy matrix, by decreasing modulus.
+    monodromy : ndarray
+    converged : bool
+    iterations : int
+    residual : float
+        ``|P(z) - z|`` at the end, in the scaled norm (m).
+    speed : float
+    """
+
+    z: np.ndarray
+    periods: int
+    multipliers: np.ndarray
+    monodromy: np.ndarray
+    converged: bool
+    iterations: int
+    residual: float
+    speed: float
+
+    @property
+    def stable(self) -> bool:
+        """All multipliers strictly inside the unit circle."""
+        return bool(np.max(np.abs(self.multipliers)) < 1.0)
+
+    @property
+    def leading(self) -> complex:
+        """The multiplier of largest modulus."""
+        return complex(self.multipliers[0])
+
+
+def _scaled(z, n, speed):
+    """``(q, v / Omega)``: both halves in metres."""
+    return np.concatenate([z[:n], z[n:] / speed])
+
+
+def shoot(eom, z0, periods: int = 1, steps_per_rev: int = 256, cage_angles=0.0, tol: float = 1e-10,
+          max_iter: int = 30, beta: float = 0.25, gamma: float = 0.5, solver: str = "fast") -> PeriodicOrbit:
+    """Newton's method on ``P(z) - z = 0`` (the p-revolution Newmark map): a periodic orbit and its multipliers.
+
+    Parameters
+    ----------
+    eom : EquationsOfMotion
+        Periodic forcing (see :func:`period_map`).
+    z0 : array_like
+        Starting guess ``(q, v)``, e.g. the state after a transient run.
+    periods, steps_per_rev, cage_angles, beta, gamma, solver
+        As :func:`period_map`.
+    tol : float
+        Stop when the Newton correction of ``(q, v / Omega)`` is below ``tol`` times
+        the orbit's size (the largest ``|q|``, at least 1 nm).
+    max_iter : int
+
+    Returns
+    -------
+    PeriodicOrbit
+        ``converged`` is False (not an exception) when Newton did not converge, so that a
+        continuation can report where it lost the branch.
+    """
+    tol = _checks.positive("tol", tol)
+    max_iter = _checks.integer("max_iter", max_iter, minimum=1)
+    n = eom.n_dof
+    z = _checks.finite_array("z0", z0, ndim=1).copy()
+    W = np.concatenate([np.ones(n), np.full(n, 1.0 / eom.speed)])   # scaling of the state
+    converged, it, res = False, 0, math.inf
+    Phi = np.full((2 * n, 2 * n), np.nan)
+    for it in range(1, max_iter + 1):
+        try:
+            z_end, Phi = period_map(eom, z, periods, steps_per_rev, cage_angles, True, beta, gamma, solver)
+        except ConvergenceError:
+            break
+        g = z_end - z
+        res = float(np.max(np.abs(W * g)))
+        dz = np.linalg.solve(Phi - np.eye(2 * n), -g)
+        z = z + dz
+        size = max(float(np.max(np.abs(z[:n]))), 1e-9)
+        if float(np.max(np.abs(W * dz))) <= tol * size:
+            converged = True
+            break
+    if converged:      # the multipliers at the converged orbit
+        z_end, Phi = period_map(eom, z, periods, steps_per_rev, cage_angles, True, beta, gamma, solver)
+        res = float(np.max(np.abs(W * (z_end - z))))
+    mu = np.linalg.eigvals(Phi) if np.all(np.isfinite(Phi)) else np.full(2 * n, np.nan + 0j)
+    mu = mu[np.argsort(-np.abs(mu))]
+    return PeriodicOrbit(z=z, periods=periods, multipliers=mu, monodromy=Phi, converged=converged,
+                         iterations=it, residual=res, speed=float(eom.speed))
+
+
+def name_crossing(multiplier) -> str:
+    """What it means when ``multiplier`` leaves (or sits on) the unit circle.
+
+    Examples
+    --------
+    >>> name_crossing(-1.02), name_crossing(1.01), name_crossing(0.3 + 1.0j), name_crossing(0.5)
+    ('period doubling', 'fold or symmetry breaking', 'Neimark-Sacker', 'inside the unit circle')
+    """
+    mu = complex(multiplier)
+    if abs(mu) < 1.0 - UNIT_CIRCLE_TOL:
+        return "inside the unit circle"
+    if abs(mu.imag) > UNIT_CIRCLE_TOL * max(abs(mu), 1.0):
+        return "Neimark-Sacker"
+    return "period doubling" if mu.real < 0 else "fold or symmetry breaking"
+
+
+@dataclass(frozen=True)
+class Continuation:
+    """Periodic orbits followed over a parameter (:func:`follow`)."""
+
+    values: np.ndarray
+    orbits: list
+
+    @property
+    def leading(self) -> np.ndarray:
+        """Leading multiplier at each value (complex; NaN where Newton failed)."""
+        return np.array([o.leading if o.converged else complex(np.nan, np.nan) for o in self.orbits])
+
+    @property
+    def multipliers(self) -> np.ndarray:
+        """All multipliers, one row per value."""
+        return np.array([o.multipliers for o in self.orbits])
+
+    def first_crossing(self):
+        """``(value, name)`` where the leading multiplier first leaves the unit circle, or ``None``.
+
+        The value is interpolated linearly in ``|mu| - 1`` between the two orbits that bracket it;
+        the name is :func:`name_crossing` of the first multiplier outside.
+        """
+        r = np.abs(self.leading) - 1.0
+        for k in range(1, len(r)):
+            if r[k - 1] < 0.0 <= r[k]:
+                v0, v1 = self.values[k - 1], self.values[k]
+                value = v0 + (v1 - v0) * (-r[k - 1]) / (r[k] - r[k - 1])
+                return float(value), name_crossing(self.leading[k])
+        return None
+
+
+def follow(make_equations, values, z0, periods: int = 1, steps_per_rev: int = 256, cage_angles=0.0,
+           **shoot_kw) -> Continuation:
+    """Natural-parameter continuation: shoot at each value, starting from the orbit at the previous one.
+
+    The branch is followed whether it is stable or not (Newton does not care), so
+    the multipliers can be watched leaving the unit circle.
+
+    Parameters
+    ----------
+    make_equations : callable
+        ``value -> EquationsOfMotion`` (periodic forcing).
+    values : array_like
+        The parameter values, in the order to follow.
+    z0 : array_like
+        Guess at the first value.
+
+    Examples
+    --------
+    >>> from rotorlab.newmark import oscillator_equations
+    >>> make = lambda w: oscillator_equations(1.0, 0.1, 1.0, force=1.0, frequency=w)
+    >>> branch = follow(make, [0.5, 0.8, 1.2], np.zeros(2), steps_per_rev=64)
+    >>> all(o.converged and o.stable for o in branch.orbits), branch.first_crossing()
+    (True, None)
+    """
+    if not callable(make_equations):
+        raise ValueError("make_equations must be a callable value -> EquationsOfMotion")
+    values = _checks.finite_array("values", values, ndim=1)
+    z = _checks.finite_array("z0", z0, ndim=1)
+    orbits = []
+    for value in values:
+        orbit = shoot(make_equations(float(value)), z, periods, steps_per_rev, cage_angles, **shoot_kw)
+        orbits.append(orbit)
+        if orbit.converged:
+            z = orbit.z
+    return Continuation(values, orbits)
+
+
+# ------------------------------------------------------------------ Lyapunov exponents (QR)
+@dataclass(frozen=True)
+class LyapunovSpectrum:
+    """The largest Lyapunov exponents of the Newmark map (:func:`lyapunov_exponents`).
+
+    Attributes
+    ----------
+    exponents : ndarray
+        Per revolution, largest first (multiply by ``speed / 2 pi`` for 1/s).
+    running : ndarray, shape (revolutions, k)
+        The estimates after each revolution (to judge convergence).
+    final : tuple
+        ``(q, v, cage_angles)`` at the end.
+    """
+
+    exponents: np.ndarray
+    running: np.ndarray
+    final: tuple
+
+
+def lyapunov_exponents(eom, q0, v0, cage_angles=0.0, revolutions: int = 100, n_exponents: int = 2,
+                       steps_per_rev: int = 256, discard: int = 0, beta: float = 0.25, gamma: float = 0.5,
+                       solver: str = "fast") -> LyapunovSpectrum:
+    """The ``n_exponents`` largest Lyapunov exponents of the Newmark scheme, by QR re-orthonormalisation.
+
+    Each revolution is one run of the solver (which starts at ``t = 0``, keeping
+    the unbalance phase); the cages advance by ``omega_cage T`` between runs, so
+    the varying compliance runs on. ``k`` tangent vectors are carried by
+    :func:`newmark_tangent` and re-orthonormalised (QR) after every revolution;
+    the exponents are the mean logarithms of the diagonal of ``R``. The state is
+    measured as ``(q, v / Omega)``.
+
+    Examples
+    --------
+    >>> from rotorlab.newmark import oscillator_equations
+    >>> eom = oscillator_equations(mass=1.0, damping=0.2, stiffness=4.0, force=1.0, frequency=1.0)
+    >>> spec = lyapunov_exponents(eom, [0.0], [0.0], revolutions=40, steps_per_rev=200)
+    >>> np.round(spec.exponents, 2).tolist()                    # Re(lambda) T = -0.1 * 2 pi, twice
+    [-0.63, -0.63]
+    """
+    revolutions = _checks.integer("revolutions", revolutions, minimum=1)
+    discard = _checks.integer("discard", discard, minimum=0)
+    steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=8)
+    n = eom.n_dof
+    k = _checks.integer("n_exponents", n_exponents, minimum=1, maximum=2 * n)
+    T = 2.0 * math.pi / eom.speed
+    dt = T / steps_per_rev
+    cages = np.broadcast_to(np.asarray(cage_angles, dtype=float), (len(eom.contacts),)).copy()
+    cage_speeds = np.array([b.cage_speed for b in eom.contacts])
+    z = np.concatenate([np.asarray(q0, dtype=float), np.asarray(v0, dtype=float)])
+    S = np.concatenate([np.ones(n), np.full(n, eom.speed)])      # tangent in (dq, dv/Omega) -> (dq, dv)
+    Q = np.linalg.qr(np.random.default_rng(0).standard_normal((2 * n, k)))[0]
+    total = np.zeros(k)
+    running = np.empty((revolutions, k))
+    for rev in range(discard + revolutions):
+        cage_arg = cages if len(cages) else 0.0
+        z_end, path = _integrate(eom, z, steps_per_rev, dt, steps_per_rev, cage_arg, beta, gamma, solver, True)
+        V = newmark_tangent(eom, path, dt, S[:, None] * Q, cage_arg, beta, gamma) / S[:, None]
+        Q, R = np.linalg.qr(V)
+        if rev >= discard:
+            total += np.log(np.abs(np.diag(R)))
+            running[rev - discard] = total / (rev - discard + 1)
+        z = z_end
+        cages = np.fmod(cages + cage_speeds * T, 2.0 * math.pi)
+    order = np.argsort(-running[-1])
+    return LyapunovSpectrum(running[-1][order], running[:, order], (z[:n], z[n:], cages))
