@@ -2,6 +2,10 @@
 format: jb-book
 root: book/intro
 parts:
+  - caption: Getting started
+    numbered: true
+    chapters:
+      - file: book/jeffcott
   - caption: Model
     numbered: true
     chapters:
@@ -15,6 +19,7 @@ parts:
     chapters:
       - file: book/newmark
       - file: book/reading_motion
+      - file: book/floquet
   - caption: Studies
     numbered: true
     chapters:
