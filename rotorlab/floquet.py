@@ -127,18 +127,18 @@ def newmark_tangent(eom, q_path, dt: float, vectors, cage_angles=0.0, beta: floa
     Parameters
     ----------
     eom : EquationsOfMotion
-    q_path : ndarray, shape (n_steps + 1, n_dof)
-        Displacements at ``t = 0, dt, ..., n_steps dt`` of the trajectory.
+    q_path : ndarray
+        Displacements at ``t = 0, dt, ..., n_steps dt`` of the trajectory, one row per instant.
     dt : float
         Time step, s.
-    vectors : ndarray, shape (2 n_dof, k)
-        Tangent vectors at ``t = 0`` (``dq`` stacked over ``dv``).
+    vectors : ndarray
+        Tangent vectors at ``t = 0``, one per column (``dq`` stacked over ``dv``, ``2 n_dof`` rows).
     cage_angles, beta, gamma
         As :func:`rotorlab.newmark.newmark_reference`.
 
     Returns
     -------
-    ndarray, shape (2 n_dof, k)
+    ndarray
         The vectors at ``t = n_steps dt``; with ``vectors = I`` this is the Jacobian of the map.
     """
     beta, gamma = check_newmark_parameters(beta, gamma)
@@ -182,8 +182,8 @@ def period_map(eom, z, periods: int = 1, steps_per_rev: int = 256, cage_angles=0
     ----------
     eom : EquationsOfMotion
         Forcing periodic in ``T = 2 pi / eom.speed`` (use :func:`frozen_cage` for ball bearings).
-    z : array_like, shape (2 n_dof,)
-        ``(q, v)`` at ``t = 0``.
+    z : array_like
+        ``(q, v)`` at ``t = 0`` (``2 n_dof`` entries).
     periods : int
         ``p``: revolutions of the map (>= 1).
     steps_per_rev : int
@@ -417,8 +417,8 @@ class LyapunovSpectrum:
     ----------
     exponents : ndarray
         Per revolution, largest first (multiply by ``speed / 2 pi`` for 1/s).
-    running : ndarray, shape (revolutions, k)
-        The estimates after each revolution (to judge convergence).
+    running : ndarray
+        The estimates after each revolution, one row per revolution (to judge convergence).
     final : tuple
         ``(q, v, cage_angles)`` at the end.
     """
