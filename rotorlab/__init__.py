@@ -13,6 +13,8 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.modal` - modal analysis, Campbell diagram, critical speeds, unbalance response
 - :mod:`rotorlab.plotting` - matplotlib figures
 - :mod:`rotorlab.classify`, :mod:`rotorlab.classify_rotor`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
+- :mod:`rotorlab.jeffcott` - the Jeffcott rotor, linear and on the ball bearing (the on-ramp)
+- :mod:`rotorlab.floquet` - periodic orbits by shooting, Floquet multipliers, Lyapunov spectrum
 - :mod:`rotorlab.sweeps`, :mod:`rotorlab.regions`, :mod:`rotorlab.cache` - bifurcation sweeps, region tables, the cache
 - :mod:`rotorlab.plotting_nonlinear` - figures of the nonlinear instruments
 - :mod:`rotorlab.widgets`, :mod:`rotorlab.explorers_model`, :mod:`rotorlab.explorers_study` - the book's live explorers
