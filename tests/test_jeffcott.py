@@ -110,8 +110,8 @@ def test_pinned_shaft_frequency_is_the_paper_jeffcott_critical_speed():
     w = pinned_shaft_frequency(rl.paper_rotor("table3"))
     assert paper_jeffcott().critical_speeds()[0] == pytest.approx(w, rel=1e-5)
     # a uniform pinned-pinned beam without discs: omega_1 = pi^2 sqrt(E I / (rho A L^4))
-    beam = rl.paper_rotor("table1", disc_masses=(1e-9, 1e-9), diametral_inertias=(1e-12, 1e-12),
-                          polar_inertias=(2e-12, 2e-12))
+    beam = rl.paper_rotor("table1", disc_masses=(1e-6, 1e-6), diametral_inertias=(1e-9, 1e-9),
+                          polar_inertias=(2e-9, 2e-9))
     E, r, rho, L = 209e9, 0.02, 7850.0, 0.6
     exact = math.pi**2 * math.sqrt(E * math.pi * r**4 / 4 / (rho * math.pi * r**2 * L**4))
     assert pinned_shaft_frequency(beam) == pytest.approx(exact, rel=1e-3)
