@@ -156,3 +156,154 @@ def rigid_disc_gyroscopic_symbolic():
     J_p = sp.Symbol("J_p", positive=True)
     A_g = sp.Matrix([[0, J_p], [0, 0]])  # T_gyro = Omega [tx', ty'] A_g [tx, ty]^T
     return A_g.T - A_g
+
+
+# ---------------------------------------------------------------------------
+# The Timoshenko element: shear deformation added to the Rayleigh beam
+# ---------------------------------------------------------------------------
+#: Shear parameter ``Phi = 12 E I / (kappa G A l^2)`` of the Timoshenko element (0: no shear).
+Phi = sp.Symbol("Phi", nonnegative=True)
+
+
+def timoshenko_shape_functions():
+    """Deflection and section-rotation shape functions of the shear-deformable beam.
+
+    In a Timoshenko beam the section rotation ``psi`` is no longer the slope
+    ``w'``: the two differ by the shear strain ``gamma = w' - psi``. The shape
+    functions are the exact static solution of the beam's homogeneous equations
+    ``(kappa G A gamma)' = 0`` and ``E I psi'' + kappa G A gamma = 0``: ``w`` is a
+    cubic ``a0 + a1 z + a2 z^2 + a3 z^3``, the shear strain is constant,
+    ``gamma = -6 a3 E I / (kappa G A) = -a3 Phi l^2 / 2``, and ``psi = w' - gamma``.
+    The four coefficients follow from the end values ``[w_A, psi_A, w_B, psi_B]``.
+
+    Returns
+    -------
+    (sympy.Matrix, sympy.Matrix)
+        Rows ``N_w`` and ``N_psi`` (1 x 4) with ``w(z) = N_w q`` and
+        ``psi(z) = N_psi q`` on ``[w_A, psi_A, w_B, psi_B]``. At ``Phi = 0`` they
+        are the Hermite functions and their derivatives.
+
+    Examples
+    --------
+    >>> N_w, N_psi = timoshenko_shape_functions()
+    >>> N_w.subs(Phi, 0) == sp.Matrix([hermite_shape_functions()]).T.T
+    True
+    >>> sp.simplify(N_psi[1].subs(z, 0))
+    1
+    """
+    a = sp.symbols("a0:4")
+    w = a[0] + a[1] * z + a[2] * z**2 + a[3] * z**3
+    gamma = -a[3] * Phi * l**2 / 2
+    psi = sp.diff(w, z) - gamma
+    q = sp.symbols("q0:4")
+    ends = [sp.Eq(w.subs(z, 0), q[0]), sp.Eq(psi.subs(z, 0), q[1]),
+            sp.Eq(w.subs(z, l), q[2]), sp.Eq(psi.subs(z, l), q[3])]
+    sol = sp.solve(ends, a, dict=True)[0]
+    w_q, psi_q = sp.expand(w.subs(sol)), sp.expand(psi.subs(sol))
+    N_w = sp.Matrix([[sp.factor(w_q.coeff(qk)) for qk in q]])
+    N_psi = sp.Matrix([[sp.factor(psi_q.coeff(qk)) for qk in q]])
+    return N_w, N_psi
+
+
+def _integrate_rational(expr_matrix):
+    return expr_matrix.applyfunc(
+        lambda e: sp.factor(sp.integrate(sp.expand(sp.together(e) * (1 + Phi) ** 2), (z, 0, l)) / (1 + Phi) ** 2))
+
+
+@lru_cache(maxsize=None)
+def timoshenko_planar_symbolic():
+    """Planar (one bending plane) matrices of the Timoshenko element on ``[w_A, psi_A, w_B, psi_B]``.
+
+    Energies, with ``gamma = w' - psi`` the shear strain::
+
+        T = 1/2 rho A int w'^2 dz + 1/2 rho I int psi'^2 dz      (dots: time)
+        U = 1/2 E I int (psi')^2 dz + 1/2 kappa G A int gamma^2 dz
+
+    The shear term is written with ``kappa G A = 12 E I / (Phi l^2)``, so the
+    matrices depend on the section only through ``rho A``, ``rho I``, ``E I`` and ``Phi``.
+
+    Returns
+    -------
+    dict of sympy.Matrix
+        ``"nn"`` (``M_T / (rho A)``), ``"dd"`` (``M_R / (rho I)``) and ``"cc"``
+        (``K / (E I)``), each 4 x 4. At ``Phi = 0`` they are the Rayleigh element's.
+
+    Examples
+    --------
+    >>> p = timoshenko_planar_symbolic()
+    >>> sp.factor(p["cc"][1, 1])
+    (Phi + 4)/(l*(Phi + 1))
+    """
+    N_w, N_psi = timoshenko_shape_functions()
+    gamma = N_w.diff(z) - N_psi
+    nn = _integrate_rational(N_w.T * N_w)
+    dd = _integrate_rational(N_psi.T * N_psi)
+    bending = _integrate_rational(N_psi.diff(z).T * N_psi.diff(z))
+    # kappa G A / (E I) = 12 / (Phi l^2); gamma is proportional to Phi, so the product stays finite at Phi = 0
+    shear = _integrate_rational((gamma.T * gamma).applyfunc(lambda e: sp.cancel(12 * e / (Phi * l**2))))
+    cc = (bending + shear).applyfunc(sp.factor)
+    return {"nn": nn, "dd": dd, "cc": cc}
+
+
+@lru_cache(maxsize=None)
+def timoshenko_matrices_symbolic():
+    """``M_T``, ``M_R``, ``K`` and ``G`` of the 8-DOF Timoshenko element (sympy).
+
+    The planar matrices of :func:`timoshenko_planar_symbolic` are placed in both
+    bending planes with the element's sign convention (the rotations
+    ``theta_y = psi_xz`` and ``theta_x = -psi_yz`` are now section rotations, not
+    slopes); the gyroscopic matrix comes from
+    ``T_gyro = Omega rho I_p int theta_x' theta_y dz`` as in the Rayleigh element.
+
+    Examples
+    --------
+    >>> mats = timoshenko_matrices_symbolic()
+    >>> sp.simplify(mats["K"].subs(Phi, 0) - element_matrices_symbolic()["K"]) == sp.zeros(8, 8)
+    True
+    """
+    N_w, N_psi = timoshenko_shape_functions()
+    zero = sp.Integer(0)
+
+    def row(entries, where):
+        r = [zero] * 8
+        for k, e in zip(where, entries):
+            r[k] = e
+        return sp.Matrix([r])
+
+    xz, yz = (0, 3, 4, 7), (1, 2, 5, 6)
+    flip = (1, -1, 1, -1)
+    Nx = row(list(N_w), xz)
+    Ny = row([s * e for s, e in zip(flip, N_w)], yz)
+    Ty = row(list(N_psi), xz)                                  # theta_y = psi of the x-z plane
+    Tx = row([-s * e for s, e in zip(flip, N_psi)], yz)        # theta_x = -psi of the y-z plane
+    gx = Nx.diff(z) - Ty
+    gy = Ny.diff(z) + Tx
+    M_T = rho * A * _integrate_rational(Nx.T * Nx + Ny.T * Ny)
+    M_R = rho * I * _integrate_rational(Tx.T * Tx + Ty.T * Ty)
+    bend = _integrate_rational(Tx.diff(z).T * Tx.diff(z) + Ty.diff(z).T * Ty.diff(z))
+    shear = _integrate_rational((gx.T * gx + gy.T * gy).applyfunc(lambda e: sp.cancel(12 * e / (Phi * l**2))))
+    K = E * I * (bend + shear)
+    A_g = rho * I_p * _integrate_rational(Tx.T * Ty)
+    G = A_g.T - A_g
+    return {k: v.applyfunc(sp.factor) for k, v in
+            {"M_T": M_T, "M_R": M_R, "K": K, "G": G}.items()}
+
+
+def timoshenko_matrices_numeric(length, area, second_moment, polar_moment, density, youngs_modulus,
+                                shear_parameter):
+    """Evaluate :func:`timoshenko_matrices_symbolic` for numbers (slow; for tests and the book).
+
+    Parameters are those of :func:`element_matrices_numeric`, plus
+    ``shear_parameter`` ``Phi = 12 E I / (kappa G A l^2)`` (>= 0).
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        The 8 x 8 matrices ``M_T, M_R, K, G``.
+    """
+    import numpy as np
+
+    values = {l: length, A: area, I: second_moment, I_p: polar_moment, rho: density, E: youngs_modulus,
+              Phi: shear_parameter}
+    mats = timoshenko_matrices_symbolic()
+    return {k: np.array(v.subs(values).evalf(), dtype=float) for k, v in mats.items()}

@@ -1,4 +1,4 @@
-"""Finite elements of the rotor: the Rayleigh-beam shaft element, rigid discs,
+"""Finite elements of the rotor: the Rayleigh-beam shaft element (Timoshenko as an option), rigid discs,
 linear bearings and bearing outer rings.
 
 Every element has the same small interface, in the spirit of ROSS: methods
@@ -39,32 +39,66 @@ YZ = np.array([1, 2, 5, 6])
 _FLIP = np.diag([1.0, -1.0, 1.0, -1.0])
 
 
-def _planar(length):
-    """Dimensionless planar Hermite integrals on ``[x_A, slope_A, x_B, slope_B]``.
+def _planar(length, shear_parameter=0.0):
+    """Dimensionless planar beam integrals on ``[x_A, rotation_A, x_B, rotation_B]``.
 
-    Returns ``(N^T N, N'^T N', N''^T N'')`` integrated over the element, the
-    three building blocks of every beam matrix.
+    Returns ``(nn, dd, cc)``: the translational mass per ``rho A``, the rotary
+    mass per ``rho I`` and the stiffness per ``E I``, the three building blocks of
+    every beam matrix. With ``shear_parameter = Phi = 12 E I / (kappa G A l^2)``
+    they are the Timoshenko element's (derived in
+    :func:`rotorlab.beam_derivation.timoshenko_planar_symbolic`); at ``Phi = 0``
+    the Rayleigh element's Hermite integrals.
     """
-    L = length
-    nn = L / 420.0 * np.array([
-        [156, 22 * L, 54, -13 * L],
-        [22 * L, 4 * L**2, 13 * L, -3 * L**2],
-        [54, 13 * L, 156, -22 * L],
-        [-13 * L, -3 * L**2, -22 * L, 4 * L**2],
+    L, F = length, shear_parameter
+    a, b, c, d = 280 * F**2 + 588 * F + 312, 35 * F**2 + 77 * F + 44, 140 * F**2 + 252 * F + 108, \
+        35 * F**2 + 63 * F + 26
+    e, f = 7 * F**2 + 14 * F + 8, 7 * F**2 + 14 * F + 6
+    nn = L / (840.0 * (1 + F) ** 2) * np.array([
+        [a, b * L, c, -d * L],
+        [b * L, e * L**2, d * L, -f * L**2],
+        [c, d * L, a, -b * L],
+        [-d * L, -f * L**2, -b * L, e * L**2],
     ])
-    dd = 1.0 / (30.0 * L) * np.array([
-        [36, 3 * L, -36, 3 * L],
-        [3 * L, 4 * L**2, -3 * L, -L**2],
-        [-36, -3 * L, 36, -3 * L],
-        [3 * L, -L**2, -3 * L, 4 * L**2],
+    g, h, k = (3 - 15 * F) * L, (10 * F**2 + 5 * F + 4) * L**2, (5 * F**2 - 5 * F - 1) * L**2
+    dd = 1.0 / (30.0 * L * (1 + F) ** 2) * np.array([
+        [36, g, -36, g],
+        [g, h, -g, k],
+        [-36, -g, 36, -g],
+        [g, k, -g, h],
     ])
-    cc = 1.0 / L**3 * np.array([
+    cc = 1.0 / (L**3 * (1 + F)) * np.array([
         [12, 6 * L, -12, 6 * L],
-        [6 * L, 4 * L**2, -6 * L, 2 * L**2],
+        [6 * L, (4 + F) * L**2, -6 * L, (2 - F) * L**2],
         [-12, -6 * L, 12, -6 * L],
-        [6 * L, 2 * L**2, -6 * L, 4 * L**2],
+        [6 * L, (2 - F) * L**2, -6 * L, (4 + F) * L**2],
     ])
     return nn, dd, cc
+
+
+def cowper_shear_coefficient(outer_radius, inner_radius=0.0, poissons_ratio=0.3):
+    """Shear coefficient ``kappa`` of a solid or hollow circular section, by Cowper's formula.
+
+    Cowper (1966), for a tube of radius ratio ``m = r_i / r_o``::
+
+        kappa = 6 (1 + nu) (1 + m^2)^2 / ((7 + 6 nu) (1 + m^2)^2 + (20 + 12 nu) m^2)
+
+    which gives ``6 (1 + nu) / (7 + 6 nu)`` for a solid section (0.886 at ``nu = 0.3``)
+    and tends to ``2 (1 + nu) / (4 + 3 nu)`` for a thin tube. ROSS uses the same formula
+    by default.
+
+    Examples
+    --------
+    >>> round(cowper_shear_coefficient(0.02), 4)
+    0.8864
+    >>> round(cowper_shear_coefficient(0.02, 0.019999), 4)   # thin tube
+    0.5306
+    """
+    _checks.positive("outer_radius", outer_radius, "m")
+    _checks.non_negative("inner_radius", inner_radius, "m")
+    _checks.in_range("poissons_ratio", poissons_ratio, -1.0, 0.5, low_open=True, high_open=True)
+    m2 = (inner_radius / outer_radius) ** 2
+    nu = poissons_ratio
+    return 6 * (1 + nu) * (1 + m2) ** 2 / ((7 + 6 * nu) * (1 + m2) ** 2 + (20 + 12 * nu) * m2)
 
 
 def _both_planes(planar):
@@ -91,12 +125,23 @@ class ShaftElement:
         kg/m^3, default 7850.
     youngs_modulus : float, optional
         Pa, default 209e9.
+    shear : bool, optional
+        ``False`` (default): the Rayleigh beam. ``True``: the Timoshenko beam, with
+        shear deformation through ``Phi = 12 E I / (kappa G A l^2)``, the shear
+        coefficient ``kappa`` of :func:`cowper_shear_coefficient` and
+        ``G = E / (2 (1 + nu))``. The rotations ``theta_x, theta_y`` are then the
+        section rotations, no longer the slopes.
+    poissons_ratio : float, optional
+        ``nu`` in ``(-1, 0.5)``, default 0.3; used only with ``shear=True``.
 
     Examples
     --------
     >>> el = ShaftElement(0.2, 0.02, inner_radius=0.01)
     >>> np.allclose(el.G(), -el.G().T)
     True
+    >>> t = ShaftElement(0.2, 0.02, shear=True)   # solid: Phi = (7 + 6 nu) r_o^2 / l^2
+    >>> round(t.shear_parameter, 6)
+    0.088
     """
 
     length: float
@@ -104,6 +149,8 @@ class ShaftElement:
     inner_radius: float = 0.0
     density: float = 7850.0
     youngs_modulus: float = 209e9
+    shear: bool = False
+    poissons_ratio: float = 0.3
 
     def __post_init__(self):
         _checks.positive("length", self.length, "m")
@@ -114,6 +161,9 @@ class ShaftElement:
                 f"inner_radius must be < outer_radius ({self.outer_radius:g} m), got {self.inner_radius!r}")
         _checks.positive("density", self.density, "kg/m^3")
         _checks.positive("youngs_modulus", self.youngs_modulus, "Pa")
+        if not isinstance(self.shear, (bool, np.bool_)):
+            raise ValueError(f"shear must be True (Timoshenko) or False (Rayleigh), got {self.shear!r}")
+        _checks.in_range("poissons_ratio", self.poissons_ratio, -1.0, 0.5, low_open=True, high_open=True)
 
     @property
     def area(self) -> float:
@@ -135,14 +185,32 @@ class ShaftElement:
         """Element mass ``rho A l``, kg."""
         return self.density * self.area * self.length
 
+    @property
+    def shear_modulus(self) -> float:
+        """``G = E / (2 (1 + nu))``, Pa."""
+        return self.youngs_modulus / (2.0 * (1.0 + self.poissons_ratio))
+
+    @property
+    def shear_coefficient(self) -> float:
+        """Cowper's ``kappa`` of the section (:func:`cowper_shear_coefficient`)."""
+        return cowper_shear_coefficient(self.outer_radius, self.inner_radius, self.poissons_ratio)
+
+    @property
+    def shear_parameter(self) -> float:
+        """``Phi = 12 E I / (kappa G A l^2)`` with ``shear=True``, else 0."""
+        if not self.shear:
+            return 0.0
+        return 12.0 * self.youngs_modulus * self.second_moment / (
+            self.shear_coefficient * self.shear_modulus * self.area * self.length**2)
+
     def M_T(self) -> np.ndarray:
         """Translational (consistent) mass matrix, 8 x 8."""
-        nn, _, _ = _planar(self.length)
+        nn, _, _ = _planar(self.length, self.shear_parameter)
         return self.density * self.area * _both_planes(nn)
 
     def M_R(self) -> np.ndarray:
         """Rotary-inertia mass matrix (the Rayleigh correction), 8 x 8."""
-        _, dd, _ = _planar(self.length)
+        _, dd, _ = _planar(self.length, self.shear_parameter)
         return self.density * self.second_moment * _both_planes(dd)
 
     def M(self) -> np.ndarray:
@@ -150,17 +218,18 @@ class ShaftElement:
         return self.M_T() + self.M_R()
 
     def K(self) -> np.ndarray:
-        """Bending stiffness matrix, 8 x 8."""
-        _, _, cc = _planar(self.length)
+        """Bending (and, with ``shear=True``, shear) stiffness matrix, 8 x 8."""
+        _, _, cc = _planar(self.length, self.shear_parameter)
         return self.youngs_modulus * self.second_moment * _both_planes(cc)
 
     def G(self) -> np.ndarray:
         """Gyroscopic matrix per unit spin speed (paper's sign), 8 x 8, skew-symmetric.
 
         From ``T_gyro = Omega rho I_p int theta_x' theta_y dz`` with
-        ``theta_y = N' q_xz`` and ``theta_x = -FLIP N' q_yz``.
+        ``theta_y = N' q_xz`` and ``theta_x = -FLIP N' q_yz`` (the section
+        rotations' shape functions with ``shear=True``).
         """
-        _, dd, _ = _planar(self.length)
+        _, dd, _ = _planar(self.length, self.shear_parameter)
         g = np.zeros((8, 8))
         coupling = self.density * self.polar_moment * dd
         g[np.ix_(XZ, YZ)] = -coupling @ _FLIP
