@@ -11,7 +11,7 @@ export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 export ROTORLAB_CACHE_DIR ?= $(CURDIR)/.rotorlab_cache
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: all setup test book lab bench clean
+.PHONY: all setup test book verify verify-data lab bench clean
 
 all: test book
 
@@ -32,6 +32,25 @@ test: $(STAMP)
 book: $(STAMP)
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
 
+## make verify: rotorlab against ROSS 2.3.0, in its own pinned environment (.venv-verify)
+VVENV := .venv-verify
+VPY := $(VVENV)/bin/python
+VSTAMP := $(VVENV)/.installed
+
+$(VSTAMP): verify/requirements.txt pyproject.toml
+	$(PYTHON) -m venv $(VVENV)
+	$(VPY) -m pip install --quiet --upgrade pip
+	$(VPY) -m pip install --quiet -r verify/requirements.txt
+	$(VPY) -m pip install --quiet --no-deps --no-build-isolation -e .
+	touch $(VSTAMP)
+
+verify: $(VSTAMP)
+	MPLBACKEND=Agg $(VPY) -m pytest verify -p no:cacheprovider
+
+## make verify-data: rewrite book/data/ross_table1.json from ROSS (commit the result)
+verify-data: $(VSTAMP)
+	$(VPY) verify/ross_table1.py
+
 ## make lab: run the book's notebooks live in JupyterLab
 lab: $(STAMP)
 	$(VENV)/bin/jupyter lab book
@@ -41,4 +60,4 @@ bench: $(STAMP)
 	$(PY) benchmarks/newmark.py
 
 clean:
-	rm -rf _build .numba_cache .rotorlab_cache
+	rm -rf _build .numba_cache .rotorlab_cache $(VVENV)
