@@ -186,7 +186,10 @@ def timoshenko_shape_functions():
     Examples
     --------
     >>> N_w, N_psi = timoshenko_shape_functions()
-    >>> N_w.subs(Phi, 0) == sp.Matrix([hermite_shape_functions()]).T.T
+    >>> hermite = sp.Matrix([hermite_shape_functions()])
+    >>> sp.simplify(N_w.subs(Phi, 0) - hermite) == sp.zeros(1, 4)
+    True
+    >>> sp.simplify(N_psi.subs(Phi, 0) - hermite.diff(z)) == sp.zeros(1, 4)
     True
     >>> sp.simplify(N_psi[1].subs(z, 0))
     1
