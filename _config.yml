@@ -4,7 +4,7 @@ title: "rotorlab: nonlinear rotor dynamics in maneuvering flight"
 author: The rotorlab authors
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", ".numba_cache/*", ".rotorlab_cache/*", ".pytest_cache/*", "README.md"]
+exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", ".numba_cache/*", ".rotorlab_cache/*", ".pytest_cache/*", ".venv-verify/*", "verify/*", "README.md"]
 
 # Chapters are stored without outputs and executed at every build.
 execute:
