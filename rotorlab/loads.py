@@ -148,7 +148,7 @@ def maneuver_matrices(rotor, yaw_rate: float = None, on_shaft: bool = False):
         K_b[i, i] -= r.mass * w**2
     if on_shaft:
         for k, el in enumerate(rotor.elements):
-            nn, dd, _ = _planar(el.length)
+            nn, dd, _ = _planar(el.length, el.shear_parameter)   # Timoshenko shape functions with shear=True
             ke = np.zeros((8, 8))
             ke[np.ix_(XZ, XZ)] = -el.density * el.area * w**2 * nn
             ke[np.ix_(YZ, YZ)] = (el.density * (el.second_moment - el.polar_moment) * w**2
