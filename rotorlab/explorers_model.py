@@ -45,7 +45,7 @@ def _slider(kind, description, **kw):
 def ball_loads(bearing: BallBearing, x: float, y: float, cage_angle0: float = 0.0):
     """Angles (rad) and Hertz loads (N) of the balls for shaft-minus-ring displacement ``(x, y)``, m.
 
-    Ball ``j`` carries ``Q_j = K_b max(x cos theta_j + y sin theta_j - delta_0, 0)^1.5``
+    Ball ``j`` carries ``Q_j = k_c max(x cos theta_j + y sin theta_j - delta_0, 0)^1.5``
     (the terms that :func:`rotorlab.bearing.hertz_contact_force` sums), at ``t = 0``.
 
     Examples
@@ -75,7 +75,7 @@ class BearingExplorer(Explorer):
     n_balls : int
         Number of balls, in ``[4, 30]``.
     contact_stiffness : float
-        Hertz stiffness ``K_b``, N/m^1.5, in ``[1e8, 1e10]``.
+        Hertz contact constant ``k_c``, N/m^1.5, in ``[1e8, 1e10]``.
     offset : float
         Downward shaft-minus-ring displacement, m, in ``[0, 1.5e-4]``.
     cage_angle_deg : float
@@ -114,7 +114,7 @@ class BearingExplorer(Explorer):
             "clearance": _slider(widgets.FloatSlider, "clearance δ₀ (m)", value=clearance, min=0.0,
                                  max=1e-4, step=1e-6, readout_format=".1e"),
             "n_balls": _slider(widgets.IntSlider, "balls N_b", value=n_balls, min=4, max=30),
-            "contact_stiffness": _slider(widgets.FloatLogSlider, "contact stiffness K_b (N/m^1.5)",
+            "contact_stiffness": _slider(widgets.FloatLogSlider, "contact constant k_c (N/m^1.5)",
                                          value=contact_stiffness, base=10, min=8, max=10, step=0.05,
                                          readout_format=".2e"),
             "offset": _slider(widgets.FloatSlider, "shaft offset, down (m)", value=offset, min=0.0,
@@ -191,7 +191,7 @@ class BearingExplorer(Explorer):
         self.ax_force.legend(fontsize=7, loc="upper left")
         self.ax_force.tick_params(labelbottom=False)
         self.ax_stiffness.set_xlabel("downward shaft displacement relative to the ring (µm)", fontsize=9)
-        self.ax_force.set_title(f"K_b = {contact_stiffness:.2e} N/m$^{{1.5}}$, "
+        self.ax_force.set_title(f"$k_c$ = {contact_stiffness:.2e} N/m$^{{1.5}}$, "
                                 f"δ₀ = {clearance * UM:.0f} µm, {n_balls} balls", fontsize=9)
 
 

@@ -196,7 +196,7 @@ class ModalExplorer(Explorer):
         controls = {
             "support_stiffness": widgets.FloatLogSlider(
                 value=support_stiffness, base=10, min=6, max=9, step=0.05, readout_format=".2e",
-                description="support stiffness k_b (N/m)", style=style, layout=layout,
+                description="support stiffness k_s (N/m)", style=style, layout=layout,
                 continuous_update=False),
             "speed": widgets.FloatSlider(
                 value=speed, min=0.0, max=max_speed, step=10.0, readout_format=".0f",
@@ -224,7 +224,7 @@ class ModalExplorer(Explorer):
         f = self.modes.frequencies_hz
         self.speed_line = ax.axvline(speed, color="0.4", lw=0.8, ls=":")
         (self.markers,) = ax.plot(np.full(len(f), speed), f, "o", mfc="none", mec="k", ms=6)
-        ax.set_title(f"Campbell diagram, k_b = {support_stiffness:.2e} N/m", fontsize=10)
+        ax.set_title(f"Campbell diagram, $k_s$ = {support_stiffness:.2e} N/m", fontsize=10)
 
         shown = self.modes
         for k, ax in enumerate(self.ax_shapes):
