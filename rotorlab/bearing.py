@@ -6,7 +6,7 @@ angles ``theta_j = omega_cage t + 2 pi (j - 1) / N_b`` with the cage speed
 paper's printed formula lost its parentheses). With ``x, y`` the shaft-minus-ring
 displacement, ball ``j`` is compressed by
 ``delta_j = x cos theta_j + y sin theta_j - delta_0`` and carries the Hertz force
-``K_b delta_j^1.5`` only while ``delta_j > 0``.
+``k_c delta_j^1.5`` only while ``delta_j > 0``.
 
 The module gives the law three ways: :func:`hertz_contact_force` and
 :func:`hertz_contact_tangent` (readable numpy, the reference), and
@@ -38,7 +38,7 @@ class BallBearing:
     n_balls : int
         Number of balls ``N_b`` (>= 1).
     contact_stiffness : float
-        Hertz contact stiffness ``K_b``, N/m^1.5 (> 0).
+        Hertz contact constant ``k_c`` (the paper's ``K_b``), N/m^1.5 (> 0).
     clearance : float
         Radial clearance ``delta_0``, m (>= 0).
     inner_race_radius, outer_race_radius : float
@@ -137,7 +137,7 @@ class BallBearing:
 
 
 def hertz_ball_loads(x, y, ball_angles, contact_stiffness, clearance):
-    """Hertz load ``Q_j = K_b max(delta_j, 0)^1.5`` of each ball, N (reference, plain numpy).
+    """Hertz load ``Q_j = k_c max(delta_j, 0)^1.5`` of each ball, N (reference, plain numpy).
 
     ``delta_j = x cos theta_j + y sin theta_j - clearance`` for the shaft-minus-ring
     displacement ``(x, y)``, m, and the ball angles ``theta_j``, rad.
@@ -159,7 +159,7 @@ def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
     ``delta_j = x cos theta_j + y sin theta_j - clearance`` and pushes back with
     ``contact_stiffness * delta_j^1.5`` only while ``delta_j > 0``::
 
-        F = -K_b sum_j delta_j^1.5 H(delta_j) [cos theta_j, sin theta_j]
+        F = -k_c sum_j delta_j^1.5 H(delta_j) [cos theta_j, sin theta_j]
 
     Parameters
     ----------
@@ -168,7 +168,7 @@ def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
     ball_angles : array_like
         ``theta_j``, rad.
     contact_stiffness : float
-        ``K_b``, N/m^1.5.
+        ``k_c``, N/m^1.5.
     clearance : float
         Radial clearance ``delta_0``, m.
 
@@ -191,7 +191,7 @@ def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
 def hertz_contact_tangent(x, y, ball_angles, contact_stiffness, clearance):
     """Analytic tangent stiffness ``-dF/d(x, y)`` of :func:`hertz_contact_force`, N/m.
 
-    ``K_t = 1.5 K_b sum_j delta_j^0.5 H(delta_j) [c_j, s_j]^T [c_j, s_j]`` with
+    ``K_t = 1.5 k_c sum_j delta_j^0.5 H(delta_j) [c_j, s_j]^T [c_j, s_j]`` with
     ``c_j, s_j = cos, sin theta_j``: symmetric and positive semi-definite.
 
     Examples

@@ -285,9 +285,9 @@ class BearingRing:
     mass : float
         kg (> 0).
     support_stiffness : float
-        Ring-to-housing stiffness ``k_b``, N/m (> 0).
+        Ring-to-housing stiffness ``k_s`` (the paper's ``k_b``), N/m (> 0).
     support_damping : float, optional
-        Ring-to-housing damping ``c_b``, N s/m (>= 0).
+        Ring-to-housing damping ``c_s`` (the paper's ``c_b``), N s/m (>= 0).
     name : str, optional
         ``"ring1"``, ``"ring2"``...; set by the assembly if empty.
 

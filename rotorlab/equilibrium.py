@@ -2,11 +2,11 @@
 
 The static problem, at a fixed cage angle, is
 
-.. math::  R(q) = (K + K_b) q - f_{contact}(q) - f_{static} = 0 ,
+.. math::  R(q) = (K + K_m) q - f_{contact}(q) - f_{static} = 0 ,
 
 with ``f_static`` the weight and the maneuver load (its gyroscopic moment taken
 at the given spin speed). It is solved by Newton's method with the analytic
-contact Jacobian ``K_T = K + K_b + K_contact(q)``.
+contact Jacobian ``K_T = K + K_m + K_contact(q)``.
 
 At ``q = 0`` every ball sits inside its clearance: the shaft floats and ``K_T``
 is singular. The solver therefore starts from a *homotopy*: a linear spring

@@ -77,7 +77,7 @@ class StudyExplorer(Explorer):
     clearance : float
         Bearing clearance ``delta_0``, m, in ``[0, 6e-5]`` (Table 3 states 5e-5).
     contact_stiffness : float
-        Hertz contact stiffness ``K_b``, N/m^1.5, in ``[1e8, 1e10]``.
+        Hertz contact constant ``k_c``, N/m^1.5, in ``[1e8, 1e10]``.
     n_balls : int
         Balls per bearing ``N_b``, in ``[4, 30]``.
     revolutions, discard : int
@@ -148,7 +148,7 @@ class StudyExplorer(Explorer):
                          readout_format=".2f"),
             "clearance": _slider(widgets.FloatSlider, "clearance δ₀ (m)", value=clearance, min=0.0,
                                  max=6e-5, step=1e-6, readout_format=".1e"),
-            "contact_stiffness": _slider(widgets.FloatLogSlider, "contact stiffness K_b (N/m^1.5)",
+            "contact_stiffness": _slider(widgets.FloatLogSlider, "contact constant k_c (N/m^1.5)",
                                          value=contact_stiffness, base=10, min=8, max=10, step=0.05,
                                          readout_format=".2e"),
             "n_balls": _slider(widgets.IntSlider, "balls N_b", value=n_balls, min=4, max=30),
@@ -195,7 +195,7 @@ class StudyExplorer(Explorer):
         for ax in (self.ax_orbit, self.ax_section, self.ax_spectrum):
             ax.clear()
         setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:.1f} µm, "
-                   f"K_b = {contact_stiffness:.2e} N/m$^{{1.5}}$, N_b = {n_balls} "
+                   f"$k_c$ = {contact_stiffness:.2e} N/m$^{{1.5}}$, N_b = {n_balls} "
                    f"($f_{{vc}}$ = {self.vc_ratio:.4f} $f_r$)")
         if self.response is None:
             self.orbit_line = self.section_points = self.spectrum_line = None

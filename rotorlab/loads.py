@@ -2,7 +2,7 @@
 
 The equation of motion of the nonlinear rotor, in the paper's sign, is
 
-.. math::  M \\ddot q + (C + C_b - \\Omega G) \\dot q + (K + K_b) q
+.. math::  M \\ddot q + (C + C_m - \\Omega G) \\dot q + (K + K_m) q
            = F_{unbalance}(t) + F_{bearing}(q, t) + F_h + F_{gravity} .
 
 * **Unbalance** of each disc: ``m e Omega^2 [cos(Omega t + phase), sin(Omega t + phase)]``.
@@ -14,8 +14,8 @@ The equation of motion of the nonlinear rotor, in the paper's sign, is
   disc and ring (and on the shaft if asked)::
 
       F_h:  -m H g on x;   -J_p Omega omega_y on theta_x (discs)
-      K_b:  -m omega_y^2 on x;   (J_d - J_p) omega_y^2 on theta_x (discs)
-      C_b:  0 (the Coriolis force of lateral motion is axial)
+      K_m:  -m omega_y^2 on x;   (J_d - J_p) omega_y^2 on theta_x (discs)
+      C_m:  0 (the Coriolis force of lateral motion is axial)
 
   **Sign of H**: for ``H > 0`` the lateral inertial load points along ``-x``
   (away from the turn centre, which lies at ``+x`` when ``omega_y > 0`` and
@@ -121,10 +121,10 @@ def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
 
 
 def maneuver_matrices(rotor, yaw_rate: float = None, on_shaft: bool = False):
-    """Velocity and stiffness matrices ``(C_b, K_b)`` of the yawing base.
+    """Velocity and stiffness matrices ``(C_m, K_m)`` of the yawing base (the paper's ``C_b``, ``K_b``).
 
-    ``K_b = -m omega_y^2`` on the ``x`` DOF of each disc and ring, ``(J_d - J_p)
-    omega_y^2`` on each disc's ``theta_x``; ``C_b = 0`` (see the module notes).
+    ``K_m = -m omega_y^2`` on the ``x`` DOF of each disc and ring, ``(J_d - J_p)
+    omega_y^2`` on each disc's ``theta_x``; ``C_m = 0`` (see the module notes).
 
     Examples
     --------
@@ -213,8 +213,8 @@ class BearingContact:
 class EquationsOfMotion:
     """``M a + C v + K q = f_static + u_c cos(Omega t) + u_s sin(Omega t) + f_contact(q, t)``.
 
-    Built by :func:`equations_of_motion`. ``C`` already holds ``C + C_b - Omega G``
-    and ``K`` holds ``K + K_b``; ``f_static`` is gravity plus the maneuver load.
+    Built by :func:`equations_of_motion`. ``C`` already holds ``C + C_m - Omega G``
+    and ``K`` holds ``K + K_m``; ``f_static`` is gravity plus the maneuver load.
     """
 
     rotor: object

@@ -1,7 +1,7 @@
 """Symbolic derivation of the horizontal-yaw maneuver terms (sympy).
 
 The paper never writes out its maneuver load vector ``F_h`` nor the matrices
-``C_b`` and ``K_b`` (NOTES item 1). This module derives them from Lagrange's
+``C_b`` and ``K_b`` (NOTES item 1; the book writes ``C_m``, ``K_m``). This module derives them from Lagrange's
 equations; :mod:`rotorlab.loads` holds the closed forms that the solvers use, and
 the tests check that both agree.
 
@@ -25,12 +25,12 @@ absolute angular velocity, in the tilted but non-spinning frame, is
 .. math::  T = \\tfrac12 m |v|^2 + \\tfrac12 J_d (w_1^2 + w_2^2) + \\tfrac12 J_p w_3^2 .
 
 Lagrange's equations, expanded to first order in the small coordinates, give
-``M q'' + (C_b - Omega G) q' + K_b q = F_h`` per disc. The results (for
+``M q'' + (C_m - Omega G) q' + K_m q = F_h`` per disc. The results (for
 ``q = [x, y, theta_x, theta_y]``) are::
 
     F_h = [-m V omega_y, 0, -J_p Omega omega_y, 0]     (V omega_y = H g)
-    K_b = diag(-m omega_y^2, 0, (J_d - J_p) omega_y^2, 0)
-    C_b = 0
+    K_m = diag(-m omega_y^2, 0, (J_d - J_p) omega_y^2, 0)
+    C_m = 0
 
 * The turn's centripetal acceleration ``V omega_y`` points to ``+x`` (the turn
   centre), so each mass feels the inertial load ``m H g`` along ``-x``.
@@ -38,7 +38,7 @@ Lagrange's equations, expanded to first order in the small coordinates, give
   about ``+x``; the disc feels the gyroscopic load ``-J_p Omega omega_y`` on ``theta_x``.
 * Centrifugal softening ``-m omega_y^2`` acts on ``x`` only (the yaw axis is ``y``).
 * The Coriolis force ``-2 m omega_y e_y x r'`` of a lateral velocity is *axial*:
-  with no axial DOF in the model, ``C_b`` vanishes on the lateral DOFs
+  with no axial DOF in the model, ``C_m`` vanishes on the lateral DOFs
   (:func:`point_mass_terms` with ``with_axial=True`` shows the ``x``-``z`` coupling it drops).
 
 The bearing rings are point masses (``x, y``); a shaft element gets the same

@@ -2,11 +2,11 @@
 
 ``paper_rotor("table1")``
     The modal-verification rotor (paper's Table 1): six-node shaft, two discs,
-    linear bearings (``k_b = 2.5e6`` N/m, ``c_b = 1050`` N s/m) to ground at nodes 1 and 6.
+    linear bearings (``k_s = 2.5e6`` N/m, ``c_s = 1050`` N s/m) to ground at nodes 1 and 6.
 ``paper_rotor("table3")``
     The nonlinear rotor (paper's Table 3): the same shaft and discs; at nodes 1
     and 6 a ball bearing joins the shaft to an outer ring of 2 kg, which sits on
-    its support (``k_b = 2.5e7`` N/m, ``c_b = 1050`` N s/m).
+    its support (``k_s = 2.5e7`` N/m, ``c_s = 1050`` N s/m).
 
 Defaults chosen where the paper is silent or inconsistent (see the book's
 chapters and ``../shared/paper/NOTES.md``):
