@@ -38,12 +38,17 @@ sphinx:
     - sphinx_exercise
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
+    # MathJax 3 served from the book's _static (offline): sets mathjax_path, copies the files.
+    - sphinx-mathjax-offline
   local_extensions:
     rotorlab_xref: book/_ext
     numpy_glue: book/_ext
     numpydoc_names: book/_ext
+    # BokehJS for the static explorers from _static, no widget state, no duplicate scripts.
+    web_pages: book/_ext
   config:
     nb_execution_show_tb: true
+    mathjax_path: mathjax/tex-chtml.js
     suppress_warnings: ["mystnb.unknown_mime_type"]
     # An explorer (rotorlab.widgets) offers a live widget view, and its figure with a note
     # that the sliders need a live kernel (HTML, PNG): JupyterLab shows the widget, the

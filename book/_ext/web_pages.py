@@ -1,0 +1,65 @@
+"""Sphinx extension: the book's pages work offline and without console errors.
+
+* BokehJS (the library that draws the static explorers of :mod:`rotorlab.explorers_web`)
+  is copied once into ``_static/bokeh/`` and loaded from there, only by the pages
+  that hold an explorer: no CDN, nothing inlined per figure.
+* The ipywidgets state that myst-nb embeds for a notebook that displayed a widget
+  (a ``application/vnd.jupyter.widget-state+json`` block, plus require.js and the
+  widget html-manager from a CDN) is dropped: the static book shows no live widget.
+* A script that two extensions add with the same body (sphinx-thebe declares
+  ``const THEBE_JS_URL`` twice, a SyntaxError in the browser) is kept once.
+"""
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+MARKER = "rotorlab-web-explorer"
+
+
+def _bokeh_files():
+    import bokeh
+    from bokeh.util.paths import bokehjs_path
+
+    js = Path(bokehjs_path()) / "js"
+    return bokeh.__version__, [js / "bokeh.min.js", js / "bokeh-widgets.min.js"]
+
+
+def _copy_bokeh(app, exc):
+    if exc is not None or app.builder.format != "html":
+        return
+    version, files = _bokeh_files()
+    target = Path(app.outdir) / "_static" / "bokeh"
+    target.mkdir(parents=True, exist_ok=True)
+    for f in files:
+        shutil.copyfile(f, target / f.name.replace(".min.js", f"-{version}.min.js"))
+
+
+def _page(app, pagename, templatename, context, doctree):
+    scripts = context.get("script_files")
+    if scripts is None:
+        return
+    kept, seen = [], set()
+    ipywidgets_urls = set(getattr(app.config, "nb_ipywidgets_js", {}) or {})
+    for s in scripts:
+        attributes = getattr(s, "attributes", {}) or {}
+        filename = getattr(s, "filename", str(s))
+        if attributes.get("type") == WIDGET_STATE or (filename and filename in ipywidgets_urls):
+            continue
+        signature = (filename, attributes.get("body"))
+        if signature in seen:
+            continue
+        seen.add(signature)
+        kept.append(s)
+    scripts[:] = kept
+    if MARKER in context.get("body", ""):
+        version, files = _bokeh_files()
+        for f in files:
+            app.add_js_file("bokeh/" + f.name.replace(".min.js", f"-{version}.min.js"), priority=400)
+
+
+def setup(app):
+    app.connect("html-page-context", _page, priority=900)
+    app.connect("build-finished", _copy_bokeh)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
