@@ -66,6 +66,8 @@ class Axis:
     values: list
     base: object
     fmt: str = "{:g}"
+    step: float = None       # live slider step (None: integers step by 1, floats by a fortieth of the range)
+    log: bool = False        # live slider on a log scale
 
     def labels(self):
         return [self.fmt.format(v) for v in self.values]
@@ -327,9 +329,9 @@ def modal_spec(support_stiffness=2.5e6, speed=2000 * 2 * np.pi / 60, grid=None):
     grid = grid or {}
     axes = [Axis("support_stiffness", "support stiffness k_b (N/m)",
                  grid.get("support_stiffness", _with(_log_values(6, 9, 4), support_stiffness)), support_stiffness,
-                 "{:.2e}"),
+                 "{:.2e}", step=0.05, log=True),
             Axis("speed", "spin speed Ω (rad/s)", grid.get("speed", _with(np.arange(0.0, 2501.0, 100.0), speed)),
-                 speed, "{:.0f}")]
+                 speed, "{:.0f}", step=10.0)]
     panels = [Panel("campbell", "speed Ω (rad/s)", "damped natural frequency (Hz)", width=860, height=320,
                     title="Campbell diagram (FW red, BW blue, dashed 1x)")] + \
              [Panel(f"shape{k}", "z (m)", "normalised amplitude", width=430, height=220, title=f"shape{k}")
@@ -423,7 +425,7 @@ def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_bal
                  clearance, "{:.1e}"),
             Axis("contact_stiffness", "contact stiffness K_b (N/m^1.5)",
                  grid.get("contact_stiffness", _with([1e8, 3e8, 1e9, 2e9, 5e9, 1e10], contact_stiffness)),
-                 contact_stiffness, "{:.2e}"),
+                 contact_stiffness, "{:.2e}", step=0.05, log=True),
             Axis("n_balls", "balls N_b", grid.get("n_balls", sorted({4, 6, 8, 9, 12, 16, 20, 24, 30, int(n_balls)})),
                  n_balls, "{:d}")]
     panels = [Panel("orbit", "disc1 x (µm)", "disc1 y (µm)", width=330, height=330, match_aspect=True,
@@ -685,11 +687,121 @@ class WebExplorer:
                 f"else{{el.textContent='(The precomputed explorer is drawn in the HTML book; here, use the live "
                 f"explorer.)';}}}})();</script></div>")
 
-    def _repr_html_(self):
-        return self.html()
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        """The live explorer for a running kernel (widget view), the static figure for the HTML book."""
+        bundle = self.live().widget()._repr_mimebundle_()
+        bundle["text/html"] = self.html()
+        bundle["text/plain"] = repr(self)
+        return bundle
+
+    def live(self) -> "LiveExplorer":
+        """The same figure driven by a kernel: continuous sliders, each move recomputed and drawn in place."""
+        if getattr(self, "_live", None) is None:
+            self._live = LiveExplorer(self)
+        return self._live
 
     def __repr__(self):
         return f"<WebExplorer {self.spec.name!r}: {self.n_states} states>"
+
+
+class LiveExplorer:
+    """The figure of a :class:`WebExplorer` with ipywidgets sliders that recompute its state.
+
+    Each slider move calls the explorer's state function for the exact slider values
+    (no grid, no cache) and replaces the data of the Bokeh figure's sources in place
+    (``jupyter_bokeh`` sends only the new arrays to the browser).
+
+    Attributes
+    ----------
+    controls : dict
+        The sliders, by parameter name.
+    state : dict
+        The state drawn.
+    update_seconds : float
+        Wall time of the last update in the kernel (state and data), s.
+    """
+
+    def __init__(self, web: WebExplorer):
+        import ipywidgets as widgets
+
+        self.web, spec = web, web.spec
+        base = {a.name: a.base for a in spec.axes}
+        self.state = web.states[web._lookup[tuple(a.base_index for a in spec.axes)]]
+        self.figures, self.sources, self.titles, self.heading = web._figures(self.state)
+        self.layout = web._grid_layout(self.figures, self.heading, [], None)
+        style, layout = {"description_width": "initial"}, widgets.Layout(width="420px")
+        self.controls = {}
+        for a in spec.axes:
+            lo, hi = min(a.values), max(a.values)
+            common = dict(description=a.label, style=style, layout=layout, continuous_update=False)
+            if a.log:
+                c = widgets.FloatLogSlider(value=a.base, base=10, min=math.log10(lo), max=math.log10(hi),
+                                           step=a.step, readout_format=".2e", **common)
+            elif all(isinstance(v, (int, np.integer)) for v in a.values):
+                c = widgets.IntSlider(value=int(a.base), min=int(lo), max=int(hi), step=int(a.step or 1), **common)
+            else:
+                c = widgets.FloatSlider(value=float(a.base), min=float(lo), max=float(hi),
+                                        step=a.step or (float(hi) - float(lo)) / 40, readout_format=".3g", **common)
+            c.observe(self._on_change, names="value")
+            self.controls[a.name] = c
+        self.update_seconds = 0.0
+        self._holding = False
+        self._widget = None
+        self._base = base
+
+    def values(self) -> dict:
+        """Current slider values, by name."""
+        return {n: c.value for n, c in self.controls.items()}
+
+    def widget(self):
+        """The sliders above the Bokeh figure (a ``jupyter_bokeh.BokehModel``)."""
+        if self._widget is None:
+            import ipywidgets as widgets
+            from jupyter_bokeh import BokehModel
+
+            self.model = BokehModel(self.layout)
+            box = widgets.HBox(list(self.controls.values()), layout=widgets.Layout(flex_flow="row wrap"))
+            self._widget = widgets.VBox([box, self.model])
+        return self._widget
+
+    def update(self, **values) -> None:
+        """Set several sliders at once (each within its range) and redraw once."""
+        for name, value in values.items():
+            _checks.choice("control name", name, set(self.controls))
+            c = self.controls[name]
+            lo, hi = (c.base ** c.min, c.base ** c.max) if hasattr(c, "base") else (c.min, c.max)
+            _checks.in_range(name, value, lo, hi)
+        self._holding = True
+        try:
+            for name, value in values.items():
+                self.controls[name].value = value
+        finally:
+            self._holding = False
+        self.redraw()
+
+    def redraw(self) -> None:
+        """Recompute the state for the slider values and replace the figure's data."""
+        import time
+
+        tic = time.perf_counter()
+        v = self.values()
+        for a in self.web.spec.axes:
+            if all(isinstance(x, (int, np.integer)) for x in a.values):
+                v[a.name] = int(v[a.name])
+        self.state = self.web.spec.state(**v)
+        for name, src in self.sources.items():
+            data = {c: np.asarray(x, dtype=np.float32) for c, x in self.state["series"][name].items()}
+            if "color" in src.data:
+                data["color"] = [KIND_COLORS.get(self.state["texts"].get("kind"), "#7f7f7f")] * len(data["x"])
+            src.data = data
+        for key, title in self.titles.items():
+            title.text = self.state["texts"][key]
+        self.heading.text = html.escape(self.state["texts"][self.web.spec.heading])
+        self.update_seconds = time.perf_counter() - tic
+
+    def _on_change(self, change):
+        if not self._holding:
+            self.redraw()
 
 
 _JS = r"""
