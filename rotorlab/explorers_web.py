@@ -429,7 +429,7 @@ def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_bal
             Axis("n_balls", "balls N_b", grid.get("n_balls", sorted({4, 6, 8, 9, 12, 16, 20, 24, 30, int(n_balls)})),
                  n_balls, "{:d}")]
     panels = [Panel("orbit", "disc1 x (µm)", "disc1 y (µm)", width=330, height=330, match_aspect=True,
-                    title="orbit, last 10 revolutions, with the once-per-revolution points"),
+                    title="orbit, last 10 revolutions"),
               Panel("section", "disc1 x (µm)", "disc1 y (µm)", width=330, height=330, title="Poincaré section"),
               Panel("spectrum", "frequency / rotation frequency f/f_r", "amplitude (µm)", width=430, height=330,
                     y_log=True, x_range=(0.0, 5.0), title="disc1 x spectrum; dotted: m f_r ± f_vc")]
@@ -635,6 +635,9 @@ class WebExplorer:
             rows.append(row(*items))
         return column(*(sliders + [heading] + rows + ([note] if note is not None else [])))
 
+    def _label(self, name):
+        return next(a.label for a in self.spec.axes if a.name == name).split(" (")[0]
+
     def bokeh_layout(self):
         """The static figure: Bokeh sliders over the grid, a CustomJS callback, the note."""
         from bokeh.models import CustomJS, CustomJSTickFormatter, Div, Slider
@@ -651,8 +654,8 @@ class WebExplorer:
                        title=a.label, width=420, disabled=len(a.values) < 2, name=f"slider:{a.name}")
             sliders.append(s)
         snap = "" if self.spec.blocks is None else (
-            "; moving " + ", ".join(" or ".join(b) for b in self.spec.blocks[1:]) +
-            " from its base value sets the other sliders to theirs")
+            "; moving the " + ", the ".join(" or ".join(self._label(n) for n in b) for b in self.spec.blocks[1:]) +
+            " slider from its base value sets the other sliders to theirs")
         note = Div(text=f"<em>{STATIC_NOTE.format(n=self.n_states, snap=snap)}</em>",
                    styles={"font-size": "9pt"}, width=860)
         packs = self.packed()

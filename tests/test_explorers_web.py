@@ -1,0 +1,151 @@
+"""The browser explorers (rotorlab.explorers_web) hold what the book's explorers draw.
+
+Each grid state, computed through the cache, is checked at a few grid points
+against a direct run of the corresponding matplotlib explorer (rotorlab.widgets,
+explorers_model, explorers_study), whose artists are what a live reader sees, and
+against closed forms where there is one. The packing for the browser must give
+back every state, and the live figure must draw the direct state of its sliders.
+"""
+import json
+import re
+
+import numpy as np
+import pytest
+
+from rotorlab.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer
+from rotorlab.explorers_study import StudyExplorer
+from rotorlab.explorers_web import STATIC_NOTE, web_explorer
+from rotorlab.widgets import ModalExplorer
+
+
+@pytest.fixture(scope="module")
+def cache_dir(tmp_path_factory):
+    return tmp_path_factory.mktemp("web_cache")
+
+
+def _unpacked(ex, i):
+    """State ``i`` rebuilt from the packed arrays, as the browser's callback rebuilds it."""
+    out = {}
+    for name, p in ex.packed().items():
+        r = p["rows"][i]
+        out[name] = {c: a[p["offsets"][r]:p["offsets"][r + 1]] for c, a in p["columns"].items()}
+    return out
+
+
+def test_newmark_states_match_the_explorer_and_the_closed_form(cache_dir):
+    grid = {"beta": [0.25, 1 / 6], "gamma": [0.5, 0.6], "steps_per_period": [8, 20]}
+    ex = web_explorer("newmark", grid=grid, cache=cache_dir, beta=0.25, gamma=0.5, steps_per_period=20)
+    assert ex.n_states == 8
+    for beta, gamma, n in ((0.25, 0.5, 20), (1 / 6, 0.6, 8)):
+        state = ex.state_data(beta=beta, gamma=gamma, steps_per_period=n)
+        direct = NewmarkExplorer(beta=min(max(beta, 0.01), 0.5), gamma=gamma, steps_per_period=n)
+        np.testing.assert_allclose(state["series"]["computed"]["y"], direct.computed_line.get_ydata(), rtol=1e-12)
+        # the envelope keeps the largest error of every block, so its maximum is the run's
+        assert max(state["series"]["error"]["y"]) == pytest.approx(direct.error.max(), rel=1e-12)
+    # beta = 1/4, gamma = 1/2 conserves the oscillator's energy: amplitude 1 after 20 periods
+    assert "amplitude 1," in ex.state_data(beta=0.25, gamma=0.5, steps_per_period=8)["texts"]["heading"]
+
+
+def test_bearing_states_match_the_explorer(cache_dir):
+    grid = {"clearance": [0.0, 5e-5], "n_balls": [9, 12], "offset": [2e-5, 6e-5]}
+    ex = web_explorer("bearing", grid=grid, cache=cache_dir, clearance=5e-5, n_balls=9, offset=6e-5)
+    for clearance, n_balls, offset in ((5e-5, 9, 6e-5), (0.0, 12, 2e-5)):
+        state = ex.state_data(clearance=clearance, n_balls=n_balls, offset=offset)
+        direct = BearingExplorer(clearance=clearance, n_balls=n_balls, offset=offset)
+        assert state["series"]["force_now"]["y"][0] == pytest.approx(direct.force[1], rel=1e-12)
+        # 61 points over the same range as the explorer's 121: every other one of them
+        np.testing.assert_allclose(state["series"]["force"]["y"], direct.force_line.get_ydata()[::2], rtol=1e-12)
+        np.testing.assert_allclose(state["series"]["stiffness"]["y"], direct.stiffness_line.get_ydata()[::2],
+                                   rtol=1e-12)
+        n_loaded = int((direct.ball_loads > 0).sum())
+        assert state["texts"]["balls"].startswith(f"{n_loaded} of {n_balls} balls loaded")
+    # inside the clearance no ball touches: zero force
+    assert ex.state_data(clearance=5e-5, n_balls=12, offset=2e-5)["series"]["force_now"]["y"][0] == 0.0
+
+
+def test_modal_states_match_the_explorer(cache_dir):
+    grid = {"support_stiffness": [2.5e6, 1e8], "speed": [0.0, 1000.0]}
+    ex = web_explorer("modal", grid=grid, cache=cache_dir, support_stiffness=2.5e6, speed=1000.0)
+    direct = ModalExplorer(support_stiffness=2.5e6, speed=1000.0)
+    for k_b, speed in ((2.5e6, 1000.0), (1e8, 0.0)):
+        direct.update(support_stiffness=k_b, speed=speed)
+        state = ex.state_data(support_stiffness=k_b, speed=speed)
+        np.testing.assert_allclose(state["series"]["markers"]["y"], direct.modes.frequencies_hz, rtol=1e-10)
+        lines = direct.ax_shapes[0].get_lines()
+        np.testing.assert_allclose(state["series"]["shape0"]["x"], lines[0].get_ydata(), rtol=1e-9, atol=1e-12)
+
+
+def test_maneuver_states_match_the_explorer(cache_dir):
+    grid = {"H": [0.0, 2.0], "yaw_rate": [0.05]}
+    ex = web_explorer("maneuver", grid=grid, cache=cache_dir, H=0.0, yaw_rate=0.05)
+    direct = ManeuverExplorer(H=2.0, yaw_rate=0.05)
+    state = ex.state_data(H=2.0, yaw_rate=0.05)
+    np.testing.assert_allclose(state["series"]["shaft_x"]["y"], direct.x_line.get_ydata(), rtol=1e-9)
+    np.testing.assert_allclose(state["series"]["shaft_y"]["y"], direct.y_line.get_ydata(), rtol=1e-9)
+    orbit_x = direct.orbit_line.get_xdata()
+    step = len(orbit_x) // (len(state["series"]["orbit"]["x"]))
+    np.testing.assert_allclose(state["series"]["orbit"]["x"], orbit_x[::step], rtol=1e-9)
+    # H > 0 pushes the shaft along -x (the side load of the maneuver)
+    assert np.mean(state["series"]["shaft_x"]["y"]) < np.mean(ex.state_data(H=0.0)["series"]["shaft_x"]["y"])
+
+
+def test_study_states_match_the_explorer_and_the_grid_is_the_union_of_its_blocks(cache_dir):
+    grid = {"speed": [1000.0, 1100.0], "H": [0.0, 0.4], "clearance": [5e-6, 5e-5], "contact_stiffness": [5e9],
+            "n_balls": [9, 12]}
+    ex = web_explorer("study", grid=grid, cache=cache_dir)
+    assert ex.n_states == 2 * 2 + 1 + 1          # speed x H, then clearance and ball number off base
+    for values in ({"speed": 1100.0}, {"clearance": 5e-5}):
+        state = ex.state_data(**values)
+        direct = StudyExplorer(**{"speed": 1000.0, "clearance": 5e-6, **values})
+        np.testing.assert_allclose(state["series"]["section"]["x"], direct.section_points.get_xdata(), rtol=1e-9)
+        assert state["texts"]["kind"] == direct.motion.kind
+        assert direct.motion.label in state["texts"]["heading"]
+    with pytest.raises(ValueError, match="not a point of the grid"):
+        ex.index(speed=1100.0, clearance=5e-5)
+    with pytest.raises(ValueError, match="grid values"):
+        ex.index(speed=1050.0)
+
+
+def test_cache_returns_the_same_states_and_packing_loses_nothing(cache_dir):
+    grid = {"beta": [0.25, 0.3], "gamma": [0.5], "steps_per_period": [8, 16]}
+    first = web_explorer("newmark", grid=grid, cache=cache_dir)
+    again = web_explorer("newmark", grid=grid, cache=cache_dir)
+    for a, b in zip(first.states, again.states):
+        assert a["texts"] == b["texts"]
+        for name in a["series"]:
+            for c in a["series"][name]:
+                np.testing.assert_array_equal(a["series"][name][c], b["series"][name][c])
+    for i, st in enumerate(first.states):
+        for name, cols in _unpacked(first, i).items():
+            for c, values in cols.items():
+                np.testing.assert_allclose(values, np.asarray(st["series"][name][c], dtype=np.float32))
+
+
+def test_static_html_holds_the_data_but_no_library(cache_dir):
+    ex = web_explorer("newmark", grid={"beta": [0.25], "gamma": [0.5, 0.6], "steps_per_period": [8, 16]},
+                      cache=cache_dir)
+    page = ex.html()
+    assert "rotorlab-web-explorer" in page and 'data-states="4"' in page
+    assert not re.search(r"<script[^>]+src=", page)            # BokehJS comes from the book's _static
+    assert "cdn" not in page.lower()
+    item = json.loads(re.search(r'type="application/json" id="[^"]+">(.*?)</script>', page, re.S)
+                      .group(1).replace("<\\/", "</"))
+    assert item["doc"]["roots"]
+    assert STATIC_NOTE.split(":")[0].format(n=4) in page
+
+
+def test_live_figure_draws_the_direct_state_of_its_sliders(cache_dir):
+    ex = web_explorer("newmark", grid={"beta": [0.25, 0.5], "gamma": [0.5], "steps_per_period": [8, 64]},
+                      cache=cache_dir, steps_per_period=8)
+    live = ex.live()
+    live.update(steps_per_period=37, beta=0.3)          # off the grid: computed directly
+    direct = NewmarkExplorer(beta=0.3, gamma=0.5, steps_per_period=37)
+    np.testing.assert_allclose(live.sources["computed"].data["y"], direct.computed_line.get_ydata(), rtol=1e-6)
+    assert live.heading.text.startswith("β = 0.300")
+    with pytest.raises(ValueError, match="steps_per_period"):
+        live.update(steps_per_period=500)
+
+
+def test_bad_name_is_a_value_error():
+    with pytest.raises(ValueError, match="name"):
+        web_explorer("campbell")
