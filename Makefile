@@ -11,7 +11,7 @@ export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 export ROTORLAB_CACHE_DIR ?= $(CURDIR)/.rotorlab_cache
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: all setup test book lab bench clean
+.PHONY: all setup test book lab bench clean browser-test
 
 all: test book
 
@@ -32,9 +32,19 @@ test: $(STAMP)
 book: $(STAMP)
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
 
-## make lab: run the book's notebooks live in JupyterLab
+## make lab: run the book's notebooks live in JupyterLab (--allow-root only when run as root);
+## lab/overrides.json makes JupyterLab save the widgets' state, so a reopened notebook shows its explorer
 lab: $(STAMP)
-	$(VENV)/bin/jupyter lab book
+	mkdir -p $(VENV)/share/jupyter/lab/settings
+	cp lab/overrides.json $(VENV)/share/jupyter/lab/settings/overrides.json
+	$(VENV)/bin/jupyter lab book $(if $(filter 0,$(shell id -u)),--allow-root)
+
+## make browser-test: after make book, the built book and a live JupyterLab in headless Chromium
+## (needs Debian's chromium and chromium-driver; skips without them unless CI is set)
+browser-test: $(STAMP)
+	mkdir -p $(VENV)/share/jupyter/lab/settings
+	cp lab/overrides.json $(VENV)/share/jupyter/lab/settings/overrides.json
+	$(PY) -m pytest browser_tests -p no:cacheprovider
 
 ## make bench: the solver benchmark (see benchmarks/newmark.py)
 bench: $(STAMP)

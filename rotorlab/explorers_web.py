@@ -314,7 +314,6 @@ def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300
     return {"series": series, "texts": texts}
 
 
-_LAYOUTS_MARK = "# " + "-" * 77 + " the explorers"
 # ----------------------------------------------------------------------------- the explorers
 def _log_values(lo_exp, hi_exp, per_decade):
     n = int(round((hi_exp - lo_exp) * per_decade)) + 1
@@ -463,10 +462,10 @@ def _grid_points(spec):
 
 @functools.lru_cache(maxsize=1)
 def _state_code() -> str:
-    """Hash of this module's state functions (its source above the explorers' layouts): a change of
-    what a state holds invalidates the cache entries, a change of layout does not."""
-    source = inspect.getsource(inspect.getmodule(_state_code))
-    return hashlib.sha256(source.split(_LAYOUTS_MARK)[0].encode()).hexdigest()
+    """Hash of the source of the state functions and their helpers: a change of what a state
+    holds invalidates the cache entries, a change of layout does not."""
+    functions = (_nan_join, _campbell, modal_state, bearing_state, maneuver_state, newmark_state, study_state)
+    return hashlib.sha256("".join(inspect.getsource(f) for f in functions).encode()).hexdigest()
 
 
 def _state_source_hash(spec):
