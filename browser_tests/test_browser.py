@@ -187,3 +187,151 @@ def test_every_slider_of_every_static_explorer_changes_the_plotted_data(browser,
             fingerprint = after
         browser.save_screenshot(str(tmp_path / f"{Path(page).name}-{index}.png"))
     assert not _errors(browser), _errors(browser)
+
+
+# ------------------------------------------------------------------------------------ live notebook
+# Walk the shadow roots below `node` (Bokeh draws in them) and collect the text.
+_DEEP_TEXT = """
+window.__deepText = (node) => {
+  let out = '';
+  const walk = (n) => {
+    if (n.nodeType === 3) { out += n.textContent; }
+    if (n.shadowRoot) { walk(n.shadowRoot); }
+    for (const c of n.childNodes || []) { walk(c); }
+  };
+  walk(node);
+  return out;
+};
+"""
+
+# Press ArrowRight on the first slider handle of the explorer output; resolve with the seconds
+# until the figure's text (its heading, which states the slider values) changes.
+_MOVE = """
+const done = arguments[arguments.length - 1];
+const area = [...document.querySelectorAll('.jp-OutputArea-output')].find(o => o.querySelector('.widget-slider'));
+const handle = area.querySelectorAll('.widget-slider .noUi-handle')[arguments[0]];
+const figure = area.querySelector('.widget-vbox').lastElementChild;    // the jupyter_bokeh figure
+const before = window.__deepText(figure);
+const t0 = performance.now();
+handle.dispatchEvent(new KeyboardEvent('keydown', {key: arguments[1], bubbles: true}));
+const poll = () => {
+  if (window.__deepText(figure) !== before) { done((performance.now() - t0) / 1000); }
+  else if (performance.now() - t0 > 20000) { done(-1); }
+  else { setTimeout(poll, 5); }
+};
+poll();
+"""
+
+
+_SHOW_EXPLORER = """
+const s = document.querySelector('.widget-slider');
+if (s) { s.closest('.jp-Cell').scrollIntoView(); }
+"""
+
+
+@pytest.fixture()
+def jupyterlab(tmp_path):
+    import requests
+
+    overrides = Path(sys.prefix) / "share" / "jupyter" / "lab" / "settings" / "overrides.json"
+    overrides.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(ROOT / "lab" / "overrides.json", overrides)
+    shutil.copyfile(ROOT / "book" / "bearing.ipynb", tmp_path / "bearing.ipynb")
+    for name in ("references.bib",):
+        shutil.copyfile(ROOT / "book" / name, tmp_path / name)
+    port, token = _free_port(), "rotorlab-browser-test"
+    cmd = [sys.executable, "-m", "jupyterlab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
+           f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={tmp_path}"]
+    if os.geteuid() == 0:
+        cmd.append("--allow-root")
+    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(tmp_path / ".jupyter"), PYTHONPATH=str(ROOT))
+    log = open(tmp_path / "lab.log", "w")
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=tmp_path)
+    url = f"http://127.0.0.1:{port}"
+    for _ in range(120):
+        try:
+            if requests.get(f"{url}/api/status?token={token}", timeout=2).ok:
+                break
+        except requests.RequestException:
+            pass
+        time.sleep(0.5)
+    else:
+        proc.terminate()
+        pytest.fail("JupyterLab did not start: " + (tmp_path / "lab.log").read_text()[-2000:])
+    yield {"url": url, "token": token, "dir": tmp_path}
+    proc.terminate()
+    try:
+        proc.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+    log.close()
+
+
+def _wait(driver, script, timeout, *args):
+    end = time.time() + timeout
+    while time.time() < end:
+        value = driver.execute_script(script, *args)
+        if value:
+            return value
+        time.sleep(0.5)
+    return None
+
+
+def test_live_notebook_updates_in_place_and_reopens_without_model_not_found(browser, jupyterlab, tmp_path):
+    import requests
+    from selenium.webdriver.common.by import By
+
+    lab, token = jupyterlab["url"], jupyterlab["token"]
+    browser.get(f"{lab}/lab/tree/bearing.ipynb?token={token}")
+    assert _wait(browser, "return document.querySelector('.jp-Notebook .jp-Cell') !== null", 90), "no notebook"
+    assert _wait(browser, "return document.querySelector('.jp-Notebook-ExecutionIndicator, .jp-KernelStatus') "
+                          "!== null", 60)
+    time.sleep(3)                                             # the kernel starts
+    browser.find_element(By.XPATH, "//div[contains(@class,'lm-MenuBar-itemLabel') and text()='Run']").click()
+    browser.find_element(By.XPATH, "//li[contains(@class,'lm-Menu-item')]"
+                                   "[.//div[contains(@class,'lm-Menu-itemLabel') and text()='Run All Cells']]").click()
+    found = _wait(browser, "const a = [...document.querySelectorAll('.jp-OutputArea-output')]"
+                           ".find(o => o.querySelector('.widget-slider')); "
+                           "return a !== undefined && a.querySelector('.bk-Canvas, .bk-root, [class*=bk]') !== null "
+                           "|| (a !== undefined && a.innerHTML.length > 2000)", 300)
+    assert found, "the live explorer did not appear: " + browser.find_element(By.TAG_NAME, "body").text[-1500:]
+    time.sleep(2)
+    browser.execute_script(_SHOW_EXPLORER)
+    browser.execute_script(_DEEP_TEXT)
+    seconds = []
+    for k in range(6):
+        s = browser.execute_async_script(_MOVE, 0, "ArrowRight" if k % 2 == 0 else "ArrowLeft")
+        assert s > 0, "moving the slider did not change the figure"
+        seconds.append(s)
+        time.sleep(0.3)
+    median = statistics.median(seconds)
+    print(f"live update, release to new figure: median {median:.3f} s of {[round(s, 3) for s in seconds]}")
+    (tmp_path / "live_update_seconds.json").write_text(json.dumps(seconds))
+    assert median <= LIVE_TARGET["model"], f"median update {median:.3f} s > {LIVE_TARGET['model']} s"
+    browser.save_screenshot(str(tmp_path / "live.png"))
+
+    # save, stop the kernel (its widget models die with it), reopen
+    saved = jupyterlab["dir"] / "bearing.ipynb"
+    stamp = saved.stat().st_mtime
+    browser.find_element(By.CSS_SELECTOR, "[data-jp-item-name='save'] button, "
+                                          "jp-button[data-command='docmanager:save']").click()
+    for _ in range(60):
+        if saved.stat().st_mtime != stamp:
+            break
+        time.sleep(0.5)
+    time.sleep(1)
+    meta = json.loads(saved.read_text())["metadata"]
+    assert "widgets" in meta, "the saved notebook holds no widget state"
+    for kernel in requests.get(f"{lab}/api/kernels?token={token}").json():
+        requests.delete(f"{lab}/api/kernels/{kernel['id']}?token={token}")
+    browser.refresh()
+    assert _wait(browser, "return document.querySelector('.jp-Notebook .jp-Cell') !== null", 90)
+    time.sleep(5)
+    _wait(browser, "return document.querySelectorAll('.widget-slider').length > 0", 30)
+    browser.execute_script(_SHOW_EXPLORER)
+    time.sleep(5)
+    text = browser.execute_script("return document.body.innerText")
+    browser.save_screenshot(str(tmp_path / "reopened.png"))
+    assert "model not found" not in text
+    assert _wait(browser, "return document.querySelectorAll('.widget-slider').length > 0", 30), \
+        "the reopened notebook does not show the explorer"

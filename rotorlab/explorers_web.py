@@ -691,6 +691,7 @@ class WebExplorer:
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         """The live explorer for a running kernel (widget view), the static figure for the HTML book."""
+        _load_bokehjs_in_jupyterlab()
         bundle = self.live().widget()._repr_mimebundle_()
         bundle["text/html"] = self.html()
         bundle["text/plain"] = repr(self)
@@ -704,6 +705,28 @@ class WebExplorer:
 
     def __repr__(self):
         return f"<WebExplorer {self.spec.name!r}: {self.n_states} states>"
+
+
+_BOKEHJS_LOADED = False
+
+
+def _load_bokehjs_in_jupyterlab():
+    """Load BokehJS into JupyterLab once per kernel (``jupyter_bokeh`` draws with the page's BokehJS).
+
+    Published under Bokeh's load mime type only, which JupyterLab's jupyter_bokeh extension runs and
+    the static book ignores (its pages load BokehJS from ``_static``; nothing is inlined there).
+    """
+    global _BOKEHJS_LOADED
+    if _BOKEHJS_LOADED:
+        return
+    from bokeh.embed.bundle import bundle_for_objs_and_resources
+    from bokeh.io.notebook import LOAD_MIME_TYPE, _loading_js
+    from bokeh.resources import INLINE
+    from IPython.display import publish_display_data
+
+    bundle = bundle_for_objs_and_resources(None, INLINE)
+    publish_display_data({LOAD_MIME_TYPE: _loading_js(bundle, None, 5000, register_mime=False)})
+    _BOKEHJS_LOADED = True
 
 
 class LiveExplorer:
