@@ -328,7 +328,7 @@ def modal_spec(support_stiffness=2.5e6, speed=2000 * 2 * np.pi / 60, grid=None):
     grid = grid or {}
     axes = [Axis("support_stiffness", "support stiffness k_b (N/m)",
                  grid.get("support_stiffness", _with(_log_values(6, 9, 4), support_stiffness)), support_stiffness,
-                 "{:.2e}", step=0.05, log=True),
+                 "{:.2e}", step=0.25, log=True),
             Axis("speed", "spin speed Ω (rad/s)", grid.get("speed", _with(np.arange(0.0, 2501.0, 100.0), speed)),
                  speed, "{:.0f}", step=10.0)]
     panels = [Panel("campbell", "speed Ω (rad/s)", "damped natural frequency (Hz)", width=860, height=320,
@@ -813,7 +813,7 @@ class LiveExplorer:
         for a in self.web.spec.axes:
             if all(isinstance(x, (int, np.integer)) for x in a.values):
                 v[a.name] = int(v[a.name])
-        self.state = self.web.spec.state(**v)
+        self.state = self._grid_state(v) or self.web.spec.state(**v)
         for name, src in self.sources.items():
             data = {c: np.asarray(x, dtype=np.float32) for c, x in self.state["series"][name].items()}
             if "color" in src.data:
@@ -823,6 +823,18 @@ class LiveExplorer:
             title.text = self.state["texts"][key]
         self.heading.text = html.escape(self.state["texts"][self.web.spec.heading])
         self.update_seconds = time.perf_counter() - tic
+
+    def _grid_state(self, values):
+        """The precomputed state when every value is a grid value (to 0.2 %), else None."""
+        idx = []
+        for a in self.web.spec.axes:
+            v = float(values[a.name])
+            hits = [i for i, g in enumerate(a.values) if math.isclose(float(g), v, rel_tol=2e-3, abs_tol=1e-12)]
+            if not hits:
+                return None
+            idx.append(hits[0])
+        i = self.web._lookup.get(tuple(idx))
+        return None if i is None else self.web.states[i]
 
     def _on_change(self, change):
         if not self._holding:
