@@ -105,6 +105,14 @@ def _errors(driver):
     return [e["message"] for e in driver.get_log("browser") if e["level"] == "SEVERE"]
 
 
+#: Largest weight of a chapter page with everything it loads (its explorers' data, BokehJS, MathJax), bytes.
+PAGE_WEIGHT = 8e6
+_WEIGHT = """
+const nav = performance.getEntriesByType('navigation')[0];
+return performance.getEntriesByType('resource').reduce((s, r) => s + (r.decodedBodySize || 0),
+                                                      nav ? nav.decodedBodySize : 0);
+"""
+
 _WAIT_MATH = """
 const done = arguments[arguments.length - 1];
 const ready = () => (window.MathJax && MathJax.startup && MathJax.startup.promise)
@@ -122,6 +130,9 @@ def test_chapter_page_has_no_console_error_and_no_raw_maths(browser, book_url, p
     assert not _errors(browser), f"console errors on {page}: {_errors(browser)}"
     title = browser.title
     assert "\\(" not in title and "$" not in title
+    weight = browser.execute_script(_WEIGHT)
+    print(f"{page}: page weight {weight / 1e6:.2f} MB")
+    assert weight <= PAGE_WEIGHT, f"{page} weighs {weight / 1e6:.1f} MB with what it loads"
 
 
 # In the Bokeh document of explorer `index` on the page: the slider handles (inside shadow roots)

@@ -24,9 +24,10 @@ Examples
 ...                   cache=False)
 >>> ex.n_states
 4
->>> s = ex.state_data(gamma=0.5, steps_per_period=16)
->>> bool(s["series"]["error"]["y"].max() < 0.2)
+>>> "amplitude 1," in ex.state_data(gamma=0.5, steps_per_period=16)["texts"]["heading"]   # energy conserved
 True
+>>> "amplitude 1," in ex.state_data(gamma=0.6, steps_per_period=16)["texts"]["heading"]   # gamma > 1/2 damps
+False
 """
 from __future__ import annotations
 
