@@ -711,6 +711,10 @@ class WebExplorer:
 _BOKEHJS_LOADED = False
 
 
+def _same_data(old, new) -> bool:
+    return set(old) == set(new) and all(np.array_equal(np.asarray(old[k]), np.asarray(new[k])) for k in new)
+
+
 def _load_bokehjs_in_jupyterlab():
     """Load BokehJS into JupyterLab once per kernel (``jupyter_bokeh`` draws with the page's BokehJS).
 
@@ -819,7 +823,8 @@ class LiveExplorer:
             data = {c: np.asarray(x, dtype=np.float32) for c, x in self.state["series"][name].items()}
             if "color" in src.data:
                 data["color"] = [KIND_COLORS.get(self.state["texts"].get("kind"), "#7f7f7f")] * len(data["x"])
-            src.data = data
+            if not _same_data(src.data, data):           # send only what changed to the browser
+                src.data = data
         for key, title in self.titles.items():
             title.text = self.state["texts"][key]
         self.heading.text = html.escape(self.state["texts"][self.web.spec.heading])
