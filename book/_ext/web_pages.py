@@ -11,6 +11,7 @@
 """
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 
@@ -26,9 +27,34 @@ def _bokeh_files():
     return bokeh.__version__, [js / "bokeh.min.js", js / "bokeh-widgets.min.js"]
 
 
+_INLINE_SCRIPT = re.compile(r"<script>(?P<body>[^<]*)</script>")
+_WIDGET_SCRIPTS = re.compile(r'\s*<script[^>]*(application/vnd\.jupyter\.widget-state\+json|require\.js|'
+                             r'@jupyter-widgets/html-manager)[^>]*>.*?</script>', re.S)
+
+
+def _clean_html(path: Path) -> None:
+    """Drop repeated inline scripts (the second ``const THEBE_JS_URL`` is a SyntaxError) and the
+    widget state with its CDN loaders, in a written page (whatever extension put them there)."""
+    text = path.read_text(encoding="utf-8")
+    seen = set()
+
+    def once(match):
+        body = match.group("body")
+        if body in seen:
+            return ""
+        seen.add(body)
+        return match.group(0)
+
+    cleaned = _WIDGET_SCRIPTS.sub("", _INLINE_SCRIPT.sub(once, text))
+    if cleaned != text:
+        path.write_text(cleaned, encoding="utf-8")
+
+
 def _copy_bokeh(app, exc):
     if exc is not None or app.builder.format != "html":
         return
+    for page in Path(app.outdir).rglob("*.html"):
+        _clean_html(page)
     version, files = _bokeh_files()
     target = Path(app.outdir) / "_static" / "bokeh"
     target.mkdir(parents=True, exist_ok=True)
