@@ -24,6 +24,7 @@ bibtex_bibfiles:
   - book/references.bib
 
 html:
+  favicon: book/_ext/favicon.svg
   use_multitoc_numbering: true
   home_page_in_navbar: true
 

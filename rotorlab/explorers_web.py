@@ -116,6 +116,7 @@ class Spec:
     rows: list                            # panel names, row by row
     heading: str = "heading"              # the text key shown above the figure
     blocks: list = None                   # lists of axis names; None = the full tensor grid
+    thin: dict = None                     # series -> keep every n-th point in the browser (page weight)
 
 
 # ----------------------------------------------------------------------------- state functions
@@ -439,7 +440,7 @@ def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_bal
               Glyph("spectrum", "spectrum", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4", "line_width": 0.9}),
               Glyph("spectrum", "vc", "line", {"x": "x", "y": "y"}, {"color": "#2ca02c", "line_dash": "dotted"})]
     return Spec("study", study_state, axes, panels, glyphs, [["orbit", "section", "spectrum"]],
-                blocks=[["speed", "H"], ["clearance"], ["contact_stiffness"], ["n_balls"]])
+                blocks=[["speed", "H"], ["clearance"], ["contact_stiffness"], ["n_balls"]], thin={"orbit": 2})
 
 
 SPECS = {"modal": modal_spec, "bearing": bearing_spec, "maneuver": maneuver_spec, "newmark": newmark_spec,
@@ -570,7 +571,8 @@ class WebExplorer:
             rows, seen, chunks, offsets = [], {}, {c: [] for c in cols}, [0]
             for st in self.states:
                 data = st["series"][name]
-                arrays = [np.asarray(data[c], dtype=np.float32) for c in cols]
+                step = (self.spec.thin or {}).get(name, 1)
+                arrays = [np.asarray(data[c], dtype=np.float32)[::step] for c in cols]
                 h = hashlib.sha1(b"".join(a.tobytes() for a in arrays)).hexdigest()
                 if h not in seen:
                     seen[h] = len(seen)
@@ -614,7 +616,8 @@ class WebExplorer:
                 titles[p.title] = f.title
         for g in self.spec.glyphs:
             if g.series not in sources:
-                data = {c: np.asarray(v, dtype=np.float32) for c, v in state["series"][g.series].items()}
+                step = (self.spec.thin or {}).get(g.series, 1)
+                data = {c: np.asarray(v, dtype=np.float32)[::step] for c, v in state["series"][g.series].items()}
                 if self.spec.name == "study" and g.series == "section":
                     data["color"] = [KIND_COLORS.get(state["texts"]["kind"], "#7f7f7f")] * len(data["x"])
                 sources[g.series] = ColumnDataSource(data)

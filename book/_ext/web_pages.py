@@ -6,6 +6,8 @@
 * The ipywidgets state that myst-nb embeds for a notebook that displayed a widget
   (a ``application/vnd.jupyter.widget-state+json`` block, plus require.js and the
   widget html-manager from a CDN) is dropped: the static book shows no live widget.
+* The theme's colour mode is set before the theme reads it (an empty one is a console error),
+  and the book has a favicon (``_config.yml``), so a first visit logs no 404.
 * A script that two extensions add with the same body (sphinx-thebe declares
   ``const THEBE_JS_URL`` twice, a SyntaxError in the browser) is kept once.
 """
@@ -85,7 +87,13 @@ def _page(app, pagename, templatename, context, doctree):
             app.add_js_file("bokeh/" + f.name.replace(".min.js", f"-{version}.min.js"), priority=400)
 
 
+#: pydata-sphinx-theme sets the colour mode from ``<html data-mode="">`` and logs an error for the
+#: empty default; this runs first and sets the mode the theme itself would fall back to.
+_MODE = 'document.documentElement.dataset.mode = localStorage.getItem("mode") || "auto";'
+
+
 def setup(app):
+    app.add_js_file(None, body=_MODE, priority=1)
     app.connect("html-page-context", _page, priority=900)
     app.connect("build-finished", _copy_bokeh)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
