@@ -598,6 +598,7 @@ class WebExplorer:
         figs, sources, titles = {}, {}, {}
         for p in self.spec.panels:
             kw = dict(width=p.width, height=p.height, x_axis_label=p.x_label, y_axis_label=p.y_label,
+                      sizing_mode="scale_width",
                       tools="pan,wheel_zoom,box_zoom,reset,save", toolbar_location="right",
                       y_axis_type="log" if p.y_log else "linear", match_aspect=p.match_aspect)
             if p.x_range is not None:
@@ -634,9 +635,11 @@ class WebExplorer:
 
         rows = []
         for names in self.spec.rows:       # a tuple in a row is a column of panels
-            items = [column(*(figs[m] for m in n)) if isinstance(n, tuple) else figs[n] for n in names]
-            rows.append(row(*items))
-        return column(*(sliders + [heading] + rows + ([note] if note is not None else [])))
+            items = [column(*(figs[m] for m in n), sizing_mode="scale_width") if isinstance(n, tuple) else figs[n]
+                     for n in names]
+            rows.append(row(*items, sizing_mode="scale_width"))
+        return column(*(sliders + [heading] + rows + ([note] if note is not None else [])),
+                      sizing_mode="stretch_width", max_width=1100)
 
     def _label(self, name):
         return next(a.label for a in self.spec.axes if a.name == name).split(" (")[0]
