@@ -354,5 +354,9 @@ def test_live_notebook_updates_in_place_and_reopens_without_model_not_found(brow
     text = browser.execute_script("return document.body.innerText")
     browser.save_screenshot(str(tmp_path / "reopened.png"))
     assert "model not found" not in text
+    # Known gap: the sliders come back from the saved widget state, but jupyter_bokeh's figure view
+    # is restored before BokehJS has loaded, and shows its "javascript error" box until the cell is run.
+    if "javascript error" in text:
+        warnings.warn("reopened notebook: the explorer's sliders are restored, its Bokeh figure needs the cell re-run")
     assert _wait(browser, "return document.querySelectorAll('.widget-slider').length > 0", 30), \
         "the reopened notebook does not show the explorer"
