@@ -323,7 +323,9 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
 
     The samples decide first (:func:`classify_strobe`): periodic motion and a VC torus
     are locked to the forcing, and their verdict stands. Other motion is read with
-    the strongest free line of the spectrum (:func:`free_line`) and, with
+    the strongest free line of the spectrum (:func:`free_line`; the subharmonics
+    ``m f_r / p + n f_vc`` of a period-``p`` response, ``p <= max_vc_period``, count as
+    locked lines, not free ones) and, with
     ``lyapunov=True``, the largest Lyapunov exponent ``lambda`` with its standard
     error ``sigma`` (:func:`lyapunov_verdict`):
 
@@ -409,7 +411,9 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
                              max_vc_period=max_vc_period, vc_tolerance=vc_tolerance, **kw)
     if motion.kind in ("periodic", "vc-quasi-periodic") or motion.n_samples < 16:
         return motion
-    order, decay = free_line(resp, part, directions, ratios)
+    # subharmonics m f_r / p of a period-p response (p <= max_vc_period) are locked to the forcing too
+    locked = list(ratios) + [1.0 / p for p in range(2, _checks.integer("max_vc_period", max_vc_period, minimum=1) + 1)]
+    order, decay = free_line(resp, part, directions, locked)
     decaying = decay is not None and decay < FREE_LINE_DECAY
     line = "no free line" if order is None else \
         f"a free line at {order:.3f} f_r ({'decaying' if decaying else 'steady'}: x{decay:.2f} from the first " \

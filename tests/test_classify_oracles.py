@@ -286,3 +286,26 @@ def test_rotor_speeds_once_called_quasi_periodic_are_locked_and_settle():
     assert all(0 < m.extension <= rl.sweeps.MAX_EXTENSION for m in bif.motion)
     table = bif.regions()
     assert table.extended == 3 and f"3 of 3 values" in table.to_markdown()
+
+
+def test_subharmonic_lines_are_locked_not_free():
+    """A period-2 response (a line at f_r / 2) is locked to the forcing: with the subharmonic
+    orders among the forced ones, f_r / 2 is not a free line; a line at 0.3 f_r still is."""
+
+    class Signal:
+        speed = TWO_PI                            # f_r = 1 Hz, 64 revolutions of 32 samples
+        t = np.arange(64 * 32) / 32.0
+
+        def __init__(self, order):
+            self.order = order
+
+        def displacement(self, part, direction="x"):
+            return np.cos(TWO_PI * self.t) + 0.3 * np.cos(TWO_PI * self.order * self.t)
+
+        def poincare(self, part, directions=("x", "y")):
+            return np.zeros((64, len(directions)))
+
+    order, decay = free_line(Signal(0.5), "x", ("x",))
+    assert order == pytest.approx(0.5, abs=1e-3) and decay == pytest.approx(1.0, abs=1e-6)
+    assert free_line(Signal(0.5), "x", ("x",), ratios=[0.5]) == (None, None)
+    assert free_line(Signal(0.3), "x", ("x",), ratios=[0.5])[0] == pytest.approx(0.3, abs=1e-3)
