@@ -338,7 +338,8 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
                               that a locked motion would have lost (its free modes
                               decay at least as fast as ``exp(lambda t)``)
     consistent with 0         ``"quasi-periodic"`` if a free line is present and
-                              steady; ``"unsettled"`` if it decays;
+                              steady (``"indeterminate"`` if the samples say
+                              chaotic); ``"unsettled"`` if it decays;
                               ``"indeterminate"`` if there is none
     clearly > 0               ``"chaotic"``
     straddles the margin      ``"indeterminate"``
@@ -465,6 +466,9 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     if decaying:
         return replace(motion, kind="unsettled", period=None, transient=True,
                        reason=f"{text}: consistent with 0; {line}: a free mode still dying out")
+    if motion.kind == "chaotic":    # an exponent that cannot tell 0 from chaos does not overrule the samples
+        return replace(motion, kind="indeterminate", period=None,
+                       reason=f"{text}: consistent with 0, but the samples say chaotic ({motion.reason})")
     return replace(motion, kind="quasi-periodic", period=None,
                    reason=f"{text}: consistent with 0; {line}: a frequency of the rotor's own")
 
