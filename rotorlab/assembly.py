@@ -225,7 +225,7 @@ class Rotor:
         object.__setattr__(self, "dofs", DofMap(n_nodes, part_nodes, ring_names))
         self._assemble()
 
-    #: Fields of each kind of part checked against :data:`rotorlab._checks.PLAUSIBLE`.
+    #: Fields of each kind of part checked against ``rotorlab._checks.PLAUSIBLE``.
     _PLAUSIBLE_FIELDS = {
         "elements": ("length", "outer_radius", "inner_radius", "density", "youngs_modulus"),
         "discs": ("mass", "diametral_inertia", "polar_inertia", "eccentricity"),

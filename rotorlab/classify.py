@@ -141,7 +141,7 @@ def cluster_births_reference(s, tol):
 
     A sample opens a cluster when it is farther than ``tol`` from every earlier
     representative (plain numpy, O(n k) time for k clusters: the reference of
-    :func:`_cluster_births`).
+    ``_cluster_births``).
     """
     reps = np.empty_like(s)
     births = []

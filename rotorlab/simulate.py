@@ -97,7 +97,7 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     rotor : Rotor
         Nonlinear (``paper_rotor("table3")``) or linear (``"table1"``) rotor.
     speed : float
-        Spin speed ``Omega``, rad/s, in (0, 2e4] (see :data:`rotorlab._checks.PLAUSIBLE`).
+        Spin speed ``Omega``, rad/s, in (0, 2e4] (see ``rotorlab._checks.PLAUSIBLE``).
     H : float
         Maneuver load factor ``omega_y V / g``, in [-100, 100]; ``H > 0`` loads along ``-x``
         (see :mod:`rotorlab.loads`).
