@@ -99,10 +99,15 @@ def canonical(obj):
 
 @functools.lru_cache(maxsize=1)
 def code_fingerprint() -> str:
-    """SHA-256 of rotorlab's source files, presentation modules (``plotting*``, ``widgets*``, ``explorers*``) excluded."""
+    """SHA-256 of rotorlab's source files, presentation modules excluded.
+
+    Excluded: ``plotting*``, ``widgets*``, ``explorers*``, and the modules that only read
+    finished sweeps, ``paper`` (the paper's claims and the verdict rule) and ``booktables``
+    (the book's tables); none of them changes what a sweep computes.
+    """
     h = hashlib.sha256()
     for path in sorted(Path(__file__).parent.glob("*.py")):
-        if path.name.startswith(("plotting", "widgets", "explorers")):
+        if path.name.startswith(("plotting", "widgets", "explorers", "paper", "booktables")):
             continue
         h.update(path.name.encode())
         h.update(path.read_bytes())
