@@ -1,0 +1,532 @@
+"""The paper's reported results as data, and one rule that compares a sweep with them.
+
+The source paper (Mechanics of Solids 58(2), 2023; the book's ``maneuver2023``) reports its
+nonlinear studies in words and in four tables: the text about its Figs. 7-19 and the rows of
+its Tables 4-7. :data:`CLAIMS` holds each of them as a :class:`Claim`: where it is made
+(figure or table), the load factor ``H``, the swept parameter and its interval, the kind of
+motion in the paper's words, and the spectral lines. :func:`compare` checks one claim
+against one sweep (a :class:`rotorlab.sweeps.Bifurcation`) and returns a :class:`Verdict`.
+
+**The paper's words.** A rotorlab class is read as the paper would draw it
+(:func:`paper_word`): a periodic motion or a VC torus (the rotor locked to its rotation and to
+its bearings' varying compliance) of ``p`` branches is the paper's ``period-p``, because at the
+scale of a diagram a VC torus is a point. The paper's ``quasi-periodic`` is a band of points in
+a bifurcation diagram; its own text calls the same large-stiffness region chaotic (Fig. 11)
+that its Table 5 calls quasi-periodic, so it matches rotorlab's ``quasi-periodic`` and
+``chaotic`` (:data:`MATCHES`). ``multi-period`` (the paper's "multiple period") is any period of
+two or more. Everything else (``indeterminate``, a run that has not settled) matches nothing.
+
+**Resolution, not round fractions.** The paper read its intervals off diagrams; a sweep knows
+each region only to within one grid step of the swept parameter. The rule therefore tolerates
+one grid step at each edge of a claimed interval, and nothing else:
+
+- the *core* of an interval is its grid values at least one grid step inside both edges; the
+  *widened* interval reaches one grid step beyond both edges;
+- a region claim **agrees** when every value of the core has the claimed kind (an interval
+  too narrow to have a core: every grid value inside it, or the nearest grid value if there
+  is none); **partly** when at least one value of the widened interval has it; **disagrees**
+  when none has;
+- a *mixed* claim ("quasi-periodic and single-periodic") agrees when every core value is of one
+  of its kinds and each of its kinds occurs in the interval;
+- an *absent* claim ("no double periodic region") agrees when no value has the kind;
+  partly when the values that have it are isolated (no two neighbouring grid values: a
+  region one grid value wide is below what the sweep resolves); disagrees otherwise;
+- a *peak* claim (the first critical speed) agrees when the largest orbit lies within one
+  grid step of the stated speed;
+- a *change* claim ("a bifurcation at 1850 rad/s") agrees when the kind changes between two
+  neighbouring grid values within one grid step of the stated value;
+- a *lines* claim (a row of Table 4) is a region claim whose per-value test is the set of
+  sub-synchronous spectral lines: the same lines as the paper's, each within
+  :func:`line_tolerance` (one frequency bin of the sweep's spectra plus half the last printed
+  digit of the paper's orders, 0.005), VC lines left out.
+
+Trend claims (``how="trend"``: "the amplitude becomes smaller as H grows") compare several
+sweeps; the book computes them (:mod:`rotorlab.booktables`), and :func:`compare` refuses them.
+
+Examples
+--------
+>>> from rotorlab import paper
+>>> c = paper.claim("F7-doubling")
+>>> c.source, c.H, c.low, c.high, c.kinds
+('Fig. 7', 0.0, 1050.0, 1150.0, ('multi-period',))
+>>> len(paper.claims(source="Table 4"))
+38
+"""
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _checks
+
+#: rotorlab words (:func:`paper_word`) that the paper's kinds match.
+MATCHES = {
+    "period-1": lambda w: w == "period-1",
+    "period-2": lambda w: w == "period-2",
+    "period-3": lambda w: w == "period-3",
+    "multi-period": lambda w: w.startswith("period-") and w != "period-1",
+    "quasi-periodic": lambda w: w in ("quasi-periodic", "chaotic"),
+    "chaotic": lambda w: w == "chaotic",
+}
+HOWS = ("region", "mixed", "absent", "peak", "change", "lines", "trend")
+VERDICTS = ("agrees", "partly", "disagrees")
+PARAMETERS = ("speed", "contact_stiffness", "clearance", "n_balls", "H")
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One result the paper reports.
+
+    Attributes
+    ----------
+    key : str
+        Short identifier, e.g. ``"F7-doubling"``, ``"T5-H0-p1-1"``.
+    source : str
+        Where the paper states it: ``"Fig. 7"`` ... ``"Fig. 19"`` or ``"Table 4"`` ... ``"Table 7"``.
+    H : float or None
+        Load factor; None for a trend over ``H``.
+    parameter : str
+        The swept parameter, one of :data:`PARAMETERS` (SI units: rad/s, N/m^1.5, m, balls).
+    low, high : float or None
+        The interval as the book reads it (None: open-ended or the whole sweep).
+    kinds : tuple of str
+        The paper's kinds of motion (keys of :data:`MATCHES`).
+    how : str
+        How the claim is tested, one of :data:`HOWS`.
+    words : str
+        The claim in the book's words.
+    printed : tuple of str
+        The numbers as the paper prints them, for checking the encoding against its text.
+    lines : tuple of float or None
+        Sub-synchronous lines in orders of ``f_r`` (Table 4; ``()``: ``f_r`` alone).
+    low_closed, high_closed : bool
+        Whether the interval's ends belong to it (Table 4 states them).
+    also : tuple of str
+        Kinds that a mixed claim allows besides ``kinds`` ("accompanied by multiple periods").
+    note : str
+        How a slip of the paper was read.
+    """
+
+    key: str
+    source: str
+    H: float
+    parameter: str
+    low: float
+    high: float
+    kinds: tuple
+    how: str
+    words: str
+    printed: tuple = ()
+    lines: tuple = None
+    low_closed: bool = True
+    high_closed: bool = True
+    also: tuple = ()
+    note: str = ""
+
+    def __post_init__(self):
+        _checks.choice("how", self.how, HOWS)
+        _checks.choice("parameter", self.parameter, PARAMETERS)
+        for k in self.kinds + self.also:
+            _checks.choice("kind", k, set(MATCHES))
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The outcome of :func:`compare`: ``verdict`` in :data:`VERDICTS`, and one line of reason."""
+
+    claim: Claim
+    verdict: str
+    reason: str
+    found: dict = field(default_factory=dict)
+
+
+def _region(key, source, H, parameter, low, high, kind, words, printed, **kw):
+    return Claim(key, source, H, parameter, None if low is None else float(low),
+                 None if high is None else float(high), (kind,) if isinstance(kind, str) else tuple(kind),
+                 kw.pop("how", "region"), words, tuple(printed), **kw)
+
+
+def _trend(key, source, H, parameter, words, printed=()):
+    return Claim(key, source, H, parameter, None, None, (), "trend", words, tuple(printed))
+
+
+def _table4():
+    # (H, low, high, low closed, high closed, lines besides f_r), as printed in Table 4.
+    rows = {
+        0.0: [(1000, 1050, 1, 0, ()), (1050, 1250, 1, 0, (0.5,)), (1250, 1350, 1, 0, (0.48, 0.5, 0.56)),
+              (1350, 1575, 1, 0, ()), (1575, 1600, 1, 1, (0.33,)), (1600, 1650, 1, 0, (0.48, 0.56)),
+              (1650, 1750, 1, 0, ()), (1750, 1775, 1, 0, (0.33,)), (1775, 2000, 1, 1, (0.5,))],
+        0.4: [(1000, 1050, 1, 0, ()), (1050, 1200, 1, 0, (0.5,)), (1200, 1275, 1, 0, (0.24, 0.5)),
+              (1275, 1350, 1, 1, (0.44, 0.5, 0.57)), (1350, 1450, 0, 0, ()), (1450, 1475, 1, 1, (0.48, 0.5)),
+              (1475, 1600, 0, 1, (0.44, 0.62)), (1600, 1725, 0, 0, (0.44, 0.57)), (1725, 2000, 1, 1, (0.5,))],
+        1.0: [(1000, 1100, 1, 0, ()), (1100, 1200, 1, 0, (0.5,)), (1200, 1250, 1, 1, (0.23, 0.43)),
+              (1250, 1325, 0, 0, ()), (1325, 1425, 1, 0, (0.43, 0.62)), (1425, 1525, 1, 0, ()),
+              (1525, 1550, 1, 1, (0.5,)), (1550, 1675, 1, 0, (0.43, 0.62)), (1675, 1800, 1, 1, ()),
+              (1800, 2000, 1, 1, (0.5,))],
+        1.5: [(1000, 1150, 1, 0, ()), (1150, 1200, 1, 1, (0.5,)), (1200, 1400, 1, 0, ()),
+              (1400, 1450, 1, 1, (0.37, 0.63)), (1450, 1550, 1, 0, ()), (1550, 1600, 1, 1, (0.5,)),
+              (1600, 1675, 1, 0, ()), (1675, 1700, 1, 1, (0.37, 0.63)), (1700, 1950, 1, 1, ()),
+              (1950, 2000, 1, 1, (0.5,))],
+    }
+    out = []
+    for H, bands in rows.items():
+        for i, (lo, hi, a, b, lines) in enumerate(bands):
+            text = ", ".join(f"{o:g} f_r" for o in lines + (1.0,)).replace("1 f_r", "f_r")
+            out.append(Claim(f"T4-H{H:g}-{i + 1}", "Table 4", H, "speed", float(lo), float(hi), (), "lines",
+                             f"{text} at {lo}-{hi} rad/s", (str(lo), str(hi)) + tuple(f"{o:g}" for o in lines),
+                             lines=lines, low_closed=bool(a), high_closed=bool(b)))
+    return out
+
+
+def _periodic_table(number, parameter, H0, H1, table, unit, printed):
+    """Rows of one of Tables 5-7: {H: {kind: [(low, high), ...] or []}}."""
+    out = []
+    for H, kinds in table.items():
+        for kind, spans in kinds.items():
+            tag = {"period-1": "p1", "period-2": "p2", "quasi-periodic": "qp"}[kind]
+            if not spans:
+                out.append(_region(f"T{number}-H{H:g}-{tag}-none", f"Table {number}", H, parameter, None, None, kind,
+                                   f"no {kind} region", ("None",), how="absent"))
+            for i, (lo, hi) in enumerate(spans):
+                out.append(_region(f"T{number}-H{H:g}-{tag}-{i + 1}", f"Table {number}", H, parameter, lo, hi, kind,
+                                   f"{kind} at {lo * unit:g}-{hi * unit:g}", printed[H, kind, i]))
+    return out
+
+
+def _claims():
+    c = []
+    s = "speed"
+    # Fig. 7, H = 0 (the paper's section 4.1).
+    c += [
+        _region("F7-p1-low", "Fig. 7", 0.0, s, 500, 700, "period-1", "single-periodic at 500-700 rad/s",
+                ("500 \\sim 700",)),
+        _region("F7-resonance", "Fig. 7", 0.0, s, 625, 625, (), "largest amplitude (first critical speed) "
+                "near 625 rad/s", ("625",), how="peak"),
+        _region("F7-p1", "Fig. 7", 0.0, s, 700, 1025, "period-1", "single-periodic at 700-1025 rad/s",
+                ("700", "1025")),
+        _region("F7-doubling", "Fig. 7", 0.0, s, 1050, 1150, "multi-period",
+                "multiple-period bifurcation (period doubling) at 1050-1150 rad/s", ("1050", "1150")),
+        _region("F7-mixed", "Fig. 7", 0.0, s, 1225, 1800, ("quasi-periodic", "period-1"),
+                "mainly quasi-periodic and single-periodic at 1225-1800 rad/s, with multiple periods",
+                ("1225 \\sim 1800",), how="mixed", also=("multi-period",)),
+        _region("F7-p2-1450", "Fig. 7", 0.0, s, 1450, 1450, "period-2", "period-2 at 1450 rad/s", ("1450",)),
+        _region("F7-p3-1800", "Fig. 7", 0.0, s, 1800, 1800, "period-3", "period-3 at 1800 rad/s", ("1800",)),
+        _region("F7-p3-above", "Fig. 7", 0.0, s, 1800, None, "period-3", "period-3 above 1800 rad/s",
+                ("\\omega > 1800",), low_closed=False),
+    ]
+    # Fig. 8, H = 0.4.
+    c += [
+        _region("F8-alternate", "Fig. 8", 0.4, s, 500, 1275, ("period-1", "multi-period"),
+                "single- and multi-periodic in turn below 1275 rad/s", ("\\omega < 1275",), how="mixed",
+                high_closed=False),
+        _region("F8-p1-low", "Fig. 8", 0.4, s, 500, 675, "period-1", "single-periodic at 500-675 rad/s",
+                ("500", "675")),
+        _region("F8-gap", "Fig. 8", 0.4, s, 675, 825, "period-1",
+                "not single-periodic between its two single-periodic ranges (675-825 rad/s)", ("675", "825"),
+                how="absent", low_closed=False, high_closed=False),
+        _region("F8-p1-high", "Fig. 8", 0.4, s, 825, 1025, "period-1", "single-periodic at 825-1025 rad/s",
+                ("825", "1025")),
+        _region("F8-qp-onset", "Fig. 8", 0.4, s, 1300, 1450, "quasi-periodic",
+                "enters quasi-periodic motion at 1300-1450 rad/s", ("1300", "1450")),
+        _region("F8-qp", "Fig. 8", 0.4, s, 1450, 1900, "quasi-periodic", "quasi-periodic at 1450-1900 rad/s",
+                ("1450 \\sim 1900",)),
+        _region("F8-bifurcation", "Fig. 8", 0.4, s, 1850, 1850, (), "a bifurcation at 1850 rad/s", ("1850",),
+                how="change"),
+        _region("F8-p2", "Fig. 8", 0.4, s, 1925, 2000, "period-2", "period-2 after 1925 rad/s, up to 2000",
+                ("1925",), high_closed=False),
+        _region("F8-p1-2000", "Fig. 8", 0.4, s, 2000, 2000, "period-1", "about single-periodic at 2000 rad/s",
+                ("2000",)),
+        _region("F8-qp-above", "Fig. 8", 0.4, s, 2250, None, "quasi-periodic", "quasi-periodic above 2250 rad/s",
+                ("\\omega > 2250",), low_closed=False),
+    ]
+    # Figs. 9 and 10, trends over H = 0, 0.4, 1, 1.5 at 1000-2000 rad/s (section 4.2).
+    c += [
+        _trend("F9-amplitude", "Fig. 9", None, s, "the amplitude becomes smaller as H grows"),
+        _trend("F9-stable", "Fig. 9", None, s, "the motion becomes more stable as H grows"),
+        _trend("F9-qp-onset", "Fig. 9", None, s, "the quasi-periodic bifurcation point moves to higher speeds"),
+        _trend("F9-qp-share", "Fig. 9", None, s, "the share of quasi-periodic speeds in 1000-2000 rad/s falls"),
+        _trend("F9-p1-share", "Fig. 9", None, s, "the share of single-periodic speeds rises"),
+        _trend("F9-H0-mostly-qp", "Fig. 9", 0.0, s, "without a maneuver the motion is mostly quasi-periodic"),
+        _trend("F9-H15-mostly-p1", "Fig. 9", 1.5, s, "at H = 1.5 the motion is mostly single-periodic", ("1.5",)),
+        _trend("F9-resonance", "Fig. 9", None, s, "the primary resonance moves to a higher speed"),
+        _trend("F10-lines-H0", "Fig. 10", 0.0, s, "at H = 0 lines at 0.33, 0.48, 0.5 and 0.56 f_r",
+               ("0.33f_r", "0.48f_r", "0.5f_r", "0.56f_r")),
+        _trend("F10-half", "Fig. 10", 0.0, s, "from twice the first critical speed a 1/2 sub-harmonic line"),
+        _trend("F10-low-content", "Fig. 10", None, s, "the low-frequency content falls as H grows"),
+    ]
+    c += _table4()
+    # Tables 5-7 and the text of Figs. 11-19 (sections 4.3-4.5).
+    k = "contact_stiffness"
+    c += _periodic_table(5, k, 0.0, 1.0, {
+        0.0: {"period-1": [(0.1e9, 0.5e9), (1.8e9, 2.6e9), (3e9, 4.3e9)], "period-2": [(1e9, 1.1e9), (2.7e9, 2.9e9)],
+              "quasi-periodic": [(0.6e9, 0.9e9), (1.2e9, 1.7e9), (4.4e9, 8e9)]},
+        1.0: {"period-1": [(0.1e9, 0.4e9), (1.6e9, 4e9)], "period-2": [(0.5e9, 1.5e9)],
+              "quasi-periodic": [(4.1e9, 8e9)]}}, 1e-9, {
+        (0.0, "period-1", 0): ("[0.1e9,0.5e9]",), (0.0, "period-1", 1): ("[1.8e9,2.6e9]",),
+        (0.0, "period-1", 2): ("[3e9,4.3e9]",), (0.0, "period-2", 0): ("[1e9,1.1e9]",),
+        (0.0, "period-2", 1): ("[2.7e9,2.9e9]",), (0.0, "quasi-periodic", 0): ("[0.6e9,0.9e9]",),
+        (0.0, "quasi-periodic", 1): ("1.7e9]",), (0.0, "quasi-periodic", 2): ("[4.4e9,8e9]",),
+        (1.0, "period-1", 0): ("[0.1e9,0.4e9]",), (1.0, "period-1", 1): ("[1.6e9,4e9]",),
+        (1.0, "period-2", 0): ("[0.5e9,1.5e9]",), (1.0, "quasi-periodic", 0): ("[4.1e9,8e9]",)})
+    c = [x if x.key != "T5-H0-qp-2" else Claim(**{**x.__dict__, "low": 1.2e9, "note":
+         "lower end printed '1.09' (text) and '1.e9' (table); read as 1.2e9, the value after the period-2 "
+         "interval ending at 1.1e9"}) for x in c]
+    c += [
+        _trend("F11-p1-grows", "Fig. 11", 1.0, k, "the maneuver enlarges the single-periodic region"),
+        _trend("F11-qp-shrinks", "Fig. 11", 1.0, k, "the maneuver shrinks the quasi-periodic region"),
+        _trend("F11-complex", "Fig. 11", 0.0, k, "the response grows more complex, finally chaotic, as K_b grows"),
+        _trend("F12-fewer-lines", "Fig. 12", 1.0, k, "fewer frequency-division components with the maneuver"),
+        _trend("F13-x-smaller", "Fig. 13", 1.0, k, "the x excursion of the orbit is smaller with the maneuver"),
+    ]
+    d = "clearance"
+    c += _periodic_table(6, d, 0.0, 2.0, {
+        0.0: {"period-1": [(0.0, 0.3e-6), (2.1e-6, 3.6e-6)], "period-2": [(0.6e-6, 1.8e-6)],
+              "quasi-periodic": [(3.9e-6, 2e-5)]},
+        2.0: {"period-1": [(0.0, 1.17e-5)], "period-2": [], "quasi-periodic": [(1.5e-5, 2e-5)]}}, 1e6, {
+        (0.0, "period-1", 0): ("[0,0.3e-5]",), (0.0, "period-1", 1): ("[0.21e-5,0.36e-5]",),
+        (0.0, "period-2", 0): ("[0.06e-5,0.18e-5]",), (0.0, "quasi-periodic", 0): ("[0.39e-5,2e-5]",),
+        (2.0, "period-1", 0): ("[0,1.17e-5]",), (2.0, "quasi-periodic", 0): ("[1.5e-5,2e-5]",)})
+    c = [x if x.key != "T6-H0-p1-1" else Claim(**{**x.__dict__, "note":
+         "printed [0, 0.3e-5], which contains the period-2 interval; read as [0, 0.03e-5] (a dropped zero)"})
+         for x in c]
+    c += [
+        _trend("F14-p1-grows", "Fig. 14", 2.0, d, "the maneuver enlarges the single-periodic region"),
+        _trend("F14-qp-shrinks", "Fig. 14", 2.0, d, "the maneuver shrinks the quasi-periodic region"),
+        _trend("F15-fewer-lines", "Fig. 15", 2.0, d, "more frequency components without the maneuver"),
+        _trend("F15-complex", "Fig. 15", 0.0, d, "the response grows more complex as the clearance grows"),
+        _trend("F16-orbit-smaller", "Fig. 16", 2.0, d, "the orbit with the maneuver is always the smaller"),
+    ]
+    n = "n_balls"
+    c += _periodic_table(7, n, 0.0, 1.5, {
+        0.0: {"period-1": [(5, 5), (13, 30)], "period-2": [], "quasi-periodic": [(4, 4), (6, 12)]},
+        1.5: {"period-1": [(7, 10), (15, 30)], "period-2": [(10, 14)], "quasi-periodic": [(4, 5)]}}, 1.0, {
+        (0.0, "period-1", 0): ("[5]",), (0.0, "period-1", 1): ("[13,30]",), (0.0, "quasi-periodic", 0): ("[4]",),
+        (0.0, "quasi-periodic", 1): ("[6, 12]",), (1.5, "period-1", 0): ("[7, 10]",),
+        (1.5, "period-1", 1): ("[15, 30]",), (1.5, "period-2", 0): ("[10, 14]",),
+        (1.5, "quasi-periodic", 0): ("[4, 5]",)})
+    c += [
+        _trend("F17-p1-grows", "Fig. 17", 1.5, n, "the maneuver enlarges the single-periodic region"),
+        _trend("F17-simpler", "Fig. 17", 0.0, n, "with many balls the motion is single-periodic"),
+        _trend("F18-lines", "Fig. 18", 0.0, n, "few balls give more frequency components"),
+        _trend("F19-y-smaller", "Fig. 19", 1.5, n, "the y excursion is smaller with the maneuver"),
+        _trend("F19-round", "Fig. 19", 1.5, n, "the orbit is nearly circular with many balls"),
+    ]
+    return tuple(c)
+
+
+#: Every claim of the text about Figs. 7-19 and every row of Tables 4-7.
+CLAIMS = _claims()
+
+#: The paper's figures and tables that report no result to reproduce, and what they are.
+SCHEMATICS = {
+    "Fig. 1": "schematic of the ball bearing",
+    "Fig. 2": "schematic of a shaft element and its coordinates",
+    "Fig. 3": "schematic of the rotor-bearing system",
+    "Fig. 6": "flow chart of the simulation",
+    "Table 1": "parameters of the modal comparison (input)",
+    "Table 3": "parameters of the nonlinear studies (input)",
+}
+
+
+def claims(source: str = None, H: float = None, how: str = None) -> list:
+    """The claims of one figure or table (``"Fig. 7"``, ``"Table 5"``), one load factor, one test."""
+    return [c for c in CLAIMS if (source is None or c.source == source) and (H is None or c.H == H)
+            and (how is None or c.how == how)]
+
+
+def claim(key: str) -> Claim:
+    """The claim with this key."""
+    for c in CLAIMS:
+        if c.key == key:
+            return c
+    raise ValueError(f"key must be one of the keys of rotorlab.paper.CLAIMS, got {key!r}")
+
+
+def paper_word(motion) -> str:
+    """A rotorlab :class:`~rotorlab.classify.MotionClass` in the paper's vocabulary.
+
+    A periodic motion or a VC torus of ``p`` branches is ``"period-p"``; other kinds keep their name.
+
+    >>> from rotorlab import MotionClass
+    >>> paper_word(MotionClass("vc-quasi-periodic", period=2)), paper_word(MotionClass("chaotic"))
+    ('period-2', 'chaotic')
+    """
+    if motion.kind in ("periodic", "vc-quasi-periodic"):
+        return f"period-{motion.period or 1}"
+    return motion.kind
+
+
+def line_tolerance(bif) -> float:
+    """How far (orders of ``f_r``) a line of a sweep may lie from the paper's and still match.
+
+    One frequency bin of the sweep's spectra, ``1 / (revolutions - discard)``, plus 0.005, half
+    the last digit of the paper's orders (printed with two decimals).
+    """
+    n = bif.settings["revolutions"] - bif.settings["discard"]
+    return 1.0 / n + 0.005
+
+
+def sub_lines(bif, index: int, level: float = 0.1) -> tuple:
+    """Sub-synchronous lines of value ``index`` (orders in (0.05, 0.95)), VC lines left out.
+
+    Lines below ``level`` times the largest line are ignored; a line within
+    :func:`line_tolerance` of a VC order ``|m ± f_vc/f_r|`` is the bearing's, not the rotor's.
+    """
+    tol = line_tolerance(bif)
+    m = bif.motion[index]
+    vc = m.vc_ratio
+    vc_orders = np.array([abs(k + s * vc) for k in range(-2, 3) for s in (-1, 1)]) if vc else np.array([])
+    out = []
+    for pk in bif.spectrum_at(index).peaks(level):
+        if 0.05 < pk.order < 0.95 and (vc_orders.size == 0 or np.min(np.abs(vc_orders - pk.order)) > tol):
+            out.append(round(pk.order, 2))
+    return tuple(out)
+
+
+def same_lines(found, paper, tol: float) -> bool:
+    """Every line of ``paper`` is in ``found`` and every line found is in ``paper``, within ``tol``."""
+    return (all(any(abs(f - p) <= tol for f in found) for p in paper)
+            and all(any(abs(f - p) <= tol for p in paper) for f in found))
+
+
+def _step(values, x):
+    """Grid step of the sorted ``values`` at ``x``: the gap between the grid values around it."""
+    if values.size < 2:
+        return 0.0
+    i = int(np.clip(np.searchsorted(values, x), 1, values.size - 1))
+    return float(values[i] - values[i - 1])
+
+
+def _inside(values, low, high, low_closed=True, high_closed=True):
+    eps = 1e-9 * max(1.0, float(np.max(np.abs(values))))
+    lo = -np.inf if low is None else low
+    hi = np.inf if high is None else high
+    a = (values > lo + eps) | (low_closed & (np.abs(values - lo) <= eps))
+    b = (values < hi - eps) | (high_closed & (np.abs(values - hi) <= eps))
+    return a & b
+
+
+def _text(values, mask, words, scale):
+    w = Counter(x for x, s in zip(words, mask) if s)
+    return ", ".join(f"{k} ×{n}" for k, n in w.most_common(3)) or "no value"
+
+
+def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:
+    """Compare a sweep with one of the paper's claims (the rule of the module docstring).
+
+    Parameters
+    ----------
+    bif : Bifurcation
+        A sweep over ``claim.parameter`` (its ``values``, ``motion``, ``radius``, spectra).
+    claim : Claim
+        Not a trend claim.
+    scale : float
+        Factor for the values in the reason text (1e6 for µm, 1e-9 for 10⁹ N/m^1.5).
+
+    Returns
+    -------
+    Verdict
+
+    Examples
+    --------
+    A sweep (here a stand-in with the attributes :func:`compare` reads) that is period-1 from
+    500 to 1000 rad/s agrees with the claim "period-1 at 700-1025 rad/s": 1025 lies within one
+    grid step of its last period-1 value.
+
+    >>> import numpy as np
+    >>> from types import SimpleNamespace
+    >>> from rotorlab import MotionClass
+    >>> values = np.arange(500.0, 1301.0, 25.0)
+    >>> motion = [MotionClass("periodic", period=1 if v <= 1000 else 2) for v in values]
+    >>> sweep = SimpleNamespace(parameter="speed", values=values, motion=motion)
+    >>> compare(sweep, claim("F7-p1")).verdict
+    'agrees'
+    >>> compare(sweep, claim("F7-doubling")).verdict
+    'agrees'
+    """
+    if claim.how == "trend":
+        raise ValueError(f"claim {claim.key!r} is a trend over several sweeps; compare takes how != 'trend'")
+    if getattr(bif, "parameter", claim.parameter) != claim.parameter:
+        raise ValueError(f"bif must be a sweep over {claim.parameter!r}, got one over {bif.parameter!r}")
+    values = np.asarray(bif.values, dtype=float)
+    order = np.argsort(values)
+    values = values[order]
+    motions = [bif.motion[i] for i in order]
+    words = [paper_word(m) for m in motions]
+    lo = values[0] if claim.low is None else claim.low
+    hi = values[-1] if claim.high is None else claim.high
+    s_lo, s_hi = _step(values, lo), _step(values, hi)
+    f = (lambda v: f"{v * scale:.3g}")
+    span = f"{f(lo)}-{f(hi)}" if lo != hi else f(lo)
+
+    if claim.how == "peak":
+        radius = np.asarray(bif.radius["disc1"])[order]
+        window = _inside(values, lo - 10 * s_lo, hi + 10 * s_hi)
+        peak = float(values[window][np.argmax(radius[window])])
+        ok = abs(peak - lo) <= s_lo * (1 + 1e-9)
+        return Verdict(claim, "agrees" if ok else "disagrees",
+                       f"largest orbit at {f(peak)} (grid step {f(s_lo)})", {"peak": peak})
+
+    if claim.how == "change":
+        near = np.flatnonzero(np.abs(values - lo) <= s_lo * (1 + 1e-9))
+        changes = [float(values[i]) for i in near[:-1] if i + 1 < len(words) and words[i] != words[i + 1]
+                   and i + 1 in near]
+        return Verdict(claim, "agrees" if changes else "disagrees",
+                       f"{'the kind changes' if changes else 'no change of kind'} within one grid step of {f(lo)}"
+                       + (f" ({words[near[0]]} → {words[near[-1]]})" if changes else f" ({words[near[0]]})"),
+                       {"changes": changes})
+
+    if claim.how == "lines":
+        tol = line_tolerance(bif)
+        found = [sub_lines(bif, int(i)) for i in order]
+        match = np.array([same_lines(x, claim.lines, tol) for x in found])
+        labels = [", ".join(f"{o:g}" for o in x) or "f_r alone" if len(x) <= 4 else "more than four lines"
+                  for x in found]
+    else:
+        tests = [MATCHES[k] for k in claim.kinds]
+        allowed = tests + [MATCHES[k] for k in claim.also]
+        match = np.array([any(t(w) for t in allowed) for w in words])
+        labels = words
+
+    if claim.how == "absent":
+        inside = _inside(values, claim.low, claim.high, claim.low_closed, claim.high_closed)
+        hit = match & inside
+        runs = np.flatnonzero(hit[:-1] & hit[1:])
+        n = int(hit.sum())
+        verdict = "agrees" if n == 0 else "partly" if runs.size == 0 else "disagrees"
+        where = ", ".join(f(v) for v in values[hit][:6])
+        return Verdict(claim, verdict, f"{n} of {int(inside.sum())} values {claim.kinds[0]}"
+                       + (f" ({where}{', ...' if n > 6 else ''})" if n else "")
+                       + ("; none two grid values wide" if n and runs.size == 0 else ""), {"n": n})
+
+    inside = _inside(values, claim.low, claim.high, claim.low_closed, claim.high_closed)
+    core = _inside(values, None if claim.low is None else lo + s_lo, None if claim.high is None else hi - s_hi)
+    core &= inside
+    wide = _inside(values, lo - s_lo, hi + s_hi)
+    ref = core if core.any() else inside if inside.any() else (np.abs(values - lo) == np.min(np.abs(values - lo)))
+    n_ref, n_ok = int(ref.sum()), int((match & ref).sum())
+    complete = True
+    if claim.how == "mixed":
+        complete = all(any(t(w) for w, s in zip(words, inside) if s) for t in tests)
+    if n_ok == n_ref and complete:
+        verdict = "agrees"
+    elif (match & wide).any():
+        verdict = "partly"
+    else:
+        verdict = "disagrees"
+    what = "the paper's lines" if claim.how == "lines" else " or ".join(claim.kinds)
+    reason = (f"{n_ok} of {n_ref} {'core ' if core.any() else ''}values at {span} show {what} "
+              f"({_text(values, ref, labels, scale)})")
+    if claim.how == "mixed" and not complete:
+        reason += "; not every kind occurs"
+    return Verdict(claim, verdict, reason, {"n_ok": n_ok, "n_ref": n_ref, "share": n_ok / n_ref})
+
+
+def tally(verdicts) -> dict:
+    """Counts of ``"agrees"``, ``"partly"`` and ``"disagrees"`` among verdicts (or their strings)."""
+    out = dict.fromkeys(VERDICTS, 0)
+    for v in verdicts:
+        out[v.verdict if isinstance(v, Verdict) else v] += 1
+    return out
