@@ -377,7 +377,7 @@ def sub_lines(bif, index: int, level: float = 0.1) -> tuple:
     tol = line_tolerance(bif)
     m = bif.motion[index]
     vc = m.vc_ratio
-    vc_orders = np.array([abs(k + s * vc) for k in range(-2, 3) for s in (-1, 1)]) if vc else np.array([])
+    vc_orders = np.array([abs(k - vc) for k in range(int(vc) + 3)]) if vc else np.array([])
     out = []
     for pk in bif.spectrum_at(index).peaks(level):
         if 0.05 < pk.order < 0.95 and (vc_orders.size == 0 or np.min(np.abs(vc_orders - pk.order)) > tol):
