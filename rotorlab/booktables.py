@@ -1,0 +1,521 @@
+"""The tables, claim checks and figure helpers of the book's study chapters, in one place.
+
+The study chapters (Studies 1-5) and the reproducibility audit share them, so that one
+rule decides a verdict wherever the book prints it. The sweeps themselves are defined here
+too (:func:`study1_sweeps`, :func:`study2_sweeps`, :func:`study3_sweeps`), with the settings
+the chapters state, so that the audit reads the same cached results the chapters computed.
+
+Every function returns data or Markdown text; the verdicts come from
+:func:`rotorlab.paper.compare` (claims on one sweep) or from the trend checks below (claims
+across sweeps). This module sits on top of the package: nothing in rotorlab imports it.
+
+Examples
+--------
+>>> print(tab_set([("A", "one"), ("B", "two")]).splitlines()[0])
+::::{tab-set}
+>>> describe("vc-quasi-periodic, period-2")
+'locked to the rotation and the ball passes, on two branches (VC torus; the paper would draw period-2)'
+"""
+from __future__ import annotations
+
+import time
+from collections import Counter
+
+import numpy as np
+
+from . import paper
+from .paper import paper_word
+
+#: Columns of the kind-count tables, in the paper's words; other kinds get their own column.
+COLUMNS = ("period-1", "period-2", "other periodic", "quasi-periodic", "chaotic", "indeterminate")
+#: How the book prints a swept parameter: (factor from SI, unit).
+SCALES = {"speed": (1.0, "rad/s"), "contact_stiffness": (1e-9, "10⁹ N/m$^{1.5}$"), "clearance": (1e6, "µm"),
+          "n_balls": (1.0, ""), "H": (1.0, "")}
+
+# --- the sweeps of the chapters ------------------------------------------------------------------
+
+STATED, SMALL = 5e-5, 5e-6          # Table 3's clearance, and the calibrated one (m)
+#: Study 1: per speed 300 revolutions of 256 steps, the first 200 discarded, Lyapunov exponents.
+STUDY1_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=256, parts=("disc1",), n_jobs=-1, cache=True,
+                    progress=False, lyapunov=True)
+STUDY1_SPEEDS = np.arange(500.0, 2501.0, 25.0)
+STUDY1_LOADS = (0.0, 0.4)
+#: Study 2: as Study 1, two chunks per sweep; Lyapunov exponents at the small clearance only.
+STUDY2_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=256, parts=("disc1",), n_jobs=-1, chunk_size=21,
+                    cache=True, progress=False)
+STUDY2_SPEEDS = np.arange(1000.0, 2001.0, 25.0)
+STUDY2_LOADS = (0.0, 0.4, 1.0, 1.5)
+STUDY2_LYAPUNOV = {STATED: False, SMALL: True}
+#: Studies 3-5: the fixed speed, the second speed of the ball study, and the three parameters.
+STUDY3_SPEED, STUDY3_ALT_SPEED = 1325.0, 1000.0
+STUDY3_SWEEP = STUDY1_SWEEP
+STUDIES = {
+    "contact_stiffness": dict(values=np.round(np.r_[0.1e9, np.arange(0.25e9, 8.01e9, 0.25e9)], 3),
+                              loads=(0.0, 1.0), table3=5e9, symbol="$K_b$", table=5),
+    "clearance": dict(values=np.round(np.arange(0.0, 2.001e-5, 0.625e-6), 12),
+                      loads=(0.0, 2.0), table3=STATED, symbol=r"$\delta_0$", table=6),
+    "n_balls": dict(values=np.arange(4.0, 31.0), loads=(0.0, 1.5), table3=9, symbol="$N_b$", table=7),
+}
+
+
+def _timed(seconds, key, call):
+    tic = time.perf_counter()
+    out = call()
+    seconds[key] = time.perf_counter() - tic
+    return out
+
+
+def study1_sweeps():
+    """Study 1's four speed sweeps ``{(clearance, H): Bifurcation}`` and their wall times (s)."""
+    from .presets import paper_rotor
+    from .sweeps import bifurcation
+
+    sweeps, seconds = {}, {}
+    for c in (STATED, SMALL):
+        rotor = paper_rotor("table3", clearance=c)
+        for H in STUDY1_LOADS:
+            sweeps[c, H] = _timed(seconds, (c, H), lambda: bifurcation(rotor, "speed", STUDY1_SPEEDS, H=H,
+                                                                        **STUDY1_SWEEP))
+    return sweeps, seconds
+
+
+def study2_sweeps():
+    """Study 2's eight speed sweeps ``{(clearance, H): Bifurcation}`` and their wall times (s)."""
+    from .presets import paper_rotor
+    from .sweeps import bifurcation
+
+    sweeps, seconds = {}, {}
+    for c in (STATED, SMALL):
+        rotor = paper_rotor("table3", clearance=c)
+        for H in STUDY2_LOADS:
+            sweeps[c, H] = _timed(seconds, (c, H), lambda: bifurcation(
+                rotor, "speed", STUDY2_SPEEDS, H=H, lyapunov=STUDY2_LYAPUNOV[c], **STUDY2_SWEEP))
+    return sweeps, seconds
+
+
+def study3_sweeps():
+    """The sweeps of Studies 3-5 ``{(name, H): Bifurcation}`` at 1325 rad/s and 5 µm, and wall times (s)."""
+    from .presets import paper_rotor
+    from .sweeps import bifurcation
+
+    rotor = paper_rotor("table3", clearance=SMALL)
+    sweeps, seconds = {}, {}
+    for name, study in STUDIES.items():
+        for H in study["loads"]:
+            sweeps[name, H] = _timed(seconds, (name, H), lambda: bifurcation(
+                rotor, name, study["values"], speed=STUDY3_SPEED, H=H, **STUDY3_SWEEP))
+    return sweeps, seconds
+
+
+def study5_extra_sweeps():
+    """The ball study at 1000 rad/s (``{H: Bifurcation}``) and at 1325 rad/s with 50 µm, H = 0 (no exponents)."""
+    from .presets import paper_rotor
+    from .sweeps import bifurcation
+
+    values = STUDIES["n_balls"]["values"]
+    rotor = paper_rotor("table3", clearance=SMALL)
+    alt = {H: bifurcation(rotor, "n_balls", values, speed=STUDY3_ALT_SPEED, H=H, **STUDY3_SWEEP)
+           for H in STUDIES["n_balls"]["loads"]}
+    stated = bifurcation(paper_rotor("table3", clearance=STATED), "n_balls", values, speed=STUDY3_SPEED, H=0.0,
+                         **{**STUDY3_SWEEP, "lyapunov": False})
+    return alt, stated
+
+
+# --- Markdown building blocks --------------------------------------------------------------------
+
+def tab_set(items) -> str:
+    """A MyST tab set from ``(title, markdown)`` pairs (the page parses printed Markdown as MyST)."""
+    out = ["::::{tab-set}"]
+    for title, text in items:
+        out += [f":::{{tab-item}} {title}", "", text, "", ":::"]
+    return "\n".join(out + ["::::"])
+
+
+def markdown_table(header, rows) -> str:
+    """A Markdown table from a header tuple and rows of cells."""
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(out)
+
+
+def fmt_value(parameter: str, value: float) -> str:
+    """A swept value in the book's units, without the unit: ``"0.5"`` (10⁹ N/m^1.5), ``"5"`` (µm), ``"9"``."""
+    scale = SCALES[parameter][0]
+    return f"{scale * value:.0f}" if parameter in ("n_balls", "speed") else f"{scale * value:.3g}"
+
+
+def show_value(parameter: str, value: float) -> str:
+    """A swept value with its unit, for titles: ``"0.5·10⁹ N/m$^{1.5}$"``, ``"5 µm"``, ``"9"``."""
+    unit = SCALES[parameter][1]
+    sep = "·" if unit.startswith("10") else " "
+    return fmt_value(parameter, value) + (f"{sep}{unit}" if unit else "")
+
+
+# --- kinds of motion, in words -----------------------------------------------------------------
+
+_DESCRIPTIONS = {
+    "vc-quasi-periodic": "locked to the rotation and the ball passes (VC torus; the paper would draw period-1)",
+    "quasi-periodic": "quasi-periodic: a frequency of the rotor's own beside the forcing",
+    "chaotic": "chaotic: irregular, a broad spectrum",
+    "indeterminate": "undecided: the tests disagree",
+}
+
+
+def describe(label: str) -> str:
+    """A rotorlab motion label in words a student understands."""
+    if label.startswith("vc-quasi-periodic, period-"):
+        n = int(label.rsplit("-", 1)[1])
+        branches = {2: "two", 3: "three"}.get(n, str(n))
+        return (f"locked to the rotation and the ball passes, on {branches} branches "
+                f"(VC torus; the paper would draw period-{n})")
+    if label.startswith("period-"):
+        n = int(label.split("-")[1])
+        return "repeats every revolution" if n == 1 else f"repeats every {n} revolutions"
+    return _DESCRIPTIONS.get(label, label.replace("-", " "))
+
+
+def _lines_text(orders, kind) -> str:
+    sub = [o for o in orders if o != 1.0]
+    text = ", ".join(f"{o:g}" for o in sub)
+    if not sub:
+        return ("only $f_r$ stands out (the rest is a broad, low spectrum)" if kind in ("chaotic", "indeterminate")
+                else "$f_r$ only")
+    return f"$f_r$ and {text} $f_r$"
+
+
+def region_markdown(bif, threshold: float = 0.1) -> str:
+    """A sweep's region table in words: interval, values, the motion, and its spectral lines.
+
+    The lines are those above ``threshold`` of the largest at most values of the interval
+    (:meth:`rotorlab.sweeps.Bifurcation.regions`).
+    """
+    scale, unit = SCALES[bif.parameter]
+    rows = []
+    for r in bif.regions(threshold=threshold).rows:
+        span = fmt_value(bif.parameter, r.start) if r.start == r.stop else \
+            f"{fmt_value(bif.parameter, r.start)}-{fmt_value(bif.parameter, r.stop)}"
+        rows.append((span, r.n_values, describe(r.label), _lines_text(r.orders, r.kind)))
+    name = bif.parameter.replace("_", " ")
+    return markdown_table((f"{name}" + (f" ({unit})" if unit else ""), "values", "motion",
+                           f"lines above {100 * threshold:.0f} % of the largest"), rows)
+
+
+def kind_counts(bif) -> dict:
+    """Values of each kind in the paper's words (:data:`COLUMNS`, and any further kind found)."""
+    words = Counter(paper_word(m) for m in bif.motion)
+    out = {c: 0 for c in COLUMNS}
+    for w, n in words.items():
+        if w in out:
+            out[w] += n
+        elif w.startswith("period-"):
+            out["other periodic"] += n
+        else:
+            out[w] = out.get(w, 0) + n
+    return out
+
+
+def kind_count_table(bifs: dict, header: tuple) -> str:
+    """One row per sweep: its key cells (``header``) and the counts of :func:`kind_counts`."""
+    counts = {key: kind_counts(b) for key, b in bifs.items()}
+    columns = list(COLUMNS) + sorted({c for n in counts.values() for c in n} - set(COLUMNS))
+    rows = [tuple(key if isinstance(key, tuple) else (key,)) + tuple(n.get(c, 0) for c in columns)
+            for key, n in counts.items()]
+    return markdown_table(tuple(header) + tuple(columns), rows)
+
+
+# --- claims on one sweep -------------------------------------------------------------------------
+
+def claims_table(claims, columns: dict) -> tuple:
+    """Compare claims with sweeps: ``columns`` maps a column title to ``{H: Bifurcation}``.
+
+    Returns ``(markdown, verdicts)`` with ``verdicts[title, claim.key]`` a
+    :class:`rotorlab.paper.Verdict`. A claim whose ``H`` a column lacks is skipped there.
+    """
+    verdicts, rows = {}, []
+    for c in claims:
+        cells = [c.source, "" if c.H is None else f"{c.H:g}", c.words]
+        for title, bifs in columns.items():
+            if c.H not in bifs:
+                cells += ["", ""]
+                continue
+            v = paper.compare(bifs[c.H], c, scale=SCALES[c.parameter][0])
+            verdicts[title, c.key] = v
+            cells += [v.reason, f"**{v.verdict}**"]
+        rows.append(cells)
+    header = ["", "$H$", "the paper"]
+    for title in columns:
+        header += [f"{title}: what rotorlab finds", "verdict"]
+    return markdown_table(header, rows), verdicts
+
+
+def tallies(verdicts: dict) -> dict:
+    """``{column title: {"agrees": n, "partly": n, "disagrees": n}}`` of :func:`claims_table`'s verdicts."""
+    out = {}
+    for (title, _), v in verdicts.items():
+        out.setdefault(title, dict.fromkeys(paper.VERDICTS, 0))[v.verdict] += 1
+    return out
+
+
+def primary_resonance(bif, below: float = 1000.0) -> float:
+    """Speed (rad/s) of the largest orbit of disc 1 below ``below``."""
+    low = bif.values < below
+    return float(bif.values[low][np.argmax(bif.radius["disc1"][low])])
+
+
+def intervals_text(bif, kind: str) -> str:
+    """rotorlab's intervals of one of the paper's kinds, in the book's units (``"0.1-0.5, 3"``)."""
+    match = paper.MATCHES[kind]
+    hits = [match(paper_word(m)) for m in bif.motion]
+    runs, start = [], None
+    for i, h in enumerate(hits + [False]):
+        if h and start is None:
+            start = i
+        if not h and start is not None:
+            a, b = bif.values[start], bif.values[i - 1]
+            runs.append(fmt_value(bif.parameter, a) if a == b else
+                        f"{fmt_value(bif.parameter, a)}-{fmt_value(bif.parameter, b)}")
+            start = None
+    return ", ".join(runs) or "none"
+
+
+def side_by_side(name: str, bifs: dict, speed: float = STUDY3_SPEED) -> str:
+    """The paper's intervals of Table 5, 6 or 7 beside rotorlab's, per load factor and kind."""
+    study = STUDIES[name]
+    rows = []
+    for H in study["loads"]:
+        for kind in ("period-1", "period-2", "quasi-periodic"):
+            mine = [c for c in paper.claims(source=f"Table {study['table']}", H=H) if c.kinds == (kind,)]
+            spans = [fmt_value(name, c.low) if c.low == c.high else
+                     f"{fmt_value(name, c.low)}-{fmt_value(name, c.high)}" for c in mine if c.how == "region"]
+            rows.append((f"{H:g}", kind, ", ".join(spans) or "none", intervals_text(bifs[H], kind)))
+    unit = SCALES[name][1]
+    return markdown_table(("$H$", "kind", f"the paper (Table {study['table']}{', ' + unit if unit else ''})",
+                           f"rotorlab at {speed:.0f} rad/s"), rows)
+
+
+def onset(bif, kinds) -> float:
+    """The smallest value from which every larger value but at most one matches one of the paper's ``kinds``."""
+    ok = np.array([any(paper.MATCHES[k](paper_word(m)) for k in kinds) for m in bif.motion])
+    for i, v in enumerate(bif.values):
+        if ok[i] and np.sum(~ok[i:]) <= 1:
+            return float(v)
+    return None
+
+
+# --- trend claims across sweeps ----------------------------------------------------------------
+
+def trend(values, rising: bool = False) -> str:
+    """A claimed fall (rise): agrees if at every step, partly if only from first to last."""
+    v = np.asarray(values, dtype=float) * (-1 if rising else 1)
+    if np.all(np.diff(v) <= 0) and v[-1] < v[0]:
+        return "agrees"
+    return "partly" if v[-1] < v[0] else "disagrees"
+
+
+def count_trend(low, high, rising: bool = False) -> str:
+    """:func:`trend` of counts known only between ``low`` and ``high``, in the worst case."""
+    lo, hi = (np.asarray(high), np.asarray(low)) if rising else (np.asarray(low), np.asarray(high))
+    sign = -1 if rising else 1
+    ends = sign * hi[-1] < sign * lo[0]
+    steps = all(sign * h <= sign * l for l, h in zip(lo[:-1], hi[1:]))
+    return "agrees" if ends and steps else "partly" if ends else "disagrees"
+
+
+def poincare_spread(bif, part: str = "disc1") -> np.ndarray:
+    """Largest distance (m) of a strobe point from the centroid of its value's points."""
+    px, py = bif.points[part]["x"], bif.points[part]["y"]
+    return np.max(np.hypot(px - px.mean(axis=1, keepdims=True), py - py.mean(axis=1, keepdims=True)), axis=1)
+
+
+def subsync_share(bif, part: str = "disc1") -> float:
+    """Share of the power of ``part`` x (DC excluded) in orders 0.05-0.95, averaged over the values."""
+    o, A = bif.orders, bif.spectra[part]["x"]
+    return float(np.mean((A[:, (o > 0.05) & (o < 0.95)] ** 2).sum(axis=1) / (A[:, o > 0.05] ** 2).sum(axis=1)))
+
+
+def _numbers(values, f):
+    return " → ".join(f.format(v) for v in values)
+
+
+def load_factor_claims(bifs: dict) -> list:
+    """The claims of Figs. 9 and 10 on sweeps ``{H: Bifurcation}`` over the speed (H ascending).
+
+    Returns rows ``(claim key, what rotorlab finds, verdict)``. A trend agrees when the number
+    moves the claimed way at every step of ``H``, partly when only from the first to the last;
+    "mostly" means more than half the speeds; an indeterminate (or unsettled) speed counts
+    against the claim (the worst case).
+    """
+    loads = sorted(bifs)
+    n = len(bifs[loads[0]].values)
+    counts = [kind_counts(bifs[H]) for H in loads]
+    band = [c["quasi-periodic"] + c["chaotic"] for c in counts]
+    p1 = [c["period-1"] for c in counts]
+    undecided = [sum(v for k, v in c.items() if k not in ("period-1", "period-2", "other periodic",
+                                                          "quasi-periodic", "chaotic")) for c in counts]
+    radius = [float(np.median(bifs[H].radius["disc1"])) * 1e6 for H in loads]
+    spread = [float(np.median(poincare_spread(bifs[H]))) * 1e6 for H in loads]
+    share = [100 * subsync_share(bifs[H]) for H in loads]
+    lines = {H: [paper.sub_lines(bifs[H], i) for i in range(n)] for H in loads}
+    tol = paper.line_tolerance(bifs[loads[0]])
+
+    def whirl_onset(H):
+        for v, f in zip(bifs[H].values, lines[H]):
+            if any(abs(o - 0.5) > tol for o in f):
+                return float(v)
+        return float("nan")
+
+    onset_speed = [whirl_onset(H) for H in loads]
+    onset_ok = np.all(np.diff(onset_speed) >= 0) and onset_speed[-1] > onset_speed[0]
+    h0 = Counter(o for f in lines[loads[0]] if len(f) <= 4 for o in f)
+    wanted = (0.33, 0.48, 0.5, 0.56)
+    b1 = [any(abs(o - p) <= tol for o in h0) for p in wanted]
+    extra = " (undecided: " + ", ".join(f"+{e}" for e in undecided) + ")" if any(undecided) else ""
+    return [
+        ("F9-amplitude", f"median orbit radius {_numbers(radius, '{:.0f}')} µm", trend(radius)),
+        ("F9-stable", f"median spread of the strobe points {_numbers(spread, '{:.2g}')} µm", trend(spread)),
+        ("F9-qp-onset", f"first speed with a line of the rotor's own {_numbers(onset_speed, '{:.0f}')} rad/s",
+         "agrees" if onset_ok else "partly" if onset_speed[-1] > onset_speed[0] else "disagrees"),
+        ("F9-qp-share", f"speeds in a band {_numbers(band, '{}')}{extra}",
+         count_trend(band, [b + u for b, u in zip(band, undecided)])),
+        ("F9-p1-share", f"period-1 speeds {_numbers(p1, '{}')}{extra}",
+         count_trend(p1, [p + u for p, u in zip(p1, undecided)], rising=True)),
+        ("F9-H0-mostly-qp", f"at $H$ = {loads[0]:g}: {counts[0]['quasi-periodic']} quasi-periodic, "
+         f"{counts[0]['chaotic']} chaotic of {n}", "agrees" if band[0] > n / 2 else "disagrees"),
+        ("F9-H15-mostly-p1", f"at $H$ = {loads[-1]:g}: {p1[-1]} period-1 of {n}",
+         "agrees" if p1[-1] > n / 2 else "disagrees"),
+        ("F10-lines-H0", "found: " + (", ".join(f"{p:g}" for p, ok in zip(wanted, b1) if ok) or "none")
+         + f" (median number of lines per speed: {np.median([len(f) for f in lines[loads[0]]]):.0f})",
+         "agrees" if all(b1) else "partly" if sum(b1) >= 2 else "disagrees"),
+        ("F10-low-content", f"sub-synchronous share of the power {_numbers(share, '{:.1f}')} %", trend(share)),
+    ]
+
+
+def n_lines(bif, index: int, level: float = 0.1) -> int:
+    """Number of spectral lines of value ``index`` above ``level`` of the largest."""
+    return len(bif.spectrum_at(index, direction="x").peaks(threshold=level))
+
+
+_TREND_KEYS = {
+    "contact_stiffness": ("F11-p1-grows", "F11-qp-shrinks", "F12-fewer-lines", "F13-x-smaller", "F11-complex", None),
+    "clearance": ("F14-p1-grows", "F14-qp-shrinks", "F15-fewer-lines", "F16-orbit-smaller", "F15-complex", None),
+    "n_balls": ("F17-p1-grows", None, "F18-lines", "F19-y-smaller", "F17-simpler", None),
+}
+
+
+def bearing_claims(name: str, bifs: dict) -> list:
+    """The qualitative claims of Figs. 11-19 on one study's two sweeps ``{H: Bifurcation}``.
+
+    Returns rows ``(claim key or None, claim in words, what rotorlab finds, verdict)``. A
+    region grows (shrinks) when it has more (fewer) values with the maneuver. The orbit
+    shrinks when it is smaller at every value (partly: at most of them). "More complex as it
+    grows" counts the values that are not period-1 in the lower and upper halves of the
+    range: it agrees when the upper half has at least two more of them, partly when it has
+    one more (a difference of one value is at the resolution of the grid).
+    """
+    H0, H1 = sorted(bifs)
+    b0, b1 = bifs[H0], bifs[H1]
+    keys = _TREND_KEYS[name]
+    rows = []
+    p1 = [sum(paper_word(m) == "period-1" for m in b.motion) for b in (b0, b1)]
+    n = len(b0.values)
+    rows.append((keys[0], f"the maneuver ($H$ = {H1:g}) enlarges the period-1 region",
+                 f"{p1[0]} → {p1[1]} of {n} values", "agrees" if p1[1] > p1[0] else "disagrees"))
+    qp = [sum(paper.MATCHES["quasi-periodic"](paper_word(m)) for m in b.motion) for b in (b0, b1)]
+    rows.append((keys[1], "the maneuver shrinks the quasi-periodic region", f"{qp[0]} → {qp[1]} of {n} values",
+                 "agrees" if qp[1] < qp[0] else "disagrees"))
+    lines = [np.mean([n_lines(b, i) for i in range(len(b.values))]) for b in (b0, b1)]
+    rows.append((keys[2], "the maneuver leaves fewer spectral lines", f"{lines[0]:.1f} → {lines[1]:.1f} lines per value",
+                 "agrees" if lines[1] < lines[0] else "disagrees"))
+    smaller = int(np.sum(b1.radius["disc1"] < b0.radius["disc1"]))
+    ratio = np.median(b1.radius["disc1"] / b0.radius["disc1"])
+    rows.append((keys[3], "the maneuver shrinks the orbit",
+                 f"smaller at {smaller} of {n} values (median ratio {ratio:.2f})",
+                 "agrees" if smaller == n else "partly" if smaller > n - smaller else "disagrees"))
+    more = name != "n_balls"
+    for H, b, key in ((H0, b0, keys[4]), (H1, b1, keys[5])):
+        cplx = np.array([paper_word(m) != "period-1" for m in b.motion])
+        half = len(cplx) // 2
+        low, high = int(cplx[:half].sum()), int(cplx[-half:].sum())
+        gain = (high - low) if more else (low - high)
+        what = "more complex as it grows" if more else "simpler as it grows"
+        rows.append((key, f"$H$ = {H:g}: the response grows {what}",
+                     f"not period-1: {low} of {half} values in the lower half, {high} of {half} in the upper",
+                     "agrees" if gain > 1 else "partly" if gain > 0 else "disagrees"))
+    return rows
+
+
+def bearing_claims_markdown(name: str, bifs: dict) -> tuple:
+    """Tables 5-7's rows (:func:`claims_table`) and :func:`bearing_claims` for one study, as Markdown.
+
+    Returns ``(markdown, region verdicts, trend rows)``.
+    """
+    study = STUDIES[name]
+    table, verdicts = claims_table(paper.claims(source=f"Table {study['table']}"), {"rotorlab": bifs})
+    trends = bearing_claims(name, bifs)
+    text = markdown_table(("the paper's text", "what rotorlab finds", "verdict"),
+                          [(c, f, f"**{v}**") for _, c, f, v in trends])
+    return table + "\n\n" + text, {k: v for (_, k), v in verdicts.items()}, trends
+
+
+# --- figure helpers of Studies 3-5 ---------------------------------------------------------------
+
+PAPER_COLORS = {"period-1": "tab:blue", "period-2": "tab:purple", "quasi-periodic": "tab:orange"}
+
+
+def kind_color(kind: str) -> str:
+    """The colour of a rotorlab kind in the book's figures (grey for a kind without one)."""
+    from .plotting_nonlinear import KIND_COLORS
+
+    return KIND_COLORS.get(kind, "0.3")
+
+
+def paper_strip(ax, name: str, H: float):
+    """The paper's intervals of Table 5, 6 or 7 at ``H`` as a coloured strip along the top of ``ax``."""
+    pad = 0.5 if name == "n_balls" else 0.0
+    for c in paper.claims(source=f"Table {STUDIES[name]['table']}", H=H):
+        if c.how == "region":
+            ax.axvspan(c.low - pad, c.high + pad, ymin=0.96, ymax=1.0, color=PAPER_COLORS[c.kinds[0]], lw=0)
+
+
+def legend_figure(fig):
+    """One legend below a figure: rotorlab's kinds and the paper's strip colours."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    from .plotting_nonlinear import KIND_COLORS
+
+    handles = [Line2D([], [], ls="", marker="o", ms=5, color=c, label=k) for k, c in KIND_COLORS.items()]
+    handles += [Patch(color=c, label=f"paper: {k}") for k, c in PAPER_COLORS.items()]
+    fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8, frameon=False)
+
+
+def orbit_runs(name: str, chosen, speed: float = STUDY3_SPEED, clearance: float = SMALL,
+               revolutions: int = 600, discard: int = 500) -> dict:
+    """Runs of the rotor at three values of a bearing parameter, without and with the study's maneuver.
+
+    Each starts from the static equilibrium. Returns ``{(value, H): dict(response, motion, x, y)}``,
+    ``x`` and ``y`` the half-ranges (m) of disc 1 over the kept revolutions.
+    """
+    from .classify_rotor import classify_response
+    from .presets import paper_rotor
+    from .simulate import simulate
+
+    found = {}
+    for v in chosen:
+        for H in STUDIES[name]["loads"]:
+            setting = {"clearance": clearance, name: int(v) if name == "n_balls" else v}
+            resp = simulate(paper_rotor("table3", **setting), speed, H=H, revolutions=revolutions,
+                            discard=discard, record=["disc1"])
+            m = classify_response(resp, "disc1")
+            x, y = resp.displacement("disc1", "x"), resp.displacement("disc1", "y")
+            found[v, H] = dict(response=resp, motion=m, x=np.ptp(x) / 2, y=np.ptp(y) / 2)
+    return found
+
+
+def amplitude_rows(name: str, found: dict, chosen) -> str:
+    """Half-ranges of disc 1 in x and y (µm) at the values of :func:`orbit_runs`, as Markdown."""
+    H0, H1 = STUDIES[name]["loads"]
+    rows = [(show_value(name, v), f"{found[v, H0]['x'] * 1e6:.1f}, {found[v, H0]['y'] * 1e6:.1f}",
+             f"{found[v, H1]['x'] * 1e6:.1f}, {found[v, H1]['y'] * 1e6:.1f}") for v in chosen]
+    return markdown_table((STUDIES[name]["symbol"], f"$H$ = {H0:g}: $x$, $y$ half-range (µm)",
+                           f"$H$ = {H1:g}: $x$, $y$ (µm)"), rows)
