@@ -170,17 +170,16 @@ def describe(label: str) -> str:
                 f"(VC torus; the paper would draw period-{n})")
     if label.startswith("period-"):
         n = int(label.split("-")[1])
-        return "repeats every revolution" if n == 1 else f"repeats every {n} revolutions"
+        return "periodic: repeats every revolution" if n == 1 else f"periodic: repeats every {n} revolutions"
     return _DESCRIPTIONS.get(label, label.replace("-", " "))
 
 
 def _lines_text(orders, kind) -> str:
     sub = [o for o in orders if o != 1.0]
-    text = ", ".join(f"{o:g}" for o in sub)
-    if not sub:
-        return ("only $f_r$ stands out (the rest is a broad, low spectrum)" if kind in ("chaotic", "indeterminate")
-                else "$f_r$ only")
-    return f"$f_r$ and {text} $f_r$"
+    if sub:
+        return "$f_r$ and " + ", ".join(f"{o:g}" for o in sub) + " $f_r$"
+    return {"chaotic": "$f_r$ above a broad, low spectrum",
+            "quasi-periodic": "$f_r$; the rotor's own lines stay below the level"}.get(kind, "$f_r$ only")
 
 
 def region_markdown(bif, threshold: float = 0.1) -> str:

@@ -458,7 +458,7 @@ def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:
     lo = values[0] if claim.low is None else claim.low
     hi = values[-1] if claim.high is None else claim.high
     s_lo, s_hi = _step(values, lo), _step(values, hi)
-    f = (lambda v: f"{v * scale:.3g}")
+    f = (lambda v: f"{v * scale:.4g}")
     span = f"{f(lo)}-{f(hi)}" if lo != hi else f(lo)
 
     if claim.how == "peak":
@@ -471,12 +471,12 @@ def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:
 
     if claim.how == "change":
         near = np.flatnonzero(np.abs(values - lo) <= s_lo * (1 + 1e-9))
-        changes = [float(values[i]) for i in near[:-1] if i + 1 < len(words) and words[i] != words[i + 1]
-                   and i + 1 in near]
-        return Verdict(claim, "agrees" if changes else "disagrees",
-                       f"{'the kind changes' if changes else 'no change of kind'} within one grid step of {f(lo)}"
-                       + (f" ({words[near[0]]} → {words[near[-1]]})" if changes else f" ({words[near[0]]})"),
-                       {"changes": changes})
+        pairs = [(int(i), int(i) + 1) for i in near[:-1] if int(i) + 1 in near and words[i] != words[i + 1]]
+        text = "; ".join(f"{words[i]} at {f(values[i])}, {words[j]} at {f(values[j])}" for i, j in pairs)
+        return Verdict(claim, "agrees" if pairs else "disagrees",
+                       (f"the kind changes within one grid step of {f(lo)}: {text}" if pairs else
+                        f"no change of kind within one grid step of {f(lo)} ({words[near[0]]})"),
+                       {"changes": [float(values[i]) for i, _ in pairs]})
 
     if claim.how == "lines":
         tol = line_tolerance(bif)
@@ -516,7 +516,8 @@ def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:
         verdict = "partly"
     else:
         verdict = "disagrees"
-    what = "the paper's lines" if claim.how == "lines" else " or ".join(claim.kinds)
+    names = {"quasi-periodic": "a band (quasi-periodic or chaotic)", "multi-period": "a period of two or more"}
+    what = "the paper's lines" if claim.how == "lines" else " or ".join(names.get(k, k) for k in claim.kinds)
     reason = (f"{n_ok} of {n_ref} {'core ' if core.any() else ''}values at {span} show {what} "
               f"({_text(values, ref, labels, scale)})")
     if claim.how == "mixed" and not complete:
