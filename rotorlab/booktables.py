@@ -336,6 +336,12 @@ def _numbers(values, f):
     return " → ".join(f.format(v) for v in values)
 
 
+#: The labels Study 2 gives the claims of Figs. 9 and 10.
+FIG9_LABELS = {"F9-amplitude": "A1", "F9-stable": "A2", "F9-qp-onset": "A3", "F9-qp-share": "A4",
+               "F9-p1-share": "A5", "F9-H0-mostly-qp": "A6", "F9-H15-mostly-p1": "A7", "F9-resonance": "A8",
+               "F10-lines-H0": "B1", "F10-half": "B2", "F10-low-content": "B3"}
+
+
 def load_factor_claims(bifs: dict) -> list:
     """The claims of Figs. 9 and 10 on sweeps ``{H: Bifurcation}`` over the speed (H ascending).
 

@@ -368,18 +368,20 @@ def line_tolerance(bif) -> float:
     return 1.0 / n + 0.005
 
 
-def sub_lines(bif, index: int, level: float = 0.1) -> tuple:
+def sub_lines(bif, index: int, level: float = 0.1, direction: str = None) -> tuple:
     """Sub-synchronous lines of value ``index`` (orders in (0.05, 0.95)), VC lines left out.
 
     Lines below ``level`` times the largest line are ignored; a line within
     :func:`line_tolerance` of a VC order ``|m ± f_vc/f_r|`` is the bearing's, not the rotor's.
+    ``direction`` picks the spectrum (default the sweep's first direction, ``x``).
     """
     tol = line_tolerance(bif)
     m = bif.motion[index]
     vc = m.vc_ratio
     vc_orders = np.array([abs(k - vc) for k in range(int(vc) + 3)]) if vc else np.array([])
     out = []
-    for pk in bif.spectrum_at(index).peaks(level):
+    spec = bif.spectrum_at(index) if direction is None else bif.spectrum_at(index, direction=direction)
+    for pk in spec.peaks(level):
         if 0.05 < pk.order < 0.95 and (vc_orders.size == 0 or np.min(np.abs(vc_orders - pk.order)) > tol):
             out.append(round(pk.order, 2))
     return tuple(out)
