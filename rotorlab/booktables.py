@@ -524,3 +524,81 @@ def amplitude_rows(name: str, found: dict, chosen) -> str:
              f"{found[v, H1]['x'] * 1e6:.1f}, {found[v, H1]['y'] * 1e6:.1f}") for v in chosen]
     return markdown_table((STUDIES[name]["symbol"], f"$H$ = {H0:g}: $x$, $y$ half-range (µm)",
                            f"$H$ = {H1:g}: $x$, $y$ (µm)"), rows)
+
+
+def study_diagram(name: str, bifs: dict, axes, paper_strips: bool = True, clearance: float = SMALL):
+    """Bifurcation diagrams of one bearing study on ``axes`` (one per load factor), the paper's strip on top.
+
+    A dotted line marks Table 3's value of the parameter (for the clearance, the calibrated 5 µm).
+    """
+    study = STUDIES[name]
+    for ax, (H, bif) in zip(axes, bifs.items()):
+        bif.plot(ax=ax, direction="x", marker_size=1.2, legend=False)
+        if name == "contact_stiffness":
+            ax.xaxis.get_offset_text().set_fontsize(7)
+        if paper_strips:
+            paper_strip(ax, name, H)
+        ax.axvline(clearance if name == "clearance" else study["table3"], color="0.3", ls=":", lw=0.8)
+        ax.set_title(f"{study['symbol']}, $H$ = {H:g}", fontsize=10)
+        ax.grid(alpha=0.3)
+
+
+def orbit_figure(name: str, found: dict, chosen):
+    """Orbits of :func:`orbit_runs` (columns: values; rows: without and with the maneuver), with strobe points."""
+    import matplotlib.pyplot as plt
+
+    from .spectrum import orbit
+
+    loads = STUDIES[name]["loads"]
+    fig, axes = plt.subplots(2, len(chosen), figsize=(9, 6), layout="constrained")
+    for col, v in enumerate(chosen):
+        for row, H in enumerate(loads):
+            run, ax = found[v, H], axes[row, col]
+            m = run["motion"]
+            orbit(run["response"], "disc1", revolutions=10).plot(ax=ax, color="0.5", lw=0.5)
+            p = run["response"].poincare("disc1") * 1e6
+            ax.plot(p[:, 0], p[:, 1], ".", ms=3, color=kind_color(m.kind))
+            ax.set_title(f"{STUDIES[name]['symbol']} = {show_value(name, v)}, $H$ = {H:g}\n{m.label}",
+                         fontsize=8, color=kind_color(m.kind))
+            ax.tick_params(labelsize=7)
+            ax.xaxis.label.set_size(8)
+            ax.yaxis.label.set_size(8)
+            ax.grid(alpha=0.3)
+    return fig
+
+
+def table4_kind(H: float, speed: float, printed_ends: bool = True) -> str:
+    """The paper's kind of motion at ``speed`` by its Table 4: ``f_r`` alone is period-1, ``f_r/2``
+    period-2, ``f_r/3`` period-3, other lines quasi-periodic (the first band containing the speed).
+
+    ``printed_ends``: the bands' ends as the paper prints them (some bands share an end);
+    otherwise every band is read as ``[low, high)`` and the last one closed.
+    """
+    bands = paper.claims(source="Table 4", H=H)
+    for c in bands:
+        low_closed, high_closed = (c.low_closed, c.high_closed) if printed_ends else (True, c is bands[-1])
+        lo = speed > c.low or (low_closed and speed == c.low)
+        hi = speed < c.high or (high_closed and speed == c.high)
+        if lo and hi:
+            return {(): "period-1", (0.5,): "period-2", (0.33,): "period-3"}.get(c.lines, "quasi-periodic")
+    raise ValueError(f"speed must lie in Table 4's range at H = {H:g}, 1000-2000 rad/s; got {speed!r}")
+
+
+def vc_ripple(load: float, contact_stiffness: float = 5e9, clearance: float = SMALL, n_balls: int = 9,
+              positions: int = 31) -> tuple:
+    """Mean eccentricity and peak-to-peak VC ripple (m) of a ball bearing carrying ``load`` (N) straight down.
+
+    The eccentricity that carries the load is solved at ``positions`` cage angles over one ball
+    pass, with the paper's raceway radii (20.1 and 43.9 mm).
+    """
+    from scipy.optimize import brentq
+
+    from .bearing import BallBearing
+
+    b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, 0.0201, 0.0439)
+    ecc = []
+    for phase in np.linspace(0.0, 2 * np.pi / b.n_balls, positions):
+        ecc.append(brentq(lambda e: b.force(0.0, -e, cage_angle0=phase - np.pi / 2)[1] - load,
+                          clearance, clearance + 1e-3, xtol=1e-13))
+    ecc = np.array(ecc)
+    return float(ecc.mean()), float(ecc.max() - ecc.min())
