@@ -24,6 +24,7 @@ parts:
   - caption: Appendix
     chapters:
       - file: book/performance
+      - file: book/audit
   - caption: Back matter
     chapters:
       - file: book/glossary

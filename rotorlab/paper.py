@@ -191,7 +191,8 @@ def _periodic_table(number, parameter, H0, H1, table, unit, printed):
                                    f"no {kind} region", ("None",), how="absent"))
             for i, (lo, hi) in enumerate(spans):
                 out.append(_region(f"T{number}-H{H:g}-{tag}-{i + 1}", f"Table {number}", H, parameter, lo, hi, kind,
-                                   f"{kind} at {lo * unit:g}-{hi * unit:g}", printed[H, kind, i]))
+                                   f"{kind} at {lo * unit:g}" + (f"-{hi * unit:g}" if hi != lo else ""),
+                                   printed[H, kind, i]))
     return out
 
 
