@@ -14,8 +14,10 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.plotting` - matplotlib figures
 - :mod:`rotorlab.classify`, :mod:`rotorlab.classify_rotor`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
 - :mod:`rotorlab.sweeps`, :mod:`rotorlab.regions`, :mod:`rotorlab.cache` - bifurcation sweeps, region tables, the cache
+- :mod:`rotorlab.paper` - the paper's reported results as data, and the rule that compares a sweep with them
 - :mod:`rotorlab.plotting_nonlinear` - figures of the nonlinear instruments
 - :mod:`rotorlab.widgets`, :mod:`rotorlab.explorers_model`, :mod:`rotorlab.explorers_study` - the book's live explorers
+- :mod:`rotorlab.booktables` - the tables and claim checks of the book's study chapters
 """
 __version__ = "0.1.0"
 

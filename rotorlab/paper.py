@@ -70,8 +70,11 @@ MATCHES = {
     "quasi-periodic": lambda w: w in ("quasi-periodic", "chaotic"),
     "chaotic": lambda w: w == "chaotic",
 }
+#: How a claim is tested (see the module docstring).
 HOWS = ("region", "mixed", "absent", "peak", "change", "lines", "trend")
+#: The verdicts of :func:`compare`.
 VERDICTS = ("agrees", "partly", "disagrees")
+#: The parameters the paper sweeps (and ``"H"``).
 PARAMETERS = ("speed", "contact_stiffness", "clearance", "n_balls", "H")
 
 
