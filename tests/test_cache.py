@@ -132,3 +132,25 @@ def test_directory_from_environment_or_home(tmp_path, monkeypatch):
 def test_clear(tmp_path):
     c, key = _entry(tmp_path)
     assert c.clear() == 1 and c.load(key) is None and not list(c.directory.iterdir())
+
+
+def test_fingerprint_ignores_the_modules_that_only_read_sweeps(tmp_path, monkeypatch):
+    from pathlib import Path
+
+    def fingerprint():
+        cache_module.code_fingerprint.cache_clear()
+        return cache_module.code_fingerprint()
+
+    for path in Path(cache_module.__file__).parent.glob("*.py"):
+        shutil.copy(path, tmp_path / path.name)
+    monkeypatch.setattr(cache_module, "__file__", str(tmp_path / "cache.py"))
+    try:
+        before = fingerprint()
+        for name in ("paper.py", "booktables.py", "plotting.py"):
+            (tmp_path / name).write_text((tmp_path / name).read_text() + "\n# an edit\n")
+        assert fingerprint() == before
+        (tmp_path / "sweeps.py").write_text((tmp_path / "sweeps.py").read_text() + "\n# an edit\n")
+        assert fingerprint() != before
+    finally:
+        monkeypatch.undo()
+        cache_module.code_fingerprint.cache_clear()
