@@ -158,6 +158,7 @@ _DESCRIPTIONS = {
     "quasi-periodic": "quasi-periodic: a frequency of the rotor's own beside the forcing",
     "chaotic": "chaotic: irregular, a broad spectrum",
     "indeterminate": "undecided: the tests disagree",
+    "unsettled": "unsettled: still changing at the end of the longest run (no steady state yet)",
 }
 
 
@@ -190,13 +191,15 @@ def region_markdown(bif, threshold: float = 0.1) -> str:
     """
     scale, unit = SCALES[bif.parameter]
     rows = []
-    for r in bif.regions(threshold=threshold).rows:
+    table = bif.regions(threshold=threshold)
+    for r in table.rows:
         span = fmt_value(bif.parameter, r.start) if r.start == r.stop else \
             f"{fmt_value(bif.parameter, r.start)}-{fmt_value(bif.parameter, r.stop)}"
         rows.append((span, r.n_values, describe(r.label), _lines_text(r.orders, r.kind)))
     name = bif.parameter.replace("_", " ")
+    note = table.settling_note() if getattr(table, "values", 0) else ""
     return markdown_table((f"{name}" + (f" ({unit})" if unit else ""), "values", "motion",
-                           f"lines above {100 * threshold:.0f} % of the largest"), rows)
+                           f"lines above {100 * threshold:.0f} % of the largest"), rows) + (f"\n\n{note}" if note else "")
 
 
 def kind_counts(bif) -> dict:
