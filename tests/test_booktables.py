@@ -1,0 +1,68 @@
+"""rotorlab.booktables: the book's trend rules, Table 4's reading and the kind counts."""
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from rotorlab import MotionClass, booktables as bt
+
+
+def test_trend_at_every_step_or_only_end_to_end():
+    assert bt.trend([4, 3, 2, 1]) == "agrees"
+    assert bt.trend([4, 5, 2, 1]) == "partly"
+    assert bt.trend([1, 2, 3, 0.5]) == "partly"
+    assert bt.trend([1, 2]) == "disagrees"
+    assert bt.trend([1, 2, 3], rising=True) == "agrees"
+
+
+def test_count_trend_takes_the_worst_case_of_undecided_values():
+    # falls 10 -> 5 for sure; with 4 undecided at the last step it may not fall at every step
+    assert bt.count_trend([10, 8, 5], [10, 8, 5]) == "agrees"
+    assert bt.count_trend([10, 8, 5], [10, 11, 5]) == "partly"
+    assert bt.count_trend([10, 8, 9], [10, 8, 11]) == "disagrees"
+
+
+def test_table4_kind_reads_the_paper_bands():
+    assert bt.table4_kind(0.0, 1000.0) == "period-1"
+    assert bt.table4_kind(0.0, 1100.0) == "period-2"
+    assert bt.table4_kind(0.0, 1575.0) == "period-3"
+    assert bt.table4_kind(0.0, 1300.0) == "quasi-periodic"
+    # 1200 <= w <= 1250 at H = 1 (0.23, 0.43 f_r) shares its printed end with the next band
+    assert bt.table4_kind(1.0, 1250.0) == "quasi-periodic"
+    assert bt.table4_kind(1.0, 1250.0, printed_ends=False) == "period-1"
+    assert bt.table4_kind(1.5, 2000.0, printed_ends=False) == "period-2"
+    with pytest.raises(ValueError, match="speed"):
+        bt.table4_kind(0.0, 900.0)
+
+
+def test_kind_counts_in_the_papers_words_and_new_kinds_get_a_column():
+    motion = [MotionClass("vc-quasi-periodic", period=1), MotionClass("periodic", period=1),
+              MotionClass("periodic", period=2), MotionClass("periodic", period=5), MotionClass("chaotic"),
+              MotionClass("unsettled")]
+    counts = bt.kind_counts(SimpleNamespace(motion=motion))
+    assert counts["period-1"] == 2 and counts["period-2"] == 1 and counts["other periodic"] == 1
+    assert counts["chaotic"] == 1 and counts["unsettled"] == 1 and counts["quasi-periodic"] == 0
+    table = bt.kind_count_table({("a",): SimpleNamespace(motion=motion)}, ("case",))
+    assert table.splitlines()[0].endswith("| unsettled |") and "| a | 2 | 1 | 1 | 0 | 1 | 0 | 1 |" in table
+
+
+def test_describe_is_plain_words():
+    assert bt.describe("period-1") == "periodic: repeats every revolution"
+    assert "two branches" in bt.describe("vc-quasi-periodic, period-2")
+    assert bt.describe("unsettled").startswith("unsettled")
+
+
+def test_markdown_table_and_values():
+    assert bt.markdown_table(("a", "b"), [(1, 2)]) == "| a | b |\n|---|---|\n| 1 | 2 |"
+    assert bt.show_value("contact_stiffness", 5e8) == "0.5·10⁹ N/m$^{1.5}$"
+    assert bt.show_value("clearance", 5e-6) == "5 µm" and bt.show_value("n_balls", 9.0) == "9"
+
+
+def test_vc_ripple_falls_with_the_number_of_balls():
+    load = 200.0
+    few, many = bt.vc_ripple(load, n_balls=4), bt.vc_ripple(load, n_balls=30)
+    assert few[1] > 10 * many[1]
+    # the mean eccentricity exceeds the clearance (the balls are compressed) and falls with more balls
+    assert few[0] > many[0] > bt.SMALL
