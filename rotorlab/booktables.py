@@ -222,6 +222,10 @@ def kind_count_table(bifs: dict, header: tuple) -> str:
     columns = list(COLUMNS) + sorted({c for n in counts.values() for c in n} - set(COLUMNS))
     rows = [tuple(key if isinstance(key, tuple) else (key,)) + tuple(n.get(c, 0) for c in columns)
             for key, n in counts.items()]
+    if all(hasattr(b, "settling_counts") for b in bifs.values()):
+        # values that had not settled after the first run and ran longer (rotorlab.bifurcation)
+        rows = [row + (b.settling_counts()["extended"],) for row, b in zip(rows, bifs.values())]
+        columns.append("ran longer")
     return markdown_table(tuple(header) + tuple(columns), rows)
 
 
