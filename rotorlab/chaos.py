@@ -15,7 +15,9 @@ Three instruments, from the cheapest to the most expensive:
     dynamics preserves the cyclic order of points; it does not under chaos).
 :func:`largest_lyapunov`
     The largest Lyapunov exponent by the two-trajectory (Benettin) method, for any
-    integrator given as a callback ``advance(state, t0, t1) -> state``.
+    integrator given as a callback ``advance(state, t0, t1) -> state``, with its
+    standard error (:meth:`LyapunovEstimate.uncertainty`) and its drift over the
+    record (:meth:`LyapunovEstimate.drift`).
 
 Examples
 --------
@@ -194,7 +196,7 @@ def neighbour_divergence(samples, horizon: int = 4, floor: float = None) -> Neig
 
 @dataclass(frozen=True)
 class LyapunovEstimate:
-    """Outcome of :func:`largest_lyapunov`.
+    """Outcome of :func:`largest_lyapunov`, with the exponent's uncertainty.
 
     Attributes
     ----------
@@ -204,11 +206,86 @@ class LyapunovEstimate:
         The estimate after each renormalisation interval (to judge convergence).
     interval : float
         Time between renormalisations.
+
+    Notes
+    -----
+    The log growth of each interval, ``g_j = ln(d_j / d_0)``, follows from ``running``,
+    and the estimate is ``S_N / (N T)`` with ``S_k = g_1 + ... + g_k``. Write
+    ``S_k = lambda k T + R_k``. When the growth oscillates (a rotating separation in
+    the plane of a complex pair of exponents, or motion on a torus), ``R_k`` stays
+    bounded and the error of the estimate is at most ``max |R_k| / (N T)``; when it
+    fluctuates at random, ``R_k`` is a random walk whose largest excursion from the
+    straight line through its ends is about ``sigma_g sqrt(N)`` (a Brownian bridge),
+    and the same ratio is about the standard error ``sigma_g / sqrt(N)``. So
+    :meth:`uncertainty` is ``max_k |S_k - (k / N) S_N| / (N T)``, read as one standard
+    error in both cases (a spread over independent segments would overstate a bounded
+    oscillation by ``sqrt`` of the number of segments, and say nothing of its phase).
+    :meth:`drift` compares the exponents of the two halves of the record.
+
+    Examples
+    --------
+    >>> growth = np.r_[np.full(10, -0.2), np.full(10, -0.1)]       # ln(d_j / d_0), interval 1
+    >>> est = LyapunovEstimate(-0.15, np.cumsum(growth) / np.arange(1, 21), 1.0)
+    >>> round(est.uncertainty(), 6)                                  # |S_10 - S_20 / 2| / 20
+    0.025
+    >>> [round(v, 6) for v in est.drift()]
+    [0.1, 0.0]
     """
 
     exponent: float
     running: np.ndarray
     interval: float
+
+    @property
+    def growth(self) -> np.ndarray:
+        """Log growth ``ln(d_j / d_0)`` of each averaged interval."""
+        total = np.asarray(self.running, dtype=float) * np.arange(1, len(self.running) + 1) * self.interval
+        return np.diff(np.r_[0.0, total])
+
+    def uncertainty(self) -> float:
+        """Standard error of ``exponent``: the largest departure of the accumulated log growth
+        from its straight line, over the averaged time (see the notes)."""
+        return _bridge_error(self.growth, self.interval)
+
+    def drift(self) -> tuple:
+        """``(change, standard_error)``: the exponent of the second half of the record less that
+        of the first, and the combined :meth:`uncertainty` of the two (infinite below 8 intervals)."""
+        g = self.growth
+        if g.size < 8:
+            return 0.0, math.inf
+        first, second = g[:g.size // 2], g[g.size - g.size // 2:]
+        change = (np.mean(second) - np.mean(first)) / self.interval
+        return float(change), math.hypot(_bridge_error(first, self.interval), _bridge_error(second, self.interval))
+
+
+def _bridge_error(growth, interval):
+    """``max_k |S_k - (k / N) S_N| / (N T)`` for the log growths ``growth`` (see :class:`LyapunovEstimate`)."""
+    S = np.cumsum(growth)
+    k = np.arange(1, S.size + 1)
+    return float(np.max(np.abs(S - k / S.size * S[-1])) / (S.size * interval))
+
+
+def combined_exponent(estimates) -> tuple:
+    """``(exponent, standard_error)`` from estimates of one exponent started along different directions.
+
+    The exponent is their mean. They share the reference trajectory, so their
+    :meth:`LyapunovEstimate.uncertainty` values are not averaged down: the error is
+    the root mean square of those, combined with half the spread of the estimates,
+    which measures what the start of the separation (its alignment with the least
+    stable direction) leaves in them.
+
+    Examples
+    --------
+    >>> grow = lambda lam: LyapunovEstimate(lam, np.full(10, lam), 1.0)      # exact, no spread
+    >>> [round(v, 6) for v in combined_exponent([grow(-0.0062), grow(-0.0070)])]
+    [-0.0066, 0.0004]
+    """
+    est = list(estimates) if not isinstance(estimates, LyapunovEstimate) else [estimates]
+    if not est:
+        raise ValueError("estimates must hold at least one LyapunovEstimate")
+    lams = np.array([e.exponent for e in est], dtype=float)
+    errs = np.array([e.uncertainty() for e in est], dtype=float)
+    return float(np.mean(lams)), float(math.sqrt(np.mean(errs ** 2) + (0.5 * np.ptp(lams)) ** 2))
 
 
 def largest_lyapunov(advance, state, interval: float, n_intervals: int, separation: float = 1e-8,
@@ -289,7 +366,7 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
 
 def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, discard: int = 200,
                    steps_per_rev: int = 256, separation: float = 1e-9, initial_state=None,
-                   align: int = 20, **simulate_kw) -> LyapunovEstimate:
+                   align: int = 20, direction=None, **simulate_kw) -> LyapunovEstimate:
     """Largest Lyapunov exponent of the rotor's response, per second (two-trajectory method).
 
     The state is ``(q, v / speed)``, so that both halves are lengths; the cage angle
@@ -311,6 +388,8 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
         Revolutions with renormalisation before averaging (``transient_intervals``).
     initial_state : State, optional
         Start (default static equilibrium).
+    direction : array_like, optional
+        Initial separation of ``(q, v / speed)``, shape ``(2 n_dof,)``; default all ones.
     **simulate_kw
         Passed on to :func:`rotorlab.simulate` (``solver``, ``yaw_rate``, ...).
 
@@ -326,6 +405,9 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
     speed = _checks.positive("speed", speed, "rad/s")
     record = [rotor.dofs.parts[0]]
     n = rotor.n_dof
+    e = np.ones(2 * n) if direction is None else _checks.finite_array("direction", direction, ndim=1)
+    if e.shape != (2 * n,) or not np.any(e):
+        raise ValueError(f"direction must be a non-zero vector of 2 n_dof = {2 * n} entries, got shape {e.shape}")
 
     def run(st, revs):
         return sim(rotor, speed, H=H, revolutions=revs, discard=0, steps_per_rev=steps_per_rev,
@@ -341,6 +423,6 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
         cage = z[2 * n:] if n_cage > 1 else float(z[2 * n])
         return pack(run(State(z[:n], z[n:2 * n] * speed, cage), 1))
 
-    direction = np.concatenate([np.ones(2 * n), np.zeros(n_cage)])
+    direction = np.concatenate([e, np.zeros(n_cage)])
     return largest_lyapunov(advance, z0, 2 * math.pi / speed, revolutions, separation=separation,
                             transient_intervals=_checks.integer("align", align, minimum=0), norm=lambda d: float(np.linalg.norm(d[:2 * n])), direction=direction)

@@ -22,7 +22,12 @@ continuation, and ``sweep="both"`` to see hysteresis.
 samples (:func:`rotorlab.classify_response`). ``lyapunov=True`` adds the largest
 Lyapunov exponent for the values that are neither periodic nor a VC torus; it
 settles verdicts that 100 samples of a 56-dimensional state cannot, at roughly
-twice the cost of those values.
+twice the cost of those values. A value whose verdict says it is still settling
+(``MotionClass.transient``: a decaying free line, a drifting exponent, motion locked
+to its forcing that is not yet periodic or a VC torus) runs on from where it is, in
+steps of ``revolutions``, up to ``max_extension`` extra revolutions
+(:data:`MAX_EXTENSION`); :meth:`Bifurcation.settling_counts` and the region tables say
+how many values needed it and how many ended ``"unsettled"``.
 
 **Cache.** Each chunk is one cache entry (:mod:`rotorlab.cache`), keyed by the
 rotor, the chunk's values and every other setting. A rerun loads finished chunks;
@@ -52,18 +57,28 @@ from __future__ import annotations
 
 import importlib
 import math
+import os
+import sys
 import time
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from . import _checks
 from .cache import Cache, CacheWarning
 from .classify import MotionClass
+from .equilibrium import ConvergenceError
 from .classify_rotor import classify_response, orbit_radius
 from .regions import Region, RegionTable
 from .spectrum import Cascade, Spectrum, spectrum
+
+
+#: Default cap on the extra revolutions of a value that has not settled (:func:`bifurcation`):
+#: six more runs of the default 300 revolutions. On the paper's rotor (clearance 5 um, H = 0)
+#: the free mode near 0.08 f_r decays at about 0.006 per revolution, and at 2350 and 2450 rad/s
+#: the response passes the VC-torus test 1200-1500 revolutions after the default record.
+MAX_EXTENSION = 1800
 
 
 def default_chunk_size(n_values: int) -> int:
@@ -84,6 +99,12 @@ def _key(part, direction=None, what="points"):
 def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     """Compute one chunk: continuation over ``values`` from the static equilibrium.
 
+    A value whose verdict is ``transient`` (:func:`rotorlab.classify_response`: still
+    settling) for any part runs on from its final state, ``revolutions`` at a time
+    (the last ``revolutions - discard`` recorded), while the extra revolutions stay
+    within ``settings["max_extension"]``; the kept record and verdict are the last
+    ones, with ``extension`` set to the extra revolutions run.
+
     Returns ``(arrays, motions)``: the arrays to cache, and per part a list of
     :meth:`MotionClass.to_dict` results.
     """
@@ -92,13 +113,24 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     n_rec = settings["revolutions"] - settings["discard"]      # bins fall on multiples of f_r / n_rec
     orders = np.arange(int(math.floor(settings["max_order"] * n_rec + 1e-9)) + 1) / n_rec
     lists, motions, state = {}, {p: [] for p in parts}, None
+    cap = settings.get("max_extension", 0)
     for v in values:
         rot = rotor if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
         speed = v if parameter == "speed" else settings["speed"]
         H = v if parameter == "H" else settings["H"]
-        resp = simulate(rot, speed, H=H, revolutions=settings["revolutions"], discard=settings["discard"],
-                        steps_per_rev=settings["steps_per_rev"], solver=settings["solver"],
-                        initial_state=state, record=list(parts))
+        run = dict(H=H, revolutions=settings["revolutions"], discard=settings["discard"],
+                   steps_per_rev=settings["steps_per_rev"], solver=settings["solver"], record=list(parts))
+        try:
+            resp = simulate(rot, speed, initial_state=state, **run)
+            verdicts = {p: classify_response(resp, p, directions, lyapunov=settings["lyapunov"]) for p in parts}
+            extension = 0
+            while any(m.transient for m in verdicts.values()) and extension + settings["revolutions"] <= cap:
+                resp = simulate(rot, speed, initial_state=resp.final_state, **run)
+                extension += settings["revolutions"]
+                verdicts = {p: replace(classify_response(resp, p, directions, lyapunov=settings["lyapunov"]),
+                                       extension=extension) for p in parts}
+        except (ConvergenceError, ValueError) as exc:     # say which value of the sweep failed
+            raise type(exc)(f"at {parameter} = {v!r} of the sweep: {exc}") from None
         state = resp.final_state
         for part in parts:
             for d in directions:
@@ -106,19 +138,104 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
                 s = spectrum(resp, part, d)
                 lists.setdefault(_key(part, d, "spectrum"), []).append(np.interp(orders, s.order, s.amplitude))
             lists.setdefault(_key(part, what="radius"), []).append(orbit_radius(resp, part, directions))
-            motion = classify_response(resp, part, directions, lyapunov=settings["lyapunov"])
-            motions[part].append(motion.to_dict())
+            motions[part].append(verdicts[part].to_dict())
     arrays.update({k: np.array(v) for k, v in lists.items()})
     arrays["orders"] = orders
     return arrays, motions
 
 
+def _die_with_parent(parent_pid: int):
+    """In a loky worker: end this process when the sweep's process dies (Linux ``PR_SET_PDEATHSIG``).
+
+    joblib's loky workers otherwise outlive a killed sweep until their idle timeout
+    (minutes). Only a loky worker started by the sweep's process (``parent_pid``) asks;
+    the sweep's own process, threads and remote (dask) workers are left alone. A worker
+    that finds its parent already gone exits at once.
+    """
+    global _DEATH_SIGNAL_SET
+    import multiprocessing
+
+    if _DEATH_SIGNAL_SET or not sys.platform.startswith("linux") or os.getpid() == parent_pid or \
+            not multiprocessing.current_process().name.startswith("LokyProcess"):
+        return
+    if os.getppid() != parent_pid:                          # the sweep died before this job arrived
+        os._exit(1)
+    _DEATH_SIGNAL_SET = True
+    try:
+        import ctypes
+        import signal
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM), 0, 0, 0)   # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent_pid:                          # it died while we asked
+        os._exit(1)
+
+
+_DEATH_SIGNAL_SET = False
+
+
 def _run_job(simulate, rotor, parameter, settings, job):
+    if "parent_pid" in job:
+        _die_with_parent(job["parent_pid"])
     return (job["index"],) + run_chunk(simulate, rotor, parameter, job["values"], settings)
+
+
+def effective_n_jobs(n_jobs: int, n_chunks: int, local: bool = True) -> int:
+    """Processes a sweep starts: ``n_jobs`` (-1 = all cores, -2 = all but one ...), capped at the
+    number of chunks to compute and, for a ``local`` back end (not a Dask cluster), the cores.
+
+    Examples
+    --------
+    >>> effective_n_jobs(6, 2) <= 2, effective_n_jobs(-1, 100) == (os.cpu_count() or 1)
+    (True, True)
+    """
+    cores = os.cpu_count() or 1
+    n = _checks.integer("n_jobs", n_jobs)
+    if n == 0:
+        raise ValueError("n_jobs must be a non-zero integer (-1 = all cores)")
+    if not local:                          # a cluster: its workers, at most one per chunk
+        return min(n, n_chunks) if n > 0 else n
+    n = n if n > 0 else max(1, cores + 1 + n)
+    return max(1, min(n, cores, n_chunks))
+
+
+def _local_backend() -> bool:
+    """Whether joblib's active back end runs on this machine (loky, processes, threads)."""
+    try:
+        from joblib.parallel import get_active_backend
+
+        return type(get_active_backend()[0]).__name__ in (
+            "LokyBackend", "MultiprocessingBackend", "ThreadingBackend", "SequentialBackend")
+    except (ImportError, AttributeError, TypeError):
+        return True
+
+
+def _valid_hit(hit, job, settings) -> bool:
+    """A loaded chunk has the arrays and motions this sweep reads (a checksum does not prove that)."""
+    arrays, meta = hit
+    motions = meta.get("motions") if isinstance(meta, dict) else None
+    n = len(job["values"])
+    try:
+        if not np.array_equal(arrays["values"], np.asarray(job["values"], dtype=float)) or "orders" not in arrays:
+            return False
+        for part in settings["parts"]:
+            if len(motions[part]) != n or len(arrays[_key(part, what="radius")]) != n:
+                return False
+            for m in motions[part]:
+                MotionClass.from_dict(m)
+            for d in settings["directions"]:
+                if len(arrays[_key(part, d)]) != n or len(arrays[_key(part, d, "spectrum")]) != n:
+                    return False
+    except (KeyError, TypeError, ValueError):
+        return False
+    return True
 
 
 def _results(jobs, args, n_jobs):
     """Yield ``(index, arrays, motions)`` as chunks finish (in this process if one at a time)."""
+    if len(jobs) > 1:
+        n_jobs = effective_n_jobs(n_jobs, len(jobs), _local_backend())
     if n_jobs == 1 or len(jobs) <= 1:
         yield from (_run_job(*args, job) for job in jobs)
         return
@@ -128,12 +245,14 @@ def _results(jobs, args, n_jobs):
         parallel = joblib.Parallel(n_jobs=n_jobs, return_as="generator_unordered", batch_size=1)
     except ValueError:   # a back end without generators
         parallel = joblib.Parallel(n_jobs=n_jobs, batch_size=1)
-    yield from parallel(joblib.delayed(_run_job)(*args, job) for job in jobs)
+    me = os.getpid()
+    yield from parallel(joblib.delayed(_run_job)(*args, dict(job, parent_pid=me)) for job in jobs)
 
 def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int = 300, discard: int = 200,
                 steps_per_rev: int = 256, speed: float = None, parts=("disc1",), directions=("x", "y"),
                 sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
-                solver: str = "fast", max_order: float = 5.0, lyapunov: bool = False) -> "Bifurcation":
+                solver: str = "fast", max_order: float = 5.0, lyapunov: bool = False,
+                max_extension: int = MAX_EXTENSION) -> "Bifurcation":
     """Bifurcation sweep over one parameter, with continuation, parallel chunks and a cache.
 
     Parameters
@@ -155,7 +274,8 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     sweep : {"up", "down", "both"}
         Continuation order. ``"both"`` returns the up sweep with the down sweep in ``.down``.
     n_jobs : int
-        Processes (joblib; -1 = all cores). Does not change the result.
+        Processes (joblib; -1 = all cores), capped at the chunks to compute and the cores
+        (:func:`effective_n_jobs`). Does not change the result. Workers end with a killed parent (Linux).
     chunk_size : int, optional
         Values per chunk (default :func:`default_chunk_size`).
     cache : bool, str, Path or Cache
@@ -168,11 +288,17 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     lyapunov : bool
         Settle non-periodic verdicts with the largest Lyapunov exponent (see
         :func:`rotorlab.classify_response`; roughly doubles the cost of those values).
+    max_extension : int
+        Cap on the extra revolutions a value may run when its verdict says it is still
+        settling (``MotionClass.transient``), in steps of ``revolutions`` (>= 0; default
+        :data:`MAX_EXTENSION`; 0 turns the extension off). A value still unsettled at
+        the cap keeps its last verdict, typically ``"unsettled"``.
 
     Returns
     -------
     Bifurcation
     """
+    _checks.rotor("rotor", rotor, needs=("with_parameter",))
     names = {"speed", "H"} | set(getattr(rotor, "PARAMETERS", {}))
     _checks.choice("parameter", parameter, names)
     vals = _checks.finite_array("values", values, ndim=1)
@@ -185,13 +311,21 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
             raise ValueError("values of 'speed' must be > 0 rad/s")
     elif speed is None:
         raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
+    for v in vals.tolist():              # every value checked before any is computed
+        try:
+            _checks.plausible(parameter, v) if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
+        except ValueError as exc:
+            raise ValueError(f"values: {parameter} = {v!r} is not allowed: {exc}") from None
     settings = dict(
         H=None if parameter == "H" else _checks.finite("H", H),
         speed=None if parameter == "speed" else _checks.positive("speed", speed, "rad/s"),
         revolutions=_checks.integer("revolutions", revolutions, minimum=2),
         steps_per_rev=_checks.integer("steps_per_rev", steps_per_rev, minimum=1),
         solver=solver, parts=[str(p) for p in parts], directions=[str(d) for d in directions],
-        max_order=_checks.positive("max_order", max_order), lyapunov=bool(lyapunov))
+        max_order=_checks.positive("max_order", max_order),
+        lyapunov=_checks.flag("lyapunov", lyapunov),
+        max_extension=_checks.integer("max_extension", max_extension, minimum=0))
+    progress = _checks.flag("progress", progress)
     settings["discard"] = _checks.integer("discard", discard, minimum=0)
     if settings["discard"] > settings["revolutions"] - 16:
         raise ValueError(f"discard must leave at least 16 Poincare points: 0 <= discard <= revolutions - 16 "
@@ -203,9 +337,7 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
             for d in settings["directions"]:
                 rotor.dofs.index(p, d)
     _checks.choice("sweep", sweep, {"up", "down", "both"})
-    n_jobs = _checks.integer("n_jobs", n_jobs)
-    if n_jobs == 0:
-        raise ValueError("n_jobs must be a non-zero integer (-1 = all cores)")
+    effective_n_jobs(n_jobs, 1)                  # checks n_jobs
     chunk_size = default_chunk_size(vals.size) if chunk_size is None else \
         _checks.integer("chunk_size", chunk_size, minimum=1)
     store = cache if isinstance(cache, Cache) else Cache(None if cache is True else cache) if cache else None
@@ -226,6 +358,10 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     done, pending = {}, []
     for job in jobs:
         hit = store.load(job["key"]) if store else None
+        if hit is not None and not _valid_hit(hit, job, settings):
+            warnings.warn(f"cache entry {job['key'][:12]} in {store.directory} does not hold this chunk's "
+                          "arrays and motions; recomputing", CacheWarning)
+            hit = None
         if hit is None:
             pending.append(job)
         else:
@@ -338,6 +474,14 @@ class Bifurcation:
         """Motion label per value (``"period-1"``, ``"quasi-periodic"`` ...)."""
         return [m.label for m in self.motions[self._part(part)]]
 
+    def settling_counts(self, part: str = None) -> dict:
+        """How many values ran longer than ``revolutions`` (``"extended"``), and how many ended
+        ``"unsettled"`` (``"unsettled"``), of ``"values"``, for ``part`` (default the first)."""
+        ms = self.motions[self._part(part)]
+        return {"values": len(ms), "extended": sum(1 for m in ms if m.extension > 0),
+                "unsettled": sum(1 for m in ms if m.kind == "unsettled"),
+                "max_extension": int(self.settings.get("max_extension", 0))}
+
     def _part(self, part):
         return self.parts[0] if part is None else _checks.choice("part", part, set(self.parts))
 
@@ -383,7 +527,7 @@ class Bifurcation:
                 rows.append(Region(labels[start], m.kind, m.period, float(self.values[start]),
                                    float(self.values[i - 1]), i - start, content))
                 start = i
-        return RegionTable(self.parameter, rows, self.sweep, p, d)
+        return RegionTable(self.parameter, rows, self.sweep, p, d, **self.settling_counts(p))
 
     def coexistence(self, part: str = None, rtol: float = 0.01) -> list:
         """Values where the up and down sweeps (``sweep="both"``) end on different attractors.

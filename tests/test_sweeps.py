@@ -11,8 +11,8 @@ scipy's ``solve_ivp`` on the branch continued from B = 4.5 (tests/test_classify.
 from __future__ import annotations
 
 import importlib
-import json
 import math
+import shutil
 import warnings
 from dataclasses import dataclass, replace
 
@@ -182,7 +182,7 @@ def test_killed_sweep_resumes_without_recomputing_finished_chunks(fake, tmp_path
     fake.fail_at = 1.30                                            # inside the third chunk
     with pytest.raises(RuntimeError, match="killed"):
         rl.bifurcation(FakeRotor(), "speed", SPEEDS, chunk_size=3, n_jobs=1, cache=tmp_path, **FAST)
-    assert len(list((tmp_path / "bifurcation").glob("*.json"))) == 2   # chunks 1 and 2 finished
+    assert len(list((tmp_path / "bifurcation").glob("*.npz"))) == 2    # chunks 1 and 2 finished
     fake.fail_at = None
     fake.calls.clear()
     resumed = rl.bifurcation(FakeRotor(), "speed", SPEEDS, chunk_size=3, n_jobs=1, cache=tmp_path, **FAST)
@@ -199,8 +199,9 @@ def test_corrupt_entry_is_detected_and_recomputed(fake, tmp_path):
     data = bytearray(files[0].read_bytes())
     data[len(data) // 2] ^= 0xFF
     files[0].write_bytes(bytes(data))
-    meta = files[1].with_suffix(".json")
-    meta.write_text(json.dumps({"format": 1, "key": "not this one"}))
+    store = Cache(tmp_path)                                        # another entry's file under this key
+    store.save(store.key({"x": 2}), {"x": np.zeros(3)}, inputs={"x": 2})
+    shutil.copy(store.path(store.key({"x": 2})), files[1])
     fake.calls.clear()
     with pytest.warns(CacheWarning):
         again = rl.bifurcation(FakeRotor(), "speed", SPEEDS, chunk_size=5, n_jobs=1, cache=tmp_path, **FAST)
@@ -307,3 +308,16 @@ def test_table3_sweep_is_bitwise_identical_for_n_jobs_1_and_2():
         assert np.array_equal(runs[0].points["disc1"][d], runs[1].points["disc1"][d])
     assert [m.to_dict() for m in runs[0].motion] == [m.to_dict() for m in runs[1].motion]
     assert all(m.kind in rl.classify.KINDS for m in runs[0].motion)
+
+
+def test_max_extension_is_checked_and_counts_are_reported():
+    rotor = rl.paper_rotor("table1", eccentricity=2e-5)
+    with pytest.raises(ValueError, match="max_extension"):
+        rl.bifurcation(rotor, "speed", [600.0], max_extension=-1, cache=False, progress=False, n_jobs=1)
+    bif = rl.bifurcation(rotor, "speed", [400.0, 600.0], revolutions=100, discard=60, cache=False,
+                         progress=False, n_jobs=1, max_extension=100)
+    # the linear rotor is period-1 at once (closed form: tests/test_simulate.py): nothing to extend
+    assert bif.settling_counts() == {"values": 2, "extended": 0, "unsettled": 0, "max_extension": 100}
+    table = bif.regions()
+    assert (table.values, table.extended, table.unsettled) == (2, 0, 0)
+    assert "0 of 2 values had not settled" in table.to_markdown()
