@@ -16,8 +16,10 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.jeffcott` - the Jeffcott rotor, linear and on the ball bearing (the on-ramp)
 - :mod:`rotorlab.floquet` - periodic orbits by shooting, Floquet multipliers, Lyapunov spectrum
 - :mod:`rotorlab.sweeps`, :mod:`rotorlab.regions`, :mod:`rotorlab.cache` - bifurcation sweeps, region tables, the cache
+- :mod:`rotorlab.paper` - the paper's reported results as data, and the rule that compares a sweep with them
 - :mod:`rotorlab.plotting_nonlinear` - figures of the nonlinear instruments
 - :mod:`rotorlab.widgets`, :mod:`rotorlab.explorers_model`, :mod:`rotorlab.explorers_study` - the book's live explorers
+- :mod:`rotorlab.booktables` - the tables and claim checks of the book's study chapters
 """
 __version__ = "0.1.0"
 
