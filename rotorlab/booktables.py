@@ -300,8 +300,15 @@ def side_by_side(name: str, bifs: dict, speed: float = STUDY3_SPEED) -> str:
 
 
 def onset(bif, kinds) -> float:
-    """The smallest value from which every larger value but at most one matches one of the paper's ``kinds``."""
-    ok = np.array([any(paper.MATCHES[k](paper_word(m)) for k in kinds) for m in bif.motion])
+    """The smallest value from which every larger value but at most one matches one of the paper's ``kinds``.
+
+    ``kinds="non-periodic"`` matches every class that is not a period-p motion or VC torus
+    (``indeterminate`` included). Returns ``None`` when no such value exists.
+    """
+    if isinstance(kinds, str) and kinds == "non-periodic":
+        ok = np.array([not paper_word(m).startswith("period-") for m in bif.motion])
+    else:
+        ok = np.array([any(paper.MATCHES[k](paper_word(m)) for k in kinds) for m in bif.motion])
     for i, v in enumerate(bif.values):
         if ok[i] and np.sum(~ok[i:]) <= 1:
             return float(v)
