@@ -45,6 +45,27 @@ The bearing rings are point masses (``x, y``); a shaft element gets the same
 energy densities (``rho A``, ``rho I``, ``rho I_p`` per unit length) integrated
 over its Hermite shape functions.
 
+Any base motion
+---------------
+:func:`general_disc_terms` and :func:`general_point_mass_terms` repeat the
+derivation for a base with any angular velocity ``W(t) = (omega_x, omega_y,
+omega_z)`` in its own axes (``W' = (alpha_x, alpha_y, alpha_z)``, the Euler
+terms of entering or leaving a maneuver), the origin flying at ``V`` along ``z``
+and ``z_d`` measured from the centre of the base's rotation. For a point mass::
+
+    F_h = -m [V omega_y + z_d (alpha_y + omega_x omega_z),
+              -V omega_x - z_d (alpha_x - omega_y omega_z)]
+    C_b = 2 m omega_z [[0, -1], [1, 0]]                      (Coriolis of a roll)
+    K_b = -m [[omega_y^2 + omega_z^2, alpha_z - omega_x omega_y],
+              [-alpha_z - omega_x omega_y, omega_x^2 + omega_z^2]]
+
+A disc adds, on ``theta_x, theta_y``, ``C_b = (J_p - 2 J_d) omega_z [[0, 1], [-1, 0]]``
+and the moments and stiffnesses printed by :func:`general_disc_terms`. With
+``omega_x = omega_z = 0`` and ``W' = 0`` all of it reduces to the level turn above
+(``tests/test_maneuver_general.py`` checks this, and checks the general equations
+against Newton-Euler mechanics in inertial axes). ``C_b`` is non-zero only for a
+roll rate ``omega_z`` about the shaft axis.
+
 Examples
 --------
 >>> F_h, C_b, K_b = disc_terms()
@@ -97,7 +118,7 @@ def _coordinates(names):
     return [sp.Function(n, real=True)(t) for n in names]
 
 
-def linearise(T, coords, potential=0):
+def linearise(T, coords, potential=0, substitutions=()):
     """First-order equations of motion from ``L = T - U``: ``M q'' + C q' + K q = F``.
 
     Each Lagrange equation ``d/dt dL/dq' - dL/dq`` is expanded to first order in
@@ -109,6 +130,9 @@ def linearise(T, coords, potential=0):
         Kinetic energy in the functions ``coords`` of ``t``.
     coords : list of sympy functions of ``t``
     potential : sympy expression, optional
+    substitutions : sequence of (old, new) pairs, optional
+        Applied to each equation before the coordinates are replaced, e.g. the base
+        rates ``omega_x(t) -> omega_x`` and their derivatives ``omega_x'(t) -> alpha_x``.
 
     Returns
     -------
@@ -124,6 +148,8 @@ def linearise(T, coords, potential=0):
     rows = []
     for c in coords:
         eq = L.diff(c.diff(t)).diff(t) - L.diff(c)
+        for old, new in substitutions:
+            eq = eq.subs(old, new)
         # replace q'', q', q by symbols (highest derivative first)
         for k, ck in enumerate(coords):
             eq = eq.subs(ck.diff(t, 2), acc[k]).subs(ck.diff(t), vs[k]).subs(ck, qs[k])
@@ -246,3 +272,91 @@ def numeric(expr, **values):
     if missing:
         raise ValueError(f"numeric needs values for {sorted(missing)}")
     return np.array(expr.subs(subs).evalf(), dtype=float)
+
+
+# ------------------------------------------------------------------ any base motion
+#: Symbols of the general base motion: the base's angular velocity ``W = (omega_x,
+#: omega_y, omega_z)`` in its own axes, its rate of change ``W' = (alpha_x, alpha_y,
+#: alpha_z)`` (the Euler terms), and ``z_d``, the mass's axial station measured from
+#: the centre of the base's rotation.
+omega_x, omega_z = sp.symbols("omega_x omega_z", real=True)
+alpha_x, alpha_y, alpha_z = sp.symbols("alpha_x alpha_y alpha_z", real=True)
+RATES = (omega_x, omega_y, omega_z)
+ACCELERATIONS = (alpha_x, alpha_y, alpha_z)
+
+
+def _base_rates():
+    """``W(t)`` as functions of time, and the substitutions that freeze them to symbols."""
+    W = [sp.Function(f"W_{c}", real=True)(t) for c in "xyz"]
+    subs = [(w.diff(t), a) for w, a in zip(W, ACCELERATIONS)] + list(zip(W, RATES))
+    return sp.Matrix(W), subs
+
+
+def general_absolute_velocity(W, r, r_dot):
+    """``V e_z + W x r + r'`` in base coordinates, ``r`` measured from the centre of rotation."""
+    return sp.Matrix([0, 0, V]) + W.cross(r) + r_dot
+
+
+def general_disc_angular_velocity(W, theta_x, theta_y):
+    """Absolute angular velocity of the disc in its tilted, non-spinning frame, for a base rate ``W``."""
+    Rx, Ry = _rot_x(theta_x), _rot_y(theta_y)
+    ex, ey = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0])
+    w_base = W + theta_x.diff(t) * ex + theta_y.diff(t) * (Rx * ey)
+    return tuple((Rx * Ry).T * w_base + sp.Matrix([0, 0, Omega]))
+
+
+def _general_part(M, C, K, F):
+    still = {**{w: 0 for w in RATES}, **{a: 0 for a in ACCELERATIONS}, V: 0}
+    return tuple((X - X.subs(still)).applyfunc(sp.simplify) for X in (F, C, K))
+
+
+@lru_cache(maxsize=None)
+def general_disc_equations():
+    """Linearised equations of a spinning rigid disc on a base with any angular velocity ``W(t)``.
+
+    The spin ``Omega`` is held relative to the casing; the disc's centre sits at
+    ``(x, y, z_d)`` from the centre of the base's rotation, and the base's origin
+    flies at ``V`` along its ``z`` axis.
+
+    Returns
+    -------
+    (M, C, K, F) : sympy matrices on ``[x, y, theta_x, theta_y]``
+    """
+    W, subs = _base_rates()
+    x, y, tx, ty = _coordinates(["x", "y", "theta_x", "theta_y"])
+    v = general_absolute_velocity(W, sp.Matrix([x, y, z_d]), sp.Matrix([x.diff(t), y.diff(t), 0]))
+    w1, w2, w3 = general_disc_angular_velocity(W, tx, ty)
+    T = m * v.dot(v) / 2 + J_d * (w1**2 + w2**2) / 2 + J_p * w3**2 / 2
+    return linearise(T, [x, y, tx, ty], substitutions=subs)
+
+
+@lru_cache(maxsize=None)
+def general_disc_terms():
+    """Maneuver terms ``(F_h, C_b, K_b)`` of a rigid disc for any base motion.
+
+    Everything that vanishes when the base stands still (``W = W' = 0``, ``V = 0``).
+
+    Examples
+    --------
+    >>> F_h, C_b, K_b = general_disc_terms()
+    >>> C_b[0, 1], C_b[2, 3]           # a roll rate couples x-y and theta_x-theta_y
+    (-2*m*omega_z, omega_z*(-2*J_d + J_p))
+    """
+    return _general_part(*general_disc_equations())
+
+
+@lru_cache(maxsize=None)
+def general_point_mass_terms():
+    """Maneuver terms ``(F_h, C_b, K_b)`` of a point mass on ``[x, y]`` for any base motion.
+
+    Examples
+    --------
+    >>> F_h, C_b, K_b = general_point_mass_terms()
+    >>> F_h.T
+    Matrix([[-m*(V*omega_y + alpha_y*z_d + omega_x*omega_z*z_d), m*(V*omega_x + alpha_x*z_d - omega_y*omega_z*z_d)]])
+    """
+    W, subs = _base_rates()
+    x, y = _coordinates(["x", "y"])
+    r = sp.Matrix([x, y, z_d])
+    v = general_absolute_velocity(W, r, r.diff(t))
+    return _general_part(*linearise(m * v.dot(v) / 2, [x, y], substitutions=subs))

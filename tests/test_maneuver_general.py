@@ -1,0 +1,119 @@
+"""The general base motion (any angular velocity W(t), flight speed V) of rotorlab.maneuver_derivation:
+its level-turn special case, and an independent route: Newton-Euler in an inertial frame, with the
+base's attitude integrated numerically and the kinematics differentiated by finite differences."""
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.integrate import solve_ivp
+
+from rotorlab import maneuver_derivation as md
+
+
+def test_general_terms_reduce_to_the_level_turn():
+    level = {md.omega_x: 0, md.omega_z: 0, md.alpha_x: 0, md.alpha_y: 0, md.alpha_z: 0}
+    for general, turn in ((md.general_disc_terms(), md.disc_terms()),
+                          (md.general_point_mass_terms(), md.point_mass_terms())):
+        for G, T in zip(general, turn):
+            assert (G.subs(level) - T).applyfunc(sp.simplify).is_zero_matrix
+
+
+def _skew(w):
+    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+
+
+def _rot(axis, a):
+    c, s = np.cos(a), np.sin(a)
+    if axis == "x":
+        return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == "y":
+        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def _base_motion(W0, alpha, V, times):
+    """Attitude R(t) (R' = R [W(t)]x, W = W0 + alpha t) and origin O(t) (O' = R V e_z), R(0) = I."""
+    def rhs(t, y):
+        R = y[:9].reshape(3, 3)
+        return np.concatenate([(R @ _skew(W0 + alpha * t)).ravel(), R @ np.array([0.0, 0.0, V])])
+
+    y0 = np.concatenate([np.eye(3).ravel(), np.zeros(3)])
+    out = {}
+    for sign in (1.0, -1.0):
+        ts = times[sign * times >= 0]
+        ts = ts[np.argsort(np.abs(ts))]
+        sol = solve_ivp(rhs, (0.0, ts[-1]), y0, t_eval=ts, method="DOP853", rtol=1e-13, atol=1e-15)
+        for tk, yk in zip(ts, sol.y.T):
+            out[round(tk, 14)] = yk
+    return [out[round(tk, 14)] for tk in times]
+
+
+# 7-point central stencils (sixth order)
+D1 = np.array([-1, 9, -45, 0, 45, -9, 1]) / 60.0
+D2 = np.array([2, -27, 270, -490, 270, -27, 2]) / 180.0
+
+
+def _inertial_lhs(params, q, v, a, h=2e-3):
+    """Generalised inertia forces d/dt dT/dq' - dT/dq of the disc, from Newton-Euler in inertial axes.
+
+    Translation: ``m p''`` projected on the base's x, y (R(0) = I).  Rotation: the rate of the
+    inertial angular momentum, projected on the axes of theta_x (e_x) and theta_y (R_x(theta_x) e_y).
+    """
+    m, Jd, Jp, Om, V, zd = (params[k] for k in ("m", "J_d", "J_p", "Omega", "V", "z_d"))
+    W0, alpha = params["W"], params["alpha"]
+    k7 = np.arange(-3, 4)
+    times = np.arange(-6, 7) * h
+    base = dict(zip(np.round(times, 14), _base_motion(W0, alpha, V, times)))
+
+    def state(tk):
+        y = base[round(tk, 14)]
+        R, O = y[:9].reshape(3, 3), y[9:]
+        c = q + v * tk + a * tk**2 / 2
+        p = O + R @ np.array([c[0], c[1], zd])
+        Q = R @ _rot("x", c[2]) @ _rot("y", c[3]) @ _rot("z", Om * tk)
+        return p, Q
+
+    P = {round(tk, 14): state(tk) for tk in times}
+    p_dd = sum(w * P[round(k * h, 14)][0] for w, k in zip(D2, k7)) / h**2
+    f = m * p_dd[:2]
+
+    def momentum(tk):          # L = Q I w_body, [w_body]x = Q^T Q'
+        Qd = sum(w * P[round(tk + k * h, 14)][1] for w, k in zip(D1, k7)) / h
+        Q = P[round(tk, 14)][1]
+        S = Q.T @ Qd
+        w_body = np.array([S[2, 1], S[0, 2], S[1, 0]])
+        return Q @ (np.diag([Jd, Jd, Jp]) @ w_body)
+
+    Ld = sum(w * momentum(k * h) for w, k in zip(D1, k7)) / h
+    moment = np.array([Ld @ np.array([1.0, 0, 0]), Ld @ (_rot("x", q[2]) @ np.array([0, 1.0, 0]))])
+    return np.concatenate([f, moment])
+
+
+def _symbolic(params):
+    vals = dict(m=params["m"], J_d=params["J_d"], J_p=params["J_p"], Omega=params["Omega"], V=params["V"],
+                z_d=params["z_d"], omega_x=params["W"][0], omega_y=params["W"][1], omega_z=params["W"][2],
+                alpha_x=params["alpha"][0], alpha_y=params["alpha"][1], alpha_z=params["alpha"][2])
+    return [md.numeric(X, **vals) for X in md.general_disc_equations()]
+
+
+@pytest.mark.parametrize("W, alpha", [((0.0, 0.0, 1.0), (0.0, 0.0, 0.0)),          # roll
+                                      ((-0.3, 0.0, 0.0), (0.0, 0.0, 0.0)),         # pull-up
+                                      ((0.4, -0.7, 0.9), (0.5, -0.2, 0.8))])       # all at once, W(t)
+def test_general_disc_equations_match_newton_euler_in_inertial_axes(W, alpha):
+    params = dict(m=15.0, J_d=0.0375, J_p=0.075, Omega=30.0, V=50.0, z_d=0.35,
+                  W=np.array(W, float), alpha=np.array(alpha, float))
+    M, C, K, F = _symbolic(params)
+    zero = np.zeros(4)
+    lhs0 = _inertial_lhs(params, zero, zero, zero)
+    scale = np.abs(F).max() + 1.0
+    assert np.allclose(-lhs0, F.ravel(), rtol=0, atol=1e-7 * scale)
+    eps = 1e-5
+    for name, X in (("q", K), ("v", C), ("a", M)):
+        J = np.zeros((4, 4))
+        for j in range(4):
+            d = np.zeros(4)
+            d[j] = eps
+            args = {"q": zero, "v": zero, "a": zero}
+            plus = dict(args, **{name: d})
+            minus = dict(args, **{name: -d})
+            J[:, j] = (_inertial_lhs(params, **plus) - _inertial_lhs(params, **minus)) / (2 * eps)
+        assert np.allclose(J, X, rtol=0, atol=1e-6 * (np.abs(X).max() + 1.0)), (name, J - X)
