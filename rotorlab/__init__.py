@@ -6,7 +6,7 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.bearing` - the Hertzian ball bearing
 - :mod:`rotorlab.assembly` - the global matrices and the DOF map
 - :mod:`rotorlab.presets` - the paper's rotors
-- :mod:`rotorlab.maneuver_derivation`, :mod:`rotorlab.loads` - unbalance, gravity and maneuver loads
+- :mod:`rotorlab.maneuver_derivation`, :mod:`rotorlab.maneuvers`, :mod:`rotorlab.loads` - maneuvers, unbalance, gravity and maneuver loads
 - :mod:`rotorlab.equilibrium` - static equilibrium on the ball bearings
 - :mod:`rotorlab.newmark`, :mod:`rotorlab.newmark_fast`, :mod:`rotorlab.simulate` - Newmark-beta time integration
 - :mod:`rotorlab.response` - the time response and the state to continue from
@@ -27,6 +27,7 @@ from .elements import BearingRing, Disc, LinearBearing, ShaftElement
 from .presets import paper_rotor, preset_parameters
 from .loads import (EquationsOfMotion, equations_of_motion, flight_speed, maneuver_load, maneuver_matrices,
                     unbalance_vectors)
+from .maneuvers import Maneuver, ManeuverTerms, entering_turn, level_turn, maneuver_terms, pull_up, roll
 from .response import State, TimeResponse
 from .equilibrium import ConvergenceError, Equilibrium, static_equilibrium
 from .simulate import min_steps_per_rev, simulate

@@ -117,3 +117,63 @@ def test_general_disc_equations_match_newton_euler_in_inertial_axes(W, alpha):
             minus = dict(args, **{name: -d})
             J[:, j] = (_inertial_lhs(params, **plus) - _inertial_lhs(params, **minus)) / (2 * eps)
         assert np.allclose(J, X, rtol=0, atol=1e-6 * (np.abs(X).max() + 1.0)), (name, J - X)
+
+
+# ------------------------------------------------------------ rl.Maneuver and rl.maneuver_terms
+import rotorlab as rl  # noqa: E402
+from rotorlab import maneuvers as mv  # noqa: E402
+from rotorlab.loads import maneuver_load, maneuver_matrices  # noqa: E402
+
+
+@pytest.mark.parametrize("W, dW, z, V", [((0.4, -0.7, 0.9), (0.5, -0.2, 0.8), 0.35, 50.0),
+                                         ((0.0, 0.0, 1.0), (0.0, 0.0, 0.0), -0.2, 0.0)])
+def test_closed_forms_equal_the_general_derivation(W, dW, z, V):
+    vals = dict(m=15.0, J_d=0.0375, J_p=0.075, Omega=800.0, V=V, z_d=z, omega_x=W[0], omega_y=W[1],
+                omega_z=W[2], alpha_x=dW[0], alpha_y=dW[1], alpha_z=dW[2])
+    F, C, K = (md.numeric(X, **vals) for X in md.general_disc_terms())
+    f_t, C_t, K_t = mv.point_mass_terms(15.0, z, W, dW, V)
+    f_r, C_r, K_r = mv.disc_rotation_terms(0.0375, 0.075, 800.0, W, dW)
+    assert np.allclose(F.ravel(), np.concatenate([f_t, f_r]), rtol=1e-13, atol=1e-12)
+    for X, (A, B) in ((C, (C_t, C_r)), (K, (K_t, K_r))):
+        assert np.allclose(X[:2, :2], A, rtol=1e-13, atol=1e-12)
+        assert np.allclose(X[2:, 2:], B, rtol=1e-13, atol=1e-12)
+        assert np.all(X[:2, 2:] == 0) and np.all(X[2:, :2] == 0)
+
+
+@pytest.mark.parametrize("H, yaw", [(1.0, 0.05), (-0.7, 0.2), (0.0, 0.05)])
+def test_level_turn_terms_equal_the_loads_module(H, yaw):
+    rotor = rl.paper_rotor("table3")
+    terms = rl.maneuver_terms(rotor, rl.level_turn(H, yaw_rate=yaw, gravity=rotor.gravity), 1000.0)
+    w = yaw if H != 0 else 0.0
+    C_b, K_b = maneuver_matrices(rotor, w)
+    assert np.allclose(terms.force, maneuver_load(rotor, H, 1000.0, w), rtol=1e-13, atol=1e-12)
+    assert np.allclose(terms.stiffness, K_b, rtol=1e-13, atol=1e-15)
+    assert np.array_equal(terms.damping, C_b)
+
+
+def test_pull_up_loads_along_gravity_and_roll_has_skew_damping():
+    rotor = rl.paper_rotor("table3")
+    up = rl.maneuver_terms(rotor, rl.pull_up(2.0, pitch_rate=0.05), 1000.0)
+    g = rotor.gravity_vector()
+    loaded = g != 0
+    # the weight of the discs and rings is -m g along y: the pull-up adds -m H g, i.e. H times the weight
+    assert np.allclose(up.force[loaded], 2.0 * g[loaded], rtol=1e-12)
+    C = rl.maneuver_terms(rotor, rl.roll(1.0), 1000.0).damping
+    assert np.allclose(C, -C.T) and np.abs(C).max() > 0
+
+
+def test_entering_turn_rates_and_bad_input():
+    m = rl.entering_turn(1.0, yaw_rate=0.05, ramp_time=0.5)
+    # W' is the derivative of W (central difference), and W reaches the final rate at the ramp's end
+    for t in (0.1, 0.25, 0.4):
+        h = 1e-6
+        dW = (m.rates(t + h)[0] - m.rates(t - h)[0]) / (2 * h)
+        assert np.allclose(dW, m.rates(t)[1], rtol=1e-7, atol=1e-12)
+    assert np.allclose(m.rates(0.5)[0], (0.0, 0.05, 0.0)) and not m.is_steady
+    assert m.frozen(1.0) .is_steady and np.isclose(m.load_factor, 1.0)
+    with pytest.raises(ValueError, match="angular_velocity"):
+        rl.Maneuver(angular_velocity=(0.0, 1.0))
+    with pytest.raises(ValueError, match="ramp_time"):
+        rl.entering_turn(1.0, ramp_time=0.0)
+    with pytest.raises(ValueError, match="pitch_rate"):
+        rl.pull_up(1.0, pitch_rate=0.0)
