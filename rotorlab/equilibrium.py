@@ -63,6 +63,7 @@ class Equilibrium:
     iterations: int
     residual: float
     contact_forces: dict
+    maneuver: object = None
 
     def displacement(self, part: str, direction: str = "x") -> float:
         """Static displacement of ``part`` in ``direction`` (m or rad)."""
@@ -158,7 +159,7 @@ def check_displacement(eom, q, when: str = ""):
 
 
 def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: float = None,
-                       cage_angle: float = 0.0, maneuver_on_shaft: bool = False) -> Equilibrium:
+                       cage_angle: float = 0.0, maneuver_on_shaft: bool = False, maneuver=None) -> Equilibrium:
     """Static equilibrium of the rotor under gravity and the maneuver load.
 
     Parameters
@@ -175,6 +176,9 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
         Angle of ball 1 of each bearing, rad (held fixed).
     maneuver_on_shaft : bool
         Apply the maneuver load to the shaft elements too (default off, as the paper).
+    maneuver : rotorlab.Maneuver, optional
+        Any steady base motion (:mod:`rotorlab.maneuvers`) in place of ``H``/``yaw_rate``
+        (``rl.level_turn(H, yaw_rate)`` is what ``H`` means).
 
     Returns
     -------
@@ -197,7 +201,10 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
     _checks.flag("maneuver_on_shaft", maneuver_on_shaft)
     _checks.plausible("H", H)
     speed = _checks.plausible("speed", speed)
-    eom = equations_of_motion(rotor, speed, H, yaw_rate, maneuver_on_shaft)
+    if maneuver is not None and not maneuver.is_steady:
+        raise ValueError("maneuver must be steady for a static equilibrium (ramp_time == 0); "
+                         "use maneuver.frozen(t)")
+    eom = equations_of_motion(rotor, speed, H, yaw_rate, maneuver_on_shaft, maneuver=maneuver)
     K, f = eom.K, eom.f_static
     force_scale = max(np.max(np.abs(f)), 1.0)
     if not eom.contacts:
@@ -244,4 +251,4 @@ def _result(eom, q, cage_angle, iterations, residual):
     q.flags.writeable = False
     return Equilibrium(q=q, rotor=eom.rotor, H=eom.H, speed=eom.speed, yaw_rate=eom.yaw_rate,
                        cage_angle=cage_angle, iterations=iterations, residual=residual,
-                       contact_forces=forces)
+                       contact_forces=forces, maneuver=eom.maneuver)

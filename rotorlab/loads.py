@@ -229,6 +229,7 @@ class EquationsOfMotion:
     unbalance_cos: np.ndarray
     unbalance_sin: np.ndarray
     contacts: tuple
+    maneuver: object = None
 
     @property
     def n_dof(self) -> int:
@@ -272,7 +273,7 @@ class EquationsOfMotion:
 
 
 def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = None,
-                        maneuver_on_shaft: bool = False) -> EquationsOfMotion:
+                        maneuver_on_shaft: bool = False, maneuver=None) -> EquationsOfMotion:
     """Assemble the matrices and loads of the rotor at spin speed ``speed`` and load factor ``H``.
 
     Parameters
@@ -286,6 +287,9 @@ def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = N
         ``omega_y``, rad/s; default ``rotor.yaw_rate``, or 0 when ``H = 0`` (straight flight).
     maneuver_on_shaft : bool
         Apply the maneuver terms to the shaft elements too (default off, as the paper).
+    maneuver : rotorlab.Maneuver, optional
+        Any base motion (:mod:`rotorlab.maneuvers`), in place of ``H`` and ``yaw_rate``
+        (which must then keep their defaults); its terms at ``t = 0``.
 
     Examples
     --------
@@ -296,9 +300,19 @@ def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = N
     """
     speed = _checks.non_negative("speed", speed, "rad/s")
     H = _checks.finite("H", H)
-    w = _yaw(rotor, yaw_rate, H)
-    V = flight_speed(H, w, rotor.gravity)
-    C_b, K_b = maneuver_matrices(rotor, w, maneuver_on_shaft)
+    if maneuver is not None:
+        from .maneuvers import maneuver_terms
+        if H != 0.0 or yaw_rate is not None or maneuver_on_shaft:
+            raise ValueError("give the maneuver either as maneuver=... or by H/yaw_rate/maneuver_on_shaft, "
+                             "not both")
+        terms = maneuver_terms(rotor, maneuver, speed)
+        C_b, K_b, F_h = terms.damping, terms.stiffness, terms.force
+        H, w, V = maneuver.load_factor, maneuver.angular_velocity[1], maneuver.flight_speed
+    else:
+        w = _yaw(rotor, yaw_rate, H)
+        V = flight_speed(H, w, rotor.gravity)
+        C_b, K_b = maneuver_matrices(rotor, w, maneuver_on_shaft)
+        F_h = maneuver_load(rotor, H, speed, w, maneuver_on_shaft)
     u_c, u_s = unbalance_vectors(rotor, speed)
     contacts = tuple(
         BearingContact(b.name, (rotor.dofs.index(b.name, "x"), rotor.dofs.index(b.name, "y")),
@@ -308,5 +322,5 @@ def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = N
     return EquationsOfMotion(
         rotor=rotor, speed=speed, H=H, yaw_rate=w, flight_speed=V,
         M=rotor.M.copy(), C=rotor.damping_matrix(speed) + C_b, K=rotor.K + K_b,
-        f_static=rotor.gravity_vector() + maneuver_load(rotor, H, speed, w, maneuver_on_shaft),
-        unbalance_cos=u_c, unbalance_sin=u_s, contacts=contacts)
+        f_static=rotor.gravity_vector() + F_h,
+        unbalance_cos=u_c, unbalance_sin=u_s, contacts=contacts, maneuver=maneuver)

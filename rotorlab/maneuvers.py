@@ -83,6 +83,9 @@ class Maneuver:
         One of ``KINDS``; set by the constructors, used for :attr:`load_factor` and labels.
     gravity : float
         ``g`` used in :attr:`load_factor`, m/s^2.
+    angular_acceleration : (float, float, float)
+        ``W'`` held with a steady ``W``, rad/s^2: the snapshot :meth:`frozen` takes of a
+        ramp, so that a piecewise-constant run keeps the Euler terms. Default zero.
 
     Examples
     --------
@@ -97,6 +100,7 @@ class Maneuver:
     ramp_time: float = 0.0
     kind: str = "custom"
     gravity: float = GRAVITY
+    angular_acceleration: tuple = (0.0, 0.0, 0.0)
 
     def __post_init__(self):
         object.__setattr__(self, "angular_velocity", _vector("angular_velocity", self.angular_velocity))
@@ -106,6 +110,10 @@ class Maneuver:
         object.__setattr__(self, "ramp_time", _checks.non_negative("ramp_time", self.ramp_time, "s"))
         _checks.choice("kind", self.kind, set(KINDS))
         object.__setattr__(self, "gravity", _checks.positive("gravity", self.gravity, "m/s^2"))
+        object.__setattr__(self, "angular_acceleration",
+                           _vector("angular_acceleration", self.angular_acceleration))
+        if self.ramp_time > 0 and any(self.angular_acceleration):
+            raise ValueError("angular_acceleration must be zero when ramp_time > 0 (the ramp sets W'(t))")
 
     @property
     def is_steady(self) -> bool:
@@ -115,7 +123,9 @@ class Maneuver:
     def rates(self, t: float = 0.0):
         """``(W(t), W'(t))``, rad/s and rad/s^2, as numpy 3-vectors."""
         W = np.array(self.angular_velocity)
-        if self.is_steady or t >= self.ramp_time:
+        if self.is_steady:
+            return W, np.array(self.angular_acceleration)
+        if t >= self.ramp_time:
             return W, np.zeros(3)
         if t <= 0.0:
             return np.zeros(3), np.zeros(3)
@@ -139,10 +149,13 @@ class Maneuver:
         return float(np.linalg.norm(np.cross(self.angular_velocity, [0.0, 0.0, self.flight_speed]))
                      / self.gravity)
 
-    def frozen(self, t: float) -> "Maneuver":
-        """The steady maneuver with the rates of time ``t`` (the Euler terms are dropped)."""
-        W, _ = self.rates(t)
-        return Maneuver(tuple(W), self.flight_speed, self.rotation_centre_z, 0.0, "custom", self.gravity)
+    def frozen(self, t: float, euler: bool = True) -> "Maneuver":
+        """The steady maneuver with the rates ``W(t)`` (and ``W'(t)`` if ``euler``) of time ``t``."""
+        W, dW = self.rates(t)
+        dW = dW if euler else np.zeros(3)
+        kind = "level_turn" if self.kind == "entering_turn" else self.kind
+        return Maneuver(tuple(W), self.flight_speed, self.rotation_centre_z, 0.0, kind, self.gravity,
+                        tuple(dW))
 
 
 def _speed_for(H, rate, gravity, rate_name):

@@ -89,6 +89,8 @@ class TimeResponse:
     solver : str
     wall_time : float
         Seconds spent in the integrator.
+    maneuver : rotorlab.Maneuver or None
+        The base motion, when the run was given one (``None``: ``H`` and ``yaw_rate`` say it).
     """
 
     t: np.ndarray
@@ -113,6 +115,7 @@ class TimeResponse:
     wall_time: float = 0.0
     beta: float = 0.25
     gamma: float = 0.5
+    maneuver: object = None
     _column: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self):

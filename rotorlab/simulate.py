@@ -89,7 +89,7 @@ def _check_record_size(revolutions, discard, steps_per_rev, decimate, n_dofs):
 def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discard: int = 200,
              steps_per_rev: int = 256, solver: str = "fast", yaw_rate: float = None,
              initial_state: State = None, record=None, decimate: int = 1, beta: float = 0.25,
-             gamma: float = 0.5, maneuver_on_shaft: bool = False) -> TimeResponse:
+             gamma: float = 0.5, maneuver_on_shaft: bool = False, maneuver=None) -> TimeResponse:
     """Integrate the rotor's equations of motion at a constant spin speed.
 
     Parameters
@@ -126,6 +126,12 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
         Newmark parameters (default: average acceleration).
     maneuver_on_shaft : bool
         Apply the maneuver terms to the shaft too (default off, as the paper).
+    maneuver : rotorlab.Maneuver, optional
+        Any base motion (:mod:`rotorlab.maneuvers`) in place of ``H``/``yaw_rate``;
+        ``H=h`` is shorthand for ``maneuver=rl.level_turn(h, rotor.yaw_rate)``. A
+        time-varying one (``ramp_time > 0``) runs revolution by revolution with the
+        rates and Euler terms of each revolution's midpoint held over it
+        (:func:`rotorlab.transient.simulate_transient`).
 
     Returns
     -------
@@ -143,6 +149,11 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
         ``steps_per_rev`` to try).
     """
     _checks.rotor("rotor", rotor)
+    if maneuver is not None and not getattr(maneuver, "is_steady", True):
+        from .transient import simulate_transient
+        return simulate_transient(rotor, speed, maneuver, revolutions=revolutions, discard=discard,
+                                  steps_per_rev=steps_per_rev, solver=solver, initial_state=initial_state,
+                                  record=record, decimate=decimate, beta=beta, gamma=gamma)
     speed = _checks.positive("speed", speed, "rad/s")
     speed = _checks.plausible("speed", speed)
     H = _checks.plausible("H", H)
@@ -158,9 +169,11 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     parts, dofs = _record_dofs(rotor, record)
     _check_record_size(revolutions, discard, steps_per_rev, decimate, len(dofs))
 
-    eom = equations_of_motion(rotor, speed, H, yaw_rate, maneuver_on_shaft)
+    eom = equations_of_motion(rotor, speed, H, yaw_rate, maneuver_on_shaft, maneuver=maneuver)
     nb = len(eom.contacts)
-    if initial_state is None:
+    if initial_state is None and maneuver is not None:
+        initial_state = static_equilibrium(rotor, speed=speed, maneuver=maneuver).state
+    elif initial_state is None:
         initial_state = static_equilibrium(rotor, H, speed, eom.yaw_rate, 0.0, maneuver_on_shaft).state
     if not isinstance(initial_state, State):
         raise ValueError("initial_state must be a rotorlab State or None, "
@@ -198,9 +211,9 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
         cage_end = cage_end[0]
     t = dt * (plan.start + decimate * np.arange(plan.n_record))
     return TimeResponse(
-        t=t, speed=speed, H=H, yaw_rate=eom.yaw_rate, steps_per_rev=steps_per_rev,
+        t=t, speed=speed, H=eom.H, yaw_rate=eom.yaw_rate, steps_per_rev=steps_per_rev,
         revolutions=revolutions, discard=discard, decimate=decimate, rotor=rotor, parts=parts,
         dof_indices=dofs, q_record=out.q_record, v_record=out.v_record, q_per_rev=out.q_per_rev,
         v_per_rev=out.v_per_rev, final_state=State(out.q, out.v, cage_end),
         n_newton_max=out.newton_max, n_newton_mean=out.newton_mean, solver=solver, wall_time=wall,
-        beta=beta, gamma=gamma)
+        beta=beta, gamma=gamma, maneuver=maneuver)

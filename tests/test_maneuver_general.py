@@ -177,3 +177,41 @@ def test_entering_turn_rates_and_bad_input():
         rl.entering_turn(1.0, ramp_time=0.0)
     with pytest.raises(ValueError, match="pitch_rate"):
         rl.pull_up(1.0, pitch_rate=0.0)
+
+
+# ------------------------------------------------------------ the solvers take a maneuver
+def test_H_is_shorthand_for_a_level_turn_in_every_solver():
+    rotor = rl.paper_rotor("table3")
+    turn = rl.level_turn(1.0, yaw_rate=rotor.yaw_rate, gravity=rotor.gravity)
+    a = rl.static_equilibrium(rotor, H=1.0, speed=1000.0)
+    b = rl.static_equilibrium(rotor, speed=1000.0, maneuver=turn)
+    assert np.allclose(a.q, b.q, rtol=1e-12, atol=1e-15) and b.maneuver is turn
+    r1 = rl.simulate(rotor, 1000.0, H=1.0, revolutions=4, discard=2)
+    r2 = rl.simulate(rotor, 1000.0, maneuver=turn, revolutions=4, discard=2)
+    assert np.allclose(r1.q_record, r2.q_record, rtol=1e-12, atol=1e-15)
+    assert r2.maneuver is turn and r2.H == pytest.approx(1.0) and r2.yaw_rate == rotor.yaw_rate
+    with pytest.raises(ValueError, match="either"):
+        rl.simulate(rotor, 1000.0, H=1.0, maneuver=turn, revolutions=2, discard=0)
+
+
+def test_pull_up_equilibrium_adds_H_times_the_weight_to_the_bearings():
+    # load along gravity: the bearing forces of a pull-up at H are (1 + H) times those of level flight
+    rotor = rl.paper_rotor("table3")
+    level = rl.static_equilibrium(rotor, speed=0.0)
+    up = rl.static_equilibrium(rotor, speed=0.0, maneuver=rl.pull_up(1.0, pitch_rate=0.05,
+                                                                      gravity=rotor.gravity))
+    for name, (fx, fy) in level.contact_forces.items():
+        ux, uy = up.contact_forces[name]
+        # K_b of the pitch (-m omega_x^2 on y) is 1e-3 of the ring mass: the load doubles to 1e-5
+        assert uy == pytest.approx(2.0 * fy, rel=1e-5) and abs(ux) < 1e-9 * abs(uy)
+
+
+def test_a_steady_maneuver_run_in_chunks_equals_one_run():
+    from rotorlab.transient import simulate_transient
+    rotor = rl.paper_rotor("table3")
+    turn = rl.level_turn(1.0, gravity=rotor.gravity)
+    whole = rl.simulate(rotor, 1000.0, maneuver=turn, revolutions=5, discard=2)
+    parts = simulate_transient(rotor, 1000.0, turn, revolutions=5, discard=2)
+    assert np.allclose(whole.t, parts.t, rtol=1e-12)
+    assert np.allclose(whole.q_record, parts.q_record, rtol=1e-9, atol=1e-14)
+    assert np.allclose(whole.q_per_rev, parts.q_per_rev, rtol=1e-9, atol=1e-14)
