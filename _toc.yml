@@ -14,6 +14,7 @@ parts:
       - file: book/assembly
       - file: book/modal_verification
       - file: book/maneuver
+      - file: book/other_maneuvers
   - caption: Solving and reading the motion
     numbered: true
     chapters:
