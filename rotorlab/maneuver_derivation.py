@@ -130,8 +130,8 @@ def linearise(T, coords, potential=0, substitutions=()):
         Kinetic energy in the functions ``coords`` of ``t``.
     coords : list of sympy functions of ``t``
     potential : sympy expression, optional
-    substitutions : sequence of (old, new) pairs, optional
-        Applied to each equation before the coordinates are replaced, e.g. the base
+    substitutions : sequence, optional
+        Pairs ``(old, new)`` applied to each equation before the coordinates are replaced, e.g. the base
         rates ``omega_x(t) -> omega_x`` and their derivatives ``omega_x'(t) -> alpha_x``.
 
     Returns
