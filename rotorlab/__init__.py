@@ -31,6 +31,7 @@ from .maneuvers import Maneuver, ManeuverTerms, entering_turn, level_turn, maneu
 from .response import State, TimeResponse
 from .equilibrium import ConvergenceError, Equilibrium, static_equilibrium
 from .simulate import min_steps_per_rev, simulate
+from .operating_point import OperatingPoint
 
 from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, critical_speeds, modal,
                     unbalance_response)

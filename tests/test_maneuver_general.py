@@ -215,3 +215,21 @@ def test_a_steady_maneuver_run_in_chunks_equals_one_run():
     assert np.allclose(whole.t, parts.t, rtol=1e-12)
     assert np.allclose(whole.q_record, parts.q_record, rtol=1e-9, atol=1e-14)
     assert np.allclose(whole.q_per_rev, parts.q_per_rev, rtol=1e-9, atol=1e-14)
+
+
+def test_operating_point_round_trips_through_a_run_and_validates_once():
+    rotor = rl.paper_rotor("table3")
+    for op in (rl.OperatingPoint(rotor, 1000.0, rl.roll(1.0), steps_per_rev=128, beta=0.3, gamma=0.55),
+               rl.OperatingPoint(rotor, 900.0, rl.entering_turn(1.0, 0.05, ramp_time=0.01)),
+               rl.OperatingPoint.level_turn(rotor, 1000.0, H=0.4)):
+        resp = op.simulate(revolutions=3, discard=1)
+        assert rl.OperatingPoint.from_response(resp) == op
+    # an H run of today reads back as the level turn it is
+    resp = rl.simulate(rotor, 1000.0, H=0.4, revolutions=3, discard=1)
+    assert rl.OperatingPoint.from_response(resp).maneuver == rl.level_turn(0.4, rotor.yaw_rate, gravity=rotor.gravity)
+    with pytest.raises(ValueError, match="steps_per_rev"):
+        rl.OperatingPoint(rotor, 1000.0, steps_per_rev=4)
+    with pytest.raises(ValueError, match="speed"):
+        rl.OperatingPoint(rotor, -1.0)
+    with pytest.raises(ValueError, match="operating point"):
+        rl.OperatingPoint(rotor, 1000.0).simulate(revolutions=2, discard=0, H=1.0)
