@@ -233,3 +233,29 @@ def test_operating_point_round_trips_through_a_run_and_validates_once():
         rl.OperatingPoint(rotor, -1.0)
     with pytest.raises(ValueError, match="operating point"):
         rl.OperatingPoint(rotor, 1000.0).simulate(revolutions=2, discard=0, H=1.0)
+
+
+def test_revolution_by_revolution_run_converges_to_a_continuous_ramp():
+    """Oracle: the linear rotor under the continuously varying W(t), integrated by scipy's Radau."""
+    from rotorlab.transient import simulate_transient
+    rotor, speed, revolutions = rl.paper_rotor("table1"), 1000.0, 16
+    entry = rl.entering_turn(2.0, 0.05, ramp_time=0.05)        # a fast entry: 8 revolutions
+    eom = rl.equations_of_motion(rotor, speed)
+    n, M_inv = eom.n_dof, np.linalg.inv(eom.M)
+
+    def rhs(t, y):
+        terms = rl.maneuver_terms(rotor, entry, speed, t)
+        q, v = y[:n], y[n:]
+        f = eom.external_force(t) + terms.force - (eom.C + terms.damping) @ v - (eom.K + terms.stiffness) @ q
+        return np.concatenate([v, M_inv @ f])
+
+    q0 = rl.static_equilibrium(rotor, speed=speed, maneuver=entry.frozen(0.0)).q
+    runs = {c: simulate_transient(rotor, speed, entry, revolutions=revolutions, chunk_revolutions=c)
+            for c in (1, 2, 4)}
+    t = runs[1].t[::16]
+    ref = solve_ivp(rhs, (0.0, t[-1]), np.concatenate([q0, np.zeros(n)]), method="Radau", rtol=1e-8,
+                    atol=1e-12, t_eval=t).y[rotor.dofs.index("disc1", "x")]
+    k = list(runs[1].dof_indices).index(rotor.dofs.index("disc1", "x"))
+    err = {c: np.abs(r.q_record[::16, k] - ref).max() for c, r in runs.items()}
+    assert err[1] < 0.02 * np.abs(ref).max()
+    assert err[2] > 4 * err[1] and err[4] > 4 * err[2]        # converges as the hold gets shorter
