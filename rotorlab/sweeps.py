@@ -115,11 +115,15 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     lists, motions, state = {}, {p: [] for p in parts}, None
     cap = settings.get("max_extension", 0)
     for v in values:
-        rot = rotor if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
+        rot = rotor if parameter in _LOAD_CASE else rotor.with_parameter(parameter, v)
         speed = v if parameter == "speed" else settings["speed"]
         H = v if parameter == "H" else settings["H"]
         run = dict(H=H, revolutions=settings["revolutions"], discard=settings["discard"],
                    steps_per_rev=settings["steps_per_rev"], solver=settings["solver"], record=list(parts))
+        if "maneuver" in settings:      # a maneuver other than the rotor's level turn
+            run.pop("H")
+            run["maneuver"] = _maneuver(settings["maneuver"], H, v if parameter in _RATES else settings["rate"],
+                                        rot.gravity)
         try:
             resp = simulate(rot, speed, initial_state=state, **run)
             verdicts = {p: classify_response(resp, p, directions, lyapunov=settings["lyapunov"]) for p in parts}
@@ -142,6 +146,17 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     arrays.update({k: np.array(v) for k, v in lists.items()})
     arrays["orders"] = orders
     return arrays, motions
+
+
+#: Sweep parameters that change the load case, not the rotor.
+_RATES = ("yaw_rate", "pitch_rate")
+_LOAD_CASE = ("speed", "H") + _RATES
+
+
+def _maneuver(kind, H, rate, gravity):
+    """The :class:`rotorlab.Maneuver` of a sweep value: ``kind`` is "level_turn" or "pull_up"."""
+    from .maneuvers import level_turn, pull_up
+    return (pull_up if kind == "pull_up" else level_turn)(H, rate, gravity=gravity)
 
 
 def _die_with_parent(parent_pid: int):
@@ -252,15 +267,17 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
                 steps_per_rev: int = 256, speed: float = None, parts=("disc1",), directions=("x", "y"),
                 sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
                 solver: str = "fast", max_order: float = 5.0, lyapunov: bool = False,
-                max_extension: int = MAX_EXTENSION) -> "Bifurcation":
+                max_extension: int = MAX_EXTENSION, maneuver: str = "level_turn",
+                rate: float = None) -> "Bifurcation":
     """Bifurcation sweep over one parameter, with continuation, parallel chunks and a cache.
 
     Parameters
     ----------
     rotor : Rotor
     parameter : str
-        ``"speed"`` (rad/s), ``"H"``, or a name of :attr:`rotorlab.Rotor.PARAMETERS`
-        (``"contact_stiffness"``, ``"clearance"``, ``"n_balls"``, ...).
+        ``"speed"`` (rad/s), ``"H"``, ``"yaw_rate"`` (with ``maneuver="level_turn"``),
+        ``"pitch_rate"`` (with ``maneuver="pull_up"``), rad/s, or a name of
+        :attr:`rotorlab.Rotor.PARAMETERS` (``"contact_stiffness"``, ``"clearance"``, ``"n_balls"``, ...).
     values : array_like
         Distinct values of the parameter (any order; they are sorted).
     H : float
@@ -293,14 +310,24 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         settling (``MotionClass.transient``), in steps of ``revolutions`` (>= 0; default
         :data:`MAX_EXTENSION`; 0 turns the extension off). A value still unsettled at
         the cap keeps its last verdict, typically ``"unsettled"``.
+    maneuver : {"level_turn", "pull_up"}
+        The load case of ``H`` (:mod:`rotorlab.maneuvers`); the level turn with the rotor's
+        yaw rate is what ``H`` has always meant.
+    rate : float, optional
+        Yaw rate of the turn or pitch rate of the pull-up, rad/s (default: the rotor's
+        ``yaw_rate``), unless it is the swept parameter.
 
     Returns
     -------
     Bifurcation
     """
     _checks.rotor("rotor", rotor, needs=("with_parameter",))
-    names = {"speed", "H"} | set(getattr(rotor, "PARAMETERS", {}))
+    names = set(_LOAD_CASE) | set(getattr(rotor, "PARAMETERS", {}))
     _checks.choice("parameter", parameter, names)
+    _checks.choice("maneuver", maneuver, {"level_turn", "pull_up"})
+    if parameter in _RATES and parameter != {"level_turn": "yaw_rate", "pull_up": "pitch_rate"}[maneuver]:
+        raise ValueError(f"parameter {parameter!r} needs maneuver="
+                         f"{'pull_up' if parameter == 'pitch_rate' else 'level_turn'!r}, got {maneuver!r}")
     vals = _checks.finite_array("values", values, ndim=1)
     if vals.size == 0 or np.unique(vals).size != vals.size:
         raise ValueError("values must be a non-empty sequence of distinct numbers")
@@ -313,7 +340,10 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
     for v in vals.tolist():              # every value checked before any is computed
         try:
-            _checks.plausible(parameter, v) if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
+            if parameter in _RATES:
+                _maneuver(maneuver, H, v, 9.8)
+            else:
+                _checks.plausible(parameter, v) if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
         except ValueError as exc:
             raise ValueError(f"values: {parameter} = {v!r} is not allowed: {exc}") from None
     settings = dict(
@@ -325,6 +355,12 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         max_order=_checks.positive("max_order", max_order),
         lyapunov=_checks.flag("lyapunov", lyapunov),
         max_extension=_checks.integer("max_extension", max_extension, minimum=0))
+    if maneuver != "level_turn" or rate is not None or parameter in _RATES:   # else the cache key of today
+        settings["maneuver"] = maneuver
+        settings["rate"] = None if parameter in _RATES else _checks.finite(
+            "rate", rotor.yaw_rate if rate is None else rate)
+        if parameter not in _RATES:
+            _maneuver(maneuver, 1.0, settings["rate"], 9.8)        # checks the rate
     progress = _checks.flag("progress", progress)
     settings["discard"] = _checks.integer("discard", discard, minimum=0)
     if settings["discard"] > settings["revolutions"] - 16:

@@ -259,3 +259,23 @@ def test_revolution_by_revolution_run_converges_to_a_continuous_ramp():
     err = {c: np.abs(r.q_record[::16, k] - ref).max() for c, r in runs.items()}
     assert err[1] < 0.02 * np.abs(ref).max()
     assert err[2] > 4 * err[1] and err[4] > 4 * err[2]        # converges as the hold gets shorter
+
+
+def test_bifurcation_sweeps_a_pull_ups_pitch_rate_as_the_runs_it_is_made_of():
+    rotor = rl.paper_rotor("table3")
+    rates = [0.05, 0.1]
+    bif = rl.bifurcation(rotor, "pitch_rate", rates, H=1.0, maneuver="pull_up", speed=1000.0,
+                         revolutions=40, discard=20, n_jobs=1, chunk_size=2, cache=False, progress=False,
+                         max_extension=0)
+    state = None
+    for k, w in enumerate(rates):       # the same continuation, run by hand
+        resp = rl.simulate(rotor, 1000.0, maneuver=rl.pull_up(1.0, w, gravity=rotor.gravity), revolutions=40,
+                           discard=20, initial_state=state, record=["disc1"])
+        state = resp.final_state
+        assert np.allclose(bif.points["disc1"]["y"][k], resp.poincare("disc1", ("y",))[:, 0], rtol=1e-12)
+    # H keeps meaning the rotor's level turn, and a rate parameter needs its maneuver
+    with pytest.raises(ValueError, match="pull_up"):
+        rl.bifurcation(rotor, "pitch_rate", rates, H=1.0, speed=1000.0, cache=False, progress=False)
+    with pytest.raises(ValueError, match="pitch_rate"):
+        rl.bifurcation(rotor, "pitch_rate", [0.0, 0.1], H=1.0, maneuver="pull_up", speed=1000.0,
+                       cache=False, progress=False)
