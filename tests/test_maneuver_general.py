@@ -279,3 +279,24 @@ def test_bifurcation_sweeps_a_pull_ups_pitch_rate_as_the_runs_it_is_made_of():
     with pytest.raises(ValueError, match="pitch_rate"):
         rl.bifurcation(rotor, "pitch_rate", [0.0, 0.1], H=1.0, maneuver="pull_up", speed=1000.0,
                        cache=False, progress=False)
+
+
+def test_lyapunov_verdict_reruns_the_maneuver_of_the_response():
+    rotor = rl.paper_rotor("table3")
+    up = rl.pull_up(1.0, 0.05, gravity=rotor.gravity)
+    resp = rl.simulate(rotor, 1000.0, maneuver=up, revolutions=60, discard=20, beta=0.3, gamma=0.55)
+    seen = []
+    import rotorlab.classify_rotor as cr
+    original = cr.rotor_lyapunov
+
+    def spy(*args, **kw):
+        seen.append(kw)
+        return original(*args, **kw)
+
+    cr.rotor_lyapunov = spy
+    try:
+        rl.classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=10)
+    finally:
+        cr.rotor_lyapunov = original
+    assert seen     # not periodic at 1000 rad/s: the verdict asks for the exponent
+    assert all(kw["maneuver"] is up and kw["beta"] == 0.3 and kw["gamma"] == 0.55 for kw in seen)
