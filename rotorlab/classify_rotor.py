@@ -435,10 +435,10 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
         m = getattr(resp, "maneuver", None)        # the load case of the run, nothing dropped
         load = dict(H=resp.H, yaw_rate=resp.yaw_rate) if m is None else \
             dict(maneuver=m if m.is_steady else m.frozen(float("inf")))
+        load.update({k: getattr(resp, k) for k in ("beta", "gamma") if hasattr(resp, k)})
         estimates = [rotor_lyapunov(resp.rotor, resp.speed, revolutions=n_rev, discard=1,
                                     steps_per_rev=resp.steps_per_rev, initial_state=resp.final_state,
-                                    solver=resp.solver, beta=resp.beta, gamma=resp.gamma, align=align,
-                                    direction=e, **load)
+                                    solver=resp.solver, align=align, direction=e, **load)
                      for e in (np.ones(n2), np.where(np.arange(n2) % 2 == 0, 1.0, -1.0))]
     estimates = [estimates] if isinstance(estimates, LyapunovEstimate) else list(estimates)
     per_rev = 2.0 * np.pi / resp.speed
