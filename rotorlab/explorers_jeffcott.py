@@ -25,15 +25,12 @@ from . import _checks
 from .classify_rotor import classify_response
 from .jeffcott import CAGES, paper_jeffcott
 from .spectrum import orbit, spectrum
-from .widgets import Explorer
+from .widgets import CONTROL_LAYOUT, CONTROL_STYLE, Explorer
+from .widgets import slider as _slider
 
-_STYLE = {"description_width": "initial"}
-_LAYOUT = widgets.Layout(width="360px")
+_STYLE, _LAYOUT = CONTROL_STYLE, CONTROL_LAYOUT
 UM = 1e6   # metres -> micrometres, for the axes
 
-
-def _slider(kind, description, **kw):
-    return kind(description=description, style=_STYLE, layout=_LAYOUT, continuous_update=False, **kw)
 
 
 class JeffcottExplorer(Explorer):

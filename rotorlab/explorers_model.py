@@ -31,15 +31,12 @@ from .newmark import RecordPlan, oscillator_equations
 from .newmark_fast import newmark_fast
 from .presets import paper_rotor, preset_parameters
 from .simulate import simulate
-from .widgets import Explorer
+from .widgets import CONTROL_LAYOUT, CONTROL_STYLE, Explorer
+from .widgets import slider as _slider
 
-_STYLE = {"description_width": "initial"}
-_LAYOUT = widgets.Layout(width="360px")
+_STYLE, _LAYOUT = CONTROL_STYLE, CONTROL_LAYOUT
 UM = 1e6   # metres -> micrometres, for the axes
 
-
-def _slider(kind, description, **kw):
-    return kind(description=description, style=_STYLE, layout=_LAYOUT, continuous_update=False, **kw)
 
 
 def ball_loads(bearing: BallBearing, x: float, y: float, cage_angle0: float = 0.0):

@@ -50,19 +50,16 @@ from .plotting_nonlinear import KIND_COLORS, plot_orbit, plot_poincare, plot_spe
 from .presets import paper_rotor
 from .simulate import min_steps_per_rev, simulate
 from .spectrum import combination_orders, orbit, spectrum
-from .widgets import Explorer
+from .widgets import CONTROL_LAYOUT, CONTROL_STYLE, Explorer
+from .widgets import slider as _slider
 
-_STYLE = {"description_width": "initial"}
-_LAYOUT = widgets.Layout(width="360px")
+_STYLE, _LAYOUT = CONTROL_STYLE, CONTROL_LAYOUT
 UM = 1e6   # metres -> micrometres, for the axes
 
 #: Slider ranges: name -> (low, high).
 RANGES = {"speed": (500.0, 2500.0), "H": (0.0, 2.0), "clearance": (0.0, 6e-5),
           "contact_stiffness": (1e8, 1e10), "n_balls": (4, 30)}
 
-
-def _slider(kind, description, **kw):
-    return kind(description=description, style=_STYLE, layout=_LAYOUT, continuous_update=False, **kw)
 
 
 class StudyExplorer(Explorer):

@@ -35,6 +35,15 @@ from .modal import campbell, modal
 from .plotting import plot_campbell, plot_mode_shape
 from .presets import paper_rotor
 
+#: Style and width shared by every explorer's controls.
+CONTROL_STYLE = {"description_width": "initial"}
+CONTROL_LAYOUT = widgets.Layout(width="360px")
+
+
+def slider(kind, description, **kw):
+    """An explorer control of ipywidgets class ``kind``: shared style and width, updated on release."""
+    return kind(description=description, style=CONTROL_STYLE, layout=CONTROL_LAYOUT, continuous_update=False, **kw)
+
 #: The sentence an explorer shows under its figure in the static book (HTML).
 LIVE_KERNEL_NOTE = ("This is the explorer's initial figure. Moving its sliders needs a live "
                     "Python kernel: run this notebook with <code>make lab</code>.")
