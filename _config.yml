@@ -51,7 +51,7 @@ sphinx:
     nb_execution_show_tb: true
     mathjax_path: mathjax/tex-chtml.js
     suppress_warnings: ["mystnb.unknown_mime_type"]
-    # An explorer (rotorlab.widgets) offers a live widget view, and its figure with a note
+    # An explorer (rotorlab.figures.widgets) offers a live widget view, and its figure with a note
     # that the sliders need a live kernel (HTML, PNG): JupyterLab shows the widget, the
     # static book the figure. A plain ipywidget (no HTML or PNG view) is unaffected.
     nb_mime_priority_overrides:

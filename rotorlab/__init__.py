@@ -11,15 +11,15 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.newmark`, :mod:`rotorlab.newmark_fast`, :mod:`rotorlab.simulate` - Newmark-beta time integration
 - :mod:`rotorlab.response` - the time response and the state to continue from
 - :mod:`rotorlab.modal` - modal analysis, Campbell diagram, critical speeds, unbalance response
-- :mod:`rotorlab.plotting` - matplotlib figures
 - :mod:`rotorlab.classify`, :mod:`rotorlab.classify_rotor`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
 - :mod:`rotorlab.jeffcott` - the Jeffcott rotor, linear and on the ball bearing (the on-ramp)
 - :mod:`rotorlab.floquet` - periodic orbits by shooting, Floquet multipliers, Lyapunov spectrum
 - :mod:`rotorlab.sweeps`, :mod:`rotorlab.regions`, :mod:`rotorlab.cache` - bifurcation sweeps, region tables, the cache
 - :mod:`rotorlab.paper` - the paper's reported results as data, and the rule that compares a sweep with them
-- :mod:`rotorlab.plotting_nonlinear` - figures of the nonlinear instruments
-- :mod:`rotorlab.widgets`, :mod:`rotorlab.explorers_model`, :mod:`rotorlab.explorers_study` - the book's live explorers
-- :mod:`rotorlab.booktables` - the tables and claim checks of the book's study chapters
+- :mod:`rotorlab.figures` - the top layer: matplotlib figures (``plotting``, ``plotting_nonlinear``), the
+  book's explorers (``widgets``, ``explorers_*``, ``explorers_web``) and tables (``booktables``); nothing
+  below imports it at module level (result objects import their ``.plot()`` lazily), and ``import rotorlab``
+  loads only its matplotlib figures
 """
 __version__ = "0.1.0"
 
@@ -37,7 +37,7 @@ from .operating_point import OperatingPoint
 
 from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, critical_speeds, modal,
                     unbalance_response)
-from . import plotting
+from .figures import plotting
 from .chaos import largest_lyapunov, neighbour_divergence, rotor_lyapunov, zero_one_test
 from .classify import MotionClass, classify_motion
 from .classify_rotor import classify_response, classify_strobe

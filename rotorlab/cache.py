@@ -2,8 +2,8 @@
 
 An entry is keyed by the SHA-256 of a canonical JSON description of *every* input
 that affects it, together with ``rotorlab.__version__``, the versions of numpy and
-numba, and a fingerprint of rotorlab's source files (all modules except the
-presentation-only ``plotting*``, ``widgets*`` and ``explorers*``), so that a change
+numba, and a fingerprint of rotorlab's computing modules (all but the presentation
+sub-package :mod:`rotorlab.figures` and the claim data :mod:`rotorlab.paper`), so that a change
 of model, solver, instrument code or numerical library can never return stale numbers. Inputs are described exactly: floats by their shortest
 round-trip decimal form, arrays by the hash of their bytes, dataclasses (such as
 :class:`rotorlab.Rotor`) field by field, functions by their module and name.
@@ -110,17 +110,22 @@ def canonical(obj):
     raise ValueError(f"cannot build a cache key from an object of type {type(obj).__name__}")
 
 
+#: Top-level modules that only read finished results, left out of :func:`code_fingerprint`.
+READS_FINISHED_RESULTS = frozenset({"paper.py"})
+
+
 @functools.lru_cache(maxsize=1)
 def code_fingerprint() -> str:
-    """SHA-256 of rotorlab's source files, presentation modules excluded.
+    """SHA-256 of rotorlab's computing modules.
 
-    Excluded: ``plotting*``, ``widgets*``, ``explorers*``, and the modules that only read
-    finished sweeps, ``paper`` (the paper's claims and the verdict rule) and ``booktables``
-    (the book's tables); none of them changes what a sweep computes.
+    The fingerprint covers the package's top-level modules, which compute. It leaves out the
+    :mod:`rotorlab.figures` sub-package (figures, tables, widgets) and :mod:`rotorlab.paper`
+    (the paper's claims and the rule comparing finished sweeps with them): neither changes what
+    a sweep computes.
     """
     h = hashlib.sha256()
     for path in sorted(Path(__file__).parent.glob("*.py")):
-        if path.name.startswith(("plotting", "widgets", "explorers", "paper", "booktables")):
+        if path.name in READS_FINISHED_RESULTS:
             continue
         h.update(path.name.encode())
         h.update(path.read_bytes())

@@ -238,8 +238,8 @@ class CampbellResult:
     rotor: object
 
     def plot(self, ax=None, **kwargs):
-        """Campbell diagram with FW/BW marked and the 1x line (see :func:`rotorlab.plotting.plot_campbell`)."""
-        from .plotting import plot_campbell
+        """Campbell diagram with FW/BW marked and the 1x line (see :func:`rotorlab.figures.plotting.plot_campbell`)."""
+        from .figures.plotting import plot_campbell
 
         return plot_campbell(self, ax=ax, **kwargs)
 
@@ -383,8 +383,8 @@ class UnbalanceResponse:
         return np.abs(a_f) + np.abs(a_b)
 
     def plot(self, parts=("disc1", "disc2"), ax=None, **kwargs):
-        """Amplitude against speed (see :func:`rotorlab.plotting.plot_unbalance_response`)."""
-        from .plotting import plot_unbalance_response
+        """Amplitude against speed (see :func:`rotorlab.figures.plotting.plot_unbalance_response`)."""
+        from .figures.plotting import plot_unbalance_response
 
         return plot_unbalance_response(self, parts=parts, ax=ax, **kwargs)
 

@@ -41,7 +41,7 @@ one grid step at each edge of a claimed interval, and nothing else:
   digit of the paper's orders, 0.005), VC lines left out.
 
 Trend claims (``how="trend"``: "the amplitude becomes smaller as H grows") compare several
-sweeps; the book computes them (:mod:`rotorlab.booktables`), and :func:`compare` refuses them.
+sweeps; the book computes them (:mod:`rotorlab.figures.booktables`), and :func:`compare` refuses them.
 
 Examples
 --------

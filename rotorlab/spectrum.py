@@ -138,8 +138,8 @@ class Spectrum:
         return float(np.sum(power[keep & near]) / total)
 
     def plot(self, ax=None, max_order: float = 5.0, **kw):
-        """Amplitude against order; see :func:`rotorlab.plotting_nonlinear.plot_spectrum`."""
-        from .plotting_nonlinear import plot_spectrum
+        """Amplitude against order; see :func:`rotorlab.figures.plotting_nonlinear.plot_spectrum`."""
+        from .figures.plotting_nonlinear import plot_spectrum
 
         return plot_spectrum(self, ax=ax, max_order=max_order, **kw)
 
@@ -278,8 +278,8 @@ class Orbit:
         return float(np.max(np.hypot(self.x - cx, self.y - cy)))
 
     def plot(self, ax=None, **kw):
-        """Draw the orbit; see :func:`rotorlab.plotting_nonlinear.plot_orbit`."""
-        from .plotting_nonlinear import plot_orbit
+        """Draw the orbit; see :func:`rotorlab.figures.plotting_nonlinear.plot_orbit`."""
+        from .figures.plotting_nonlinear import plot_orbit
 
         return plot_orbit(self, ax=ax, **kw)
 
@@ -318,8 +318,8 @@ class Cascade:
     label: str = field(default="")
 
     def plot(self, ax=None, **kw):
-        """3-D waterfall; see :func:`rotorlab.plotting_nonlinear.plot_waterfall`."""
-        from .plotting_nonlinear import plot_waterfall
+        """3-D waterfall; see :func:`rotorlab.figures.plotting_nonlinear.plot_waterfall`."""
+        from .figures.plotting_nonlinear import plot_waterfall
 
         return plot_waterfall(self, ax=ax, **kw)
 

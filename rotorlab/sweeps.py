@@ -581,7 +581,7 @@ class Bifurcation:
                 if a != b or abs(x - y) > rtol * max(x, y)]
 
     def plot(self, part: str = None, direction: str = None, ax=None, **kw):
-        """Bifurcation diagram; see :func:`rotorlab.plotting_nonlinear.plot_bifurcation`."""
-        from .plotting_nonlinear import plot_bifurcation
+        """Bifurcation diagram; see :func:`rotorlab.figures.plotting_nonlinear.plot_bifurcation`."""
+        from .figures.plotting_nonlinear import plot_bifurcation
 
         return plot_bifurcation(self, part=self._part(part), direction=self._direction(direction), ax=ax, **kw)

@@ -1,4 +1,4 @@
-"""rotorlab.booktables: the book's trend rules, Table 4's reading and the kind counts."""
+"""rotorlab.figures.booktables: the book's trend rules, Table 4's reading and the kind counts."""
 from __future__ import annotations
 
 from types import SimpleNamespace
@@ -6,7 +6,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from rotorlab import MotionClass, booktables as bt
+from rotorlab.figures import booktables as bt
+from rotorlab import MotionClass
 
 
 def test_trend_at_every_step_or_only_end_to_end():

@@ -147,12 +147,12 @@ def test_fingerprint_ignores_the_modules_that_only_read_sweeps(tmp_path, monkeyp
         cache_module.code_fingerprint.cache_clear()
         return cache_module.code_fingerprint()
 
-    for path in Path(cache_module.__file__).parent.glob("*.py"):
-        shutil.copy(path, tmp_path / path.name)
+    shutil.copytree(Path(cache_module.__file__).parent, tmp_path, dirs_exist_ok=True,
+                    ignore=shutil.ignore_patterns("__pycache__"))
     monkeypatch.setattr(cache_module, "__file__", str(tmp_path / "cache.py"))
     try:
         before = fingerprint()
-        for name in ("paper.py", "booktables.py", "plotting.py"):
+        for name in ("paper.py", "figures/booktables.py", "figures/plotting.py", "figures/explorers_web.py"):
             (tmp_path / name).write_text((tmp_path / name).read_text() + "\n# an edit\n")
         assert fingerprint() == before
         (tmp_path / "sweeps.py").write_text((tmp_path / "sweeps.py").read_text() + "\n# an edit\n")

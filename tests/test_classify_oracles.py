@@ -259,7 +259,7 @@ def test_lightly_damped_oscillator_settles_after_extension_not_quasi_periodic():
 
 
 def test_kinds_have_colours_and_one_definition():
-    from rotorlab.plotting_nonlinear import KIND_COLORS
+    from rotorlab.figures.plotting_nonlinear import KIND_COLORS
 
     assert set(KIND_COLORS) == set(KINDS) and "unsettled" in KINDS
 

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import rotorlab as rl
-from rotorlab.explorers_jeffcott import UM, JeffcottExplorer
+from rotorlab.figures.explorers_jeffcott import UM, JeffcottExplorer
 from rotorlab.jeffcott import paper_jeffcott
 
 

@@ -1,7 +1,7 @@
 import pytest
 
 import rotorlab as rl
-from rotorlab.explorers_maneuver import ManeuverExplorer
+from rotorlab.figures.explorers_maneuver import ManeuverExplorer
 
 
 def test_explorer_matches_static_equilibrium_and_checks_its_range():

@@ -20,7 +20,7 @@ import pytest
 import rotorlab as rl
 from rotorlab.bearing import BallBearing
 from rotorlab.equilibrium import static_equilibrium
-from rotorlab.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer, ball_loads
+from rotorlab.figures.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer, ball_loads
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 

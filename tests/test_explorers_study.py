@@ -20,8 +20,8 @@ import numpy as np
 import pytest
 
 import rotorlab as rl
-from rotorlab.explorers_study import StudyExplorer
-from rotorlab.widgets import LIVE_KERNEL_NOTE
+from rotorlab.figures.explorers_study import StudyExplorer
+from rotorlab.figures.widgets import LIVE_KERNEL_NOTE
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 UM = 1e6

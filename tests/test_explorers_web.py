@@ -1,7 +1,7 @@
-"""The browser explorers (rotorlab.explorers_web) hold what the book's explorers draw.
+"""The browser explorers (rotorlab.figures.explorers_web) hold what the book's explorers draw.
 
 Each grid state, computed through the cache, is checked at a few grid points
-against a direct run of the corresponding matplotlib explorer (rotorlab.widgets,
+against a direct run of the corresponding matplotlib explorer (rotorlab.figures.widgets,
 explorers_model, explorers_study), whose artists are what a live reader sees, and
 against closed forms where there is one. The packing for the browser must give
 back every state, and the live figure must draw the direct state of its sliders.
@@ -12,10 +12,10 @@ import re
 import numpy as np
 import pytest
 
-from rotorlab.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer
-from rotorlab.explorers_study import StudyExplorer
-from rotorlab.explorers_web import STATIC_NOTE, web_explorer
-from rotorlab.widgets import ModalExplorer
+from rotorlab.figures.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer
+from rotorlab.figures.explorers_study import StudyExplorer
+from rotorlab.figures.explorers_web import STATIC_NOTE, web_explorer
+from rotorlab.figures.widgets import ModalExplorer
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import rotorlab as rl
-from rotorlab.widgets import ModalExplorer
+from rotorlab.figures.widgets import ModalExplorer
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 

@@ -1,6 +1,6 @@
 """Sphinx extension: the book's pages work offline and without console errors.
 
-* BokehJS (the library that draws the static explorers of :mod:`rotorlab.explorers_web`)
+* BokehJS (the library that draws the static explorers of :mod:`rotorlab.figures.explorers_web`)
   is copied once into ``_static/bokeh/`` and loaded from there, only by the pages
   that hold an explorer: no CDN, nothing inlined per figure.
 * The ipywidgets state that myst-nb embeds for a notebook that displayed a widget

@@ -1,6 +1,6 @@
 """Explorers of the model chapters: the ball bearing, the maneuver load, Newmark-beta.
 
-Each class is a :class:`rotorlab.widgets.Explorer`: sliders, one matplotlib figure,
+Each class is a :class:`rotorlab.figures.widgets.Explorer`: sliders, one matplotlib figure,
 redrawn whenever a slider moves, and a PNG of the initial figure for the static book.
 
 * :class:`BearingExplorer` - clearance, ball number, contact stiffness, shaft offset
@@ -23,14 +23,14 @@ from __future__ import annotations
 import numpy as np
 import ipywidgets as widgets
 
-from . import _checks
-from .bearing import BallBearing
-from .equilibrium import static_equilibrium
-from .loads import flight_speed
-from .newmark import RecordPlan, oscillator_equations
-from .newmark_fast import newmark_fast
-from .presets import paper_rotor, preset_parameters
-from .simulate import simulate
+from .. import _checks
+from ..bearing import BallBearing
+from ..equilibrium import static_equilibrium
+from ..loads import flight_speed
+from ..newmark import RecordPlan, oscillator_equations
+from ..newmark_fast import newmark_fast
+from ..presets import paper_rotor, preset_parameters
+from ..simulate import simulate
 from .widgets import CONTROL_LAYOUT, CONTROL_STYLE, Explorer
 from .widgets import slider as _slider
 

@@ -1,6 +1,6 @@
 """The Jeffcott chapter's explorer: speed, clearance and damping -> orbit, spectrum and Poincare section.
 
-:class:`JeffcottExplorer` is a :class:`rotorlab.widgets.Explorer` on
+:class:`JeffcottExplorer` is a :class:`rotorlab.figures.widgets.Explorer` on
 :func:`rotorlab.jeffcott.paper_jeffcott` (the paper's bearing under a Jeffcott
 rotor). Each change of a slider integrates the rotor with the fast Newmark solver,
 classifies the motion with :func:`rotorlab.classify_response` and redraws three
@@ -21,10 +21,10 @@ from __future__ import annotations
 import ipywidgets as widgets
 import numpy as np
 
-from . import _checks
-from .classify_rotor import classify_response
-from .jeffcott import CAGES, paper_jeffcott
-from .spectrum import orbit, spectrum
+from .. import _checks
+from ..classify_rotor import classify_response
+from ..jeffcott import CAGES, paper_jeffcott
+from ..spectrum import orbit, spectrum
 from .widgets import CONTROL_LAYOUT, CONTROL_STYLE, Explorer
 from .widgets import slider as _slider
 

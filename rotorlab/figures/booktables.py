@@ -23,8 +23,8 @@ from collections import Counter
 
 import numpy as np
 
-from . import paper
-from .paper import paper_word
+from .. import paper
+from ..paper import paper_word
 
 #: Columns of the kind-count tables, in the paper's words; other kinds get their own column.
 COLUMNS = ("period-1", "period-2", "other periodic", "quasi-periodic", "chaotic", "indeterminate")
@@ -67,8 +67,8 @@ def _timed(seconds, key, call):
 
 def study1_sweeps():
     """Study 1's four speed sweeps ``{(clearance, H): Bifurcation}`` and their wall times (s)."""
-    from .presets import paper_rotor
-    from .sweeps import bifurcation
+    from ..presets import paper_rotor
+    from ..sweeps import bifurcation
 
     sweeps, seconds = {}, {}
     for c in (STATED, SMALL):
@@ -81,8 +81,8 @@ def study1_sweeps():
 
 def study2_sweeps():
     """Study 2's eight speed sweeps ``{(clearance, H): Bifurcation}`` and their wall times (s)."""
-    from .presets import paper_rotor
-    from .sweeps import bifurcation
+    from ..presets import paper_rotor
+    from ..sweeps import bifurcation
 
     sweeps, seconds = {}, {}
     for c in (STATED, SMALL):
@@ -95,8 +95,8 @@ def study2_sweeps():
 
 def study3_sweeps():
     """The sweeps of Studies 3-5 ``{(name, H): Bifurcation}`` at 1325 rad/s and 5 µm, and wall times (s)."""
-    from .presets import paper_rotor
-    from .sweeps import bifurcation
+    from ..presets import paper_rotor
+    from ..sweeps import bifurcation
 
     rotor = paper_rotor("table3", clearance=SMALL)
     sweeps, seconds = {}, {}
@@ -109,8 +109,8 @@ def study3_sweeps():
 
 def study5_extra_sweeps():
     """The ball study at 1000 rad/s (``{H: Bifurcation}``) and at 1325 rad/s with 50 µm, H = 0 (no exponents)."""
-    from .presets import paper_rotor
-    from .sweeps import bifurcation
+    from ..presets import paper_rotor
+    from ..sweeps import bifurcation
 
     values = STUDIES["n_balls"]["values"]
     rotor = paper_rotor("table3", clearance=SMALL)
@@ -515,9 +515,9 @@ def orbit_runs(name: str, chosen, speed: float = STUDY3_SPEED, clearance: float 
     Each starts from the static equilibrium. Returns ``{(value, H): dict(response, motion, x, y)}``,
     ``x`` and ``y`` the half-ranges (m) of disc 1 over the kept revolutions.
     """
-    from .classify_rotor import classify_response
-    from .presets import paper_rotor
-    from .simulate import simulate
+    from ..classify_rotor import classify_response
+    from ..presets import paper_rotor
+    from ..simulate import simulate
 
     found = {}
     for v in chosen:
@@ -561,7 +561,7 @@ def orbit_figure(name: str, found: dict, chosen):
     """Orbits of :func:`orbit_runs` (columns: values; rows: without and with the maneuver), with strobe points."""
     import matplotlib.pyplot as plt
 
-    from .spectrum import orbit
+    from ..spectrum import orbit
 
     loads = STUDIES[name]["loads"]
     fig, axes = plt.subplots(2, len(chosen), figsize=(9, 6), layout="constrained")
@@ -607,7 +607,7 @@ def vc_ripple(load: float, contact_stiffness: float = 5e9, clearance: float = SM
     """
     from scipy.optimize import brentq
 
-    from .bearing import BallBearing
+    from ..bearing import BallBearing
 
     b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, 0.0201, 0.0439)
     ecc = []

@@ -1,5 +1,5 @@
 """Matplotlib figures of the linear model: rotor schematic, Campbell diagram, mode shapes
-and unbalance response. (The nonlinear instruments plot from :mod:`rotorlab.plotting_nonlinear`.)
+and unbalance response. (The nonlinear instruments plot from :mod:`rotorlab.figures.plotting_nonlinear`.)
 
 Every function takes an optional ``ax`` and returns the axes it drew on, so the
 book can compose figures and the widgets can redraw in place.

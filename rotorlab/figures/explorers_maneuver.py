@@ -14,9 +14,9 @@ from __future__ import annotations
 import ipywidgets as widgets
 import numpy as np
 
-from .equilibrium import static_equilibrium
-from .maneuvers import level_turn, pull_up, roll
-from .presets import paper_rotor
+from ..equilibrium import static_equilibrium
+from ..maneuvers import level_turn, pull_up, roll
+from ..presets import paper_rotor
 from .widgets import Explorer
 
 KINDS = {"level turn": "level_turn", "pull-up": "pull_up", "roll": "roll"}

@@ -1,6 +1,6 @@
 """Explorer of the study chapters: one operating point of the paper's rotor, read four ways.
 
-:class:`StudyExplorer` is a :class:`rotorlab.widgets.Explorer`: sliders for the spin
+:class:`StudyExplorer` is a :class:`rotorlab.figures.widgets.Explorer`: sliders for the spin
 speed, the maneuver load factor ``H``, the bearing clearance, the Hertz contact
 stiffness and the number of balls; each change runs a short simulation of
 ``paper_rotor("table3")`` with those values (:func:`rotorlab.simulate`) and redraws
@@ -43,13 +43,13 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-from . import _checks
-from .classify_rotor import classify_response, vc_ratios
-from .equilibrium import ConvergenceError
+from .. import _checks
+from ..classify_rotor import classify_response, vc_ratios
+from ..equilibrium import ConvergenceError
 from .plotting_nonlinear import KIND_COLORS, plot_orbit, plot_poincare, plot_spectrum
-from .presets import paper_rotor
-from .simulate import min_steps_per_rev, simulate
-from .spectrum import combination_orders, orbit, spectrum
+from ..presets import paper_rotor
+from ..simulate import min_steps_per_rev, simulate
+from ..spectrum import combination_orders, orbit, spectrum
 from .widgets import CONTROL_LAYOUT, CONTROL_STYLE, Explorer
 from .widgets import slider as _slider
 

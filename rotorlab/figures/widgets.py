@@ -15,7 +15,7 @@ widget view below HTML and PNG there). Moving the sliders needs a live kernel:
 
 Examples
 --------
->>> from rotorlab.widgets import ModalExplorer
+>>> from rotorlab.figures.widgets import ModalExplorer
 >>> ex = ModalExplorer(n_speeds=5)
 >>> ex.update(support_stiffness=2.5e7, speed=500.0)
 >>> round(ex.values()["speed"])
@@ -30,10 +30,10 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
 
-from . import _checks
-from .modal import campbell, modal
+from .. import _checks
+from ..modal import campbell, modal
 from .plotting import plot_campbell, plot_mode_shape
-from .presets import paper_rotor
+from ..presets import paper_rotor
 
 #: Style and width shared by every explorer's controls.
 CONTROL_STYLE = {"description_width": "initial"}

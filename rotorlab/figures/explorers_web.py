@@ -43,8 +43,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _checks
-from .cache import Cache
+from .. import _checks
+from ..cache import Cache
 
 #: The sentence under every static explorer.
 STATIC_NOTE = ("Precomputed grid of {n} states, drawn in your browser: the sliders step between "
@@ -130,18 +130,18 @@ def _nan_join(pieces):
 
 @functools.lru_cache(maxsize=64)
 def _campbell(support_stiffness, max_speed, n_speeds, n_modes):
-    from .modal import campbell
-    from .presets import paper_rotor
+    from ..modal import campbell
+    from ..presets import paper_rotor
 
     rotor = paper_rotor("table1", support_stiffness=support_stiffness)
     return campbell(rotor, np.linspace(0.0, max_speed, n_speeds), n_modes=n_modes)
 
 
 def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes=6):
-    """Campbell diagram and the first four mode shapes (as :class:`rotorlab.widgets.ModalExplorer`)."""
-    from .modal import modal
+    """Campbell diagram and the first four mode shapes (as :class:`rotorlab.figures.widgets.ModalExplorer`)."""
+    from ..modal import modal
     from .plotting import _interpolated_shape
-    from .presets import paper_rotor
+    from ..presets import paper_rotor
 
     rotor = paper_rotor("table1", support_stiffness=support_stiffness)
     speeds = np.linspace(0.0, max_speed, n_speeds)
@@ -169,9 +169,9 @@ def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes
 
 
 def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_deg=0.0, n_points=61, n_cage=16):
-    """Ball loads, force and stiffness curves (as :class:`rotorlab.explorers_model.BearingExplorer`)."""
-    from .bearing import BallBearing
-    from .presets import preset_parameters
+    """Ball loads, force and stiffness curves (as :class:`rotorlab.figures.explorers_model.BearingExplorer`)."""
+    from ..bearing import BallBearing
+    from ..presets import preset_parameters
 
     p = preset_parameters("table3")
     b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, p["inner_race_radius"],
@@ -208,11 +208,11 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
 
 
 def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, points_per_rev=32):
-    """Static deflection and the orbit of disc 1 (as :class:`rotorlab.explorers_model.ManeuverExplorer`)."""
-    from .equilibrium import static_equilibrium
-    from .loads import flight_speed
-    from .presets import paper_rotor
-    from .simulate import simulate
+    """Static deflection and the orbit of disc 1 (as :class:`rotorlab.figures.explorers_model.ManeuverExplorer`)."""
+    from ..equilibrium import static_equilibrium
+    from ..loads import flight_speed
+    from ..presets import paper_rotor
+    from ..simulate import simulate
 
     rotor = paper_rotor("table3")
     eq = static_equilibrium(rotor, H=H, speed=speed, yaw_rate=yaw_rate)
@@ -239,13 +239,13 @@ def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, poin
 
 
 def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
-    """Newmark against ``cos(omega t)`` (as :class:`rotorlab.explorers_model.NewmarkExplorer`).
+    """Newmark against ``cos(omega t)`` (as :class:`rotorlab.figures.explorers_model.NewmarkExplorer`).
 
     The error curve is reduced to at most ``max_points`` points by keeping the
     largest error of each block of steps (the envelope the eye reads).
     """
-    from .newmark import RecordPlan, oscillator_equations
-    from .newmark_fast import newmark_fast
+    from ..newmark import RecordPlan, oscillator_equations
+    from ..newmark_fast import newmark_fast
 
     omega = 2.0 * np.pi
     n = int(steps_per_period)
@@ -278,12 +278,12 @@ def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
 
 def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300, discard=200, steps_per_rev=256,
                 orbit_revolutions=10, points_per_rev=64, part="disc1", max_order=5.0):
-    """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.explorers_study.StudyExplorer`)."""
-    from .classify_rotor import classify_response, vc_ratios
-    from .equilibrium import ConvergenceError
-    from .presets import paper_rotor
-    from .simulate import min_steps_per_rev, simulate
-    from .spectrum import combination_orders, orbit, spectrum
+    """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.figures.explorers_study.StudyExplorer`)."""
+    from ..classify_rotor import classify_response, vc_ratios
+    from ..equilibrium import ConvergenceError
+    from ..presets import paper_rotor
+    from ..simulate import min_steps_per_rev, simulate
+    from ..spectrum import combination_orders, orbit, spectrum
 
     rotor = paper_rotor("table3", clearance=clearance, contact_stiffness=contact_stiffness, n_balls=int(n_balls))
     vc = vc_ratios(rotor)[0]
