@@ -6,13 +6,18 @@ angles ``theta_j = omega_cage t + 2 pi (j - 1) / N_b`` with the cage speed
 paper's printed formula lost its parentheses). With ``x, y`` the shaft-minus-ring
 displacement, ball ``j`` is compressed by
 ``delta_j = x cos theta_j + y sin theta_j - delta_0`` and carries the Hertz force
-``k_c delta_j^1.5`` only while ``delta_j > 0``.
+``k_c delta_j^n`` only while ``delta_j > 0``, with the exponent
+``n = HERTZ_EXPONENT = 1.5`` of a point contact.
 
-The module gives the law three ways: :func:`hertz_contact_force` and
-:func:`hertz_contact_tangent` (readable numpy, the reference), and
-:func:`contact_kernel_row` (numba, force and analytic tangent stiffness together,
-for the time integrator). The tests check them against each other, against
-finite differences and against a hand-worked radial case.
+The law of one contact is written once, readable, in :func:`hertz_load` and
+:func:`hertz_load_slope` (plain numpy, the exponent a parameter), and once
+compiled, in :func:`hertz_load_kernel` (numba, for the time integrator, which
+cannot call numpy per ball at speed). Everything else sums these over the
+balls: :func:`hertz_ball_loads`, :func:`hertz_contact_force`,
+:func:`hertz_contact_tangent` and :func:`hertz_contact` (the reference) and
+:func:`contact_kernel_row` (compiled, force and tangent stiffness together).
+The tests check them against each other, against finite differences and
+against a hand-worked radial case.
 """
 from __future__ import annotations
 
@@ -23,6 +28,10 @@ import numpy as np
 from numba import njit
 
 from . import _checks
+
+#: Exponent ``n`` of the Hertz law ``Q = k_c delta^n`` of a ball on its raceways (a point contact).
+#: The compiled kernel reads it when numba compiles it: changing it later changes only the numpy functions.
+HERTZ_EXPONENT = 1.5
 
 
 @dataclass(frozen=True)
@@ -136,11 +145,78 @@ class BallBearing:
         return hertz_contact_tangent(x, y, angles, self.contact_stiffness, self.clearance)
 
 
+def hertz_load(compression, contact_stiffness, exponent=HERTZ_EXPONENT):
+    """Hertz load ``Q = k_c max(delta, 0)^n`` of a contact compressed by ``delta``, N (reference).
+
+    Parameters
+    ----------
+    compression : float or array_like
+        ``delta``, m; a contact with ``delta <= 0`` is open and carries nothing.
+    contact_stiffness : float
+        ``k_c``, N/m^n.
+    exponent : float, optional
+        ``n`` (>= 1): :data:`HERTZ_EXPONENT` = 1.5 for a ball (point contact).
+
+    Returns
+    -------
+    ndarray
+        ``Q``, N, the shape of ``compression``.
+
+    Examples
+    --------
+    >>> hertz_load([5e-6, -1e-6], 1e9).round(4).tolist()          # 1e9 * (5e-6)^1.5
+    [11.1803, 0.0]
+    >>> float(hertz_load(2e-6, 1e6, exponent=1.0))                 # a linear spring
+    2.0
+    """
+    _checks.in_range("exponent", exponent, 1.0, math.inf)
+    delta = np.asarray(compression, dtype=float)
+    pressed = np.where(delta > 0.0, delta, 0.0)
+    # delta * delta^(n - 1): for n = 1.5 one square root, the operations of hertz_load_kernel
+    return contact_stiffness * pressed * pressed ** (exponent - 1.0)
+
+
+def hertz_load_slope(compression, contact_stiffness, exponent=HERTZ_EXPONENT):
+    """Contact stiffness ``dQ/d delta = n k_c max(delta, 0)^(n - 1)`` of :func:`hertz_load`, N/m.
+
+    Zero for an open contact (``delta <= 0``), also when ``n = 1``.
+
+    Examples
+    --------
+    >>> hertz_load_slope([5e-6, 0.0], 1e9).round(2).tolist()       # 1.5e9 * (5e-6)^0.5
+    [3354101.97, 0.0]
+    """
+    _checks.in_range("exponent", exponent, 1.0, math.inf)
+    delta = np.asarray(compression, dtype=float)
+    pressed = np.where(delta > 0.0, delta, 0.0)
+    return np.where(delta > 0.0, exponent * contact_stiffness * pressed ** (exponent - 1.0), 0.0)
+
+
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def hertz_load_kernel(compression, contact_stiffness, exponent):
+    """Compiled :func:`hertz_load` and :func:`hertz_load_slope` of one contact: ``(Q, dQ/d delta)``.
+
+    Both are ``k_c delta delta^(n - 1)`` and ``n k_c delta^(n - 1)``, as in the numpy
+    functions; for the ball exponent 1.5 the power is a square root (a general power
+    costs several times as much in the integrator's inner loop).
+
+    Examples
+    --------
+    >>> [round(v, 2) for v in hertz_load_kernel(5e-6, 1e9, 1.5)]
+    [11.18, 3354101.97]
+    """
+    if compression <= 0.0:
+        return 0.0, 0.0
+    power = math.sqrt(compression) if exponent == 1.5 else compression ** (exponent - 1.0)
+    return contact_stiffness * compression * power, exponent * contact_stiffness * power
+
+
 def hertz_ball_loads(x, y, ball_angles, contact_stiffness, clearance):
     """Hertz load ``Q_j = k_c max(delta_j, 0)^1.5`` of each ball, N (reference, plain numpy).
 
     ``delta_j = x cos theta_j + y sin theta_j - clearance`` for the shaft-minus-ring
-    displacement ``(x, y)``, m, and the ball angles ``theta_j``, rad.
+    displacement ``(x, y)``, m, and the ball angles ``theta_j``, rad; the law is
+    :func:`hertz_load`.
 
     Examples
     --------
@@ -148,8 +224,7 @@ def hertz_ball_loads(x, y, ball_angles, contact_stiffness, clearance):
     [11.1803, 0.0]
     """
     theta = np.asarray(ball_angles, dtype=float)
-    delta = x * np.cos(theta) + y * np.sin(theta) - clearance
-    return contact_stiffness * np.where(delta > 0.0, delta, 0.0) ** 1.5
+    return hertz_load(x * np.cos(theta) + y * np.sin(theta) - clearance, contact_stiffness)
 
 
 def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
@@ -157,7 +232,7 @@ def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
 
     Ball ``j`` at angle ``theta_j`` is compressed by
     ``delta_j = x cos theta_j + y sin theta_j - clearance`` and pushes back with
-    ``contact_stiffness * delta_j^1.5`` only while ``delta_j > 0``::
+    ``contact_stiffness * delta_j^1.5`` only while ``delta_j > 0`` (:func:`hertz_load`)::
 
         F = -k_c sum_j delta_j^1.5 H(delta_j) [cos theta_j, sin theta_j]
 
@@ -191,8 +266,9 @@ def hertz_contact_force(x, y, ball_angles, contact_stiffness, clearance):
 def hertz_contact_tangent(x, y, ball_angles, contact_stiffness, clearance):
     """Analytic tangent stiffness ``-dF/d(x, y)`` of :func:`hertz_contact_force`, N/m.
 
-    ``K_t = 1.5 k_c sum_j delta_j^0.5 H(delta_j) [c_j, s_j]^T [c_j, s_j]`` with
-    ``c_j, s_j = cos, sin theta_j``: symmetric and positive semi-definite.
+    ``K_t = sum_j k_j [c_j, s_j]^T [c_j, s_j]`` with ``c_j, s_j = cos, sin theta_j`` and
+    ``k_j = 1.5 k_c delta_j^0.5 H(delta_j)`` (:func:`hertz_load_slope`): symmetric and
+    positive semi-definite.
 
     Examples
     --------
@@ -202,8 +278,7 @@ def hertz_contact_tangent(x, y, ball_angles, contact_stiffness, clearance):
     """
     theta = np.asarray(ball_angles, dtype=float)
     cos, sin = np.cos(theta), np.sin(theta)
-    delta = x * cos + y * sin - clearance
-    k = 1.5 * contact_stiffness * np.sqrt(np.where(delta > 0.0, delta, 0.0))
+    k = hertz_load_slope(x * cos + y * sin - clearance, contact_stiffness)
     return np.array([[np.sum(k * cos * cos), np.sum(k * cos * sin)],
                      [np.sum(k * cos * sin), np.sum(k * sin * sin)]])
 
@@ -219,10 +294,9 @@ def hertz_contact(x, y, ball_angles, contact_stiffness, clearance):
     """
     theta = np.asarray(ball_angles, dtype=float)
     cos, sin = np.cos(theta), np.sin(theta)
-    delta = np.maximum(x * cos + y * sin - clearance, 0.0)
-    root = np.sqrt(delta)
-    load = contact_stiffness * delta * root
-    k = 1.5 * contact_stiffness * root
+    delta = x * cos + y * sin - clearance
+    load = hertz_load(delta, contact_stiffness)
+    k = hertz_load_slope(delta, contact_stiffness)
     force = -np.array([load @ cos, load @ sin])
     kc, ks = k * cos, k * sin
     tangent = np.array([[kc @ cos, kc @ sin], [kc @ sin, ks @ sin]])
@@ -233,8 +307,8 @@ def hertz_contact(x, y, ball_angles, contact_stiffness, clearance):
 def contact_kernel_row(x, y, cos_balls, sin_balls, row, n_balls, contact_stiffness, clearance):
     """Compiled contact force and tangent stiffness of one ball bearing (numba).
 
-    Same law as :func:`hertz_contact_force` and :func:`hertz_contact_tangent`,
-    with the balls' ``cos theta_j, sin theta_j`` given in row ``row`` of the 2-D
+    Same law as :func:`hertz_contact_force` and :func:`hertz_contact_tangent`
+    (:func:`hertz_load_kernel` with :data:`HERTZ_EXPONENT`), with the balls' ``cos theta_j, sin theta_j`` given in row ``row`` of the 2-D
     arrays ``cos_balls, sin_balls`` (the time integrator keeps one row per bearing
     and advances it by a rotation recurrence). Only the first ``n_balls`` entries
     are read. Reassociation and contraction are allowed (about twice as fast);
@@ -256,11 +330,9 @@ def contact_kernel_row(x, y, cos_balls, sin_balls, row, n_balls, contact_stiffne
         s = sin_balls[row, j]
         delta = x * c + y * s - clearance
         if delta > 0.0:
-            root = math.sqrt(delta)
-            load = contact_stiffness * delta * root
+            load, k = hertz_load_kernel(delta, contact_stiffness, HERTZ_EXPONENT)
             fx -= load * c
             fy -= load * s
-            k = 1.5 * contact_stiffness * root
             kxx += k * c * c
             kxy += k * c * s
             kyy += k * s * s

@@ -24,7 +24,7 @@ import numpy as np
 import ipywidgets as widgets
 
 from . import _checks
-from .bearing import BallBearing
+from .bearing import BallBearing, hertz_load, hertz_load_slope
 from .equilibrium import static_equilibrium
 from .loads import flight_speed
 from .newmark import RecordPlan, oscillator_equations
@@ -139,8 +139,8 @@ class BearingExplorer(Explorer):
                  + 2 * np.pi * np.arange(b.n_balls)[None, None, :] / b.n_balls)
         sin = np.sin(theta)
         delta = np.clip(-self.displacements[None, :, None] * sin - b.clearance, 0.0, None)
-        force = -b.contact_stiffness * np.sum(delta**1.5 * sin, axis=2)
-        stiffness = 1.5 * b.contact_stiffness * np.sum(np.sqrt(delta) * sin**2, axis=2)
+        force = -np.sum(hertz_load(delta, b.contact_stiffness) * sin, axis=2)
+        stiffness = np.sum(hertz_load_slope(delta, b.contact_stiffness) * sin**2, axis=2)
         return force, stiffness
 
     def draw(self, clearance, n_balls, contact_stiffness, offset, cage_angle_deg):

@@ -170,7 +170,7 @@ def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes
 
 def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_deg=0.0, n_points=61, n_cage=16):
     """Ball loads, force and stiffness curves (as :class:`rotorlab.explorers_model.BearingExplorer`)."""
-    from .bearing import BallBearing
+    from .bearing import BallBearing, hertz_load, hertz_load_slope
     from .presets import preset_parameters
 
     p = preset_parameters("table3")
@@ -190,8 +190,8 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
     theta = cages[:, None, None] + 2 * np.pi * np.arange(b.n_balls)[None, None, :] / b.n_balls
     sin = np.sin(theta)
     delta = np.clip(-d[None, :, None] * sin - b.clearance, 0.0, None)
-    F = -b.contact_stiffness * np.sum(delta**1.5 * sin, axis=2)
-    K = 1.5 * b.contact_stiffness * np.sum(np.sqrt(delta) * sin**2, axis=2)
+    F = -np.sum(hertz_load(delta, b.contact_stiffness) * sin, axis=2)
+    K = np.sum(hertz_load_slope(delta, b.contact_stiffness) * sin**2, axis=2)
     n_loaded = int((loads > 0).sum())
     series = {"balls": {"x": np.cos(angles), "y": np.sin(angles)},
               "spokes": {"x": spokes_x, "y": spokes_y},

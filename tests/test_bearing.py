@@ -135,3 +135,54 @@ def test_bad_preset_parameters_raise_value_error():
         rl.paper_rotor("table3", clearance=-1e-5)
     with pytest.raises(ValueError, match="n_balls"):
         rl.paper_rotor("table3", n_balls=0)
+
+
+# ------------------------------------------------------------------ the law of one contact
+from rotorlab.bearing import HERTZ_EXPONENT, hertz_load, hertz_load_kernel, hertz_load_slope  # noqa: E402
+
+
+def test_ball_exponent_is_hertz_point_contact():
+    assert HERTZ_EXPONENT == 1.5
+
+
+@pytest.mark.parametrize("exponent", [1.0, 10.0 / 9.0, 1.5, 2.0, 2.5])
+def test_compiled_law_agrees_with_readable_law(exponent):
+    rng = np.random.default_rng(11)
+    delta = np.concatenate([rng.normal(0.0, 2e-5, 300), [0.0, -0.0, 1e-300, 1e-3]])
+    load, slope = hertz_load(delta, K_B, exponent), hertz_load_slope(delta, K_B, exponent)
+    compiled = np.array([hertz_load_kernel(d, K_B, exponent) for d in delta])
+    if exponent == HERTZ_EXPONENT:          # the integrator's law: the same operations, bit for bit
+        assert np.array_equal(compiled[:, 0], load) and np.array_equal(compiled[:, 1], slope)
+    assert np.allclose(compiled[:, 0], load, rtol=1e-14, atol=0.0)
+    assert np.allclose(compiled[:, 1], slope, rtol=1e-14, atol=0.0)
+    assert np.all(load[delta <= 0.0] == 0.0) and np.all(slope[delta <= 0.0] == 0.0)
+
+
+@pytest.mark.parametrize("exponent", [1.0, 10.0 / 9.0, 1.5, 2.0])
+def test_readable_law_closed_form_and_its_slope(exponent):
+    delta = np.linspace(1e-7, 5e-5, 40)
+    assert np.allclose(hertz_load(delta, K_B, exponent), K_B * delta**exponent, rtol=1e-14, atol=0.0)
+    h = 1e-12                                   # slope = derivative of the load (central differences)
+    fd = (hertz_load(delta + h, K_B, exponent) - hertz_load(delta - h, K_B, exponent)) / (2 * h)
+    assert np.allclose(hertz_load_slope(delta, K_B, exponent), fd, rtol=1e-6)
+
+
+def test_contact_sums_use_the_law_of_one_contact():
+    # the bearing functions are hertz_load/hertz_load_slope summed over the balls
+    angles = 2 * np.pi * np.arange(9) / 9 + 0.1
+    x, y = 3e-5, -6e-5
+    delta = x * np.cos(angles) + y * np.sin(angles) - CLEARANCE
+    q, k = hertz_load(delta, K_B), hertz_load_slope(delta, K_B)
+    assert np.count_nonzero(q) >= 2
+    f = hertz_contact_force(x, y, angles, K_B, CLEARANCE)
+    assert np.allclose(f, -np.array([q @ np.cos(angles), q @ np.sin(angles)]), rtol=1e-14)
+    kt = hertz_contact_tangent(x, y, angles, K_B, CLEARANCE)
+    assert kt[0, 0] == pytest.approx(k @ np.cos(angles)**2, rel=1e-14)
+    assert kt[1, 1] == pytest.approx(k @ np.sin(angles)**2, rel=1e-14)
+
+
+@pytest.mark.parametrize("exponent", [0.5, 0.0, -1.0, float("nan"), True])
+def test_bad_exponent_raises_value_error_naming_it(exponent):
+    for law in (hertz_load, hertz_load_slope):
+        with pytest.raises(ValueError, match="exponent"):
+            law(1e-6, K_B, exponent)
