@@ -39,7 +39,7 @@ from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, cr
                     unbalance_response)
 from . import plotting
 from .chaos import largest_lyapunov, neighbour_divergence, rotor_lyapunov, zero_one_test
-from .classify import MotionClass, classify_motion
+from .classify import KINDS, MIN_SAMPLES, Motion, MotionClass, classify_motion
 from .classify_rotor import classify_response, classify_strobe
 from .spectrum import Spectrum, amplitude_spectrum, orbit, spectrum, waterfall
 from .regions import Region, RegionTable

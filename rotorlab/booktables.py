@@ -24,10 +24,11 @@ from collections import Counter
 import numpy as np
 
 from . import paper
+from .classify import Motion
 from .paper import paper_word
 
 #: Columns of the kind-count tables, in the paper's words; other kinds get their own column.
-COLUMNS = ("period-1", "period-2", "other periodic", "quasi-periodic", "chaotic", "indeterminate")
+COLUMNS = ("period-1", "period-2", "other periodic", Motion.QUASI_PERIODIC, Motion.CHAOTIC, Motion.INDETERMINATE)
 #: How the book prints a swept parameter: (factor from SI, unit).
 SCALES = {"speed": (1.0, "rad/s"), "contact_stiffness": (1e-9, "10⁹ N/m$^{1.5}$"), "clearance": (1e6, "µm"),
           "n_balls": (1.0, ""), "H": (1.0, "")}
@@ -154,11 +155,11 @@ def show_value(parameter: str, value: float) -> str:
 # --- kinds of motion, in words -----------------------------------------------------------------
 
 _DESCRIPTIONS = {
-    "vc-quasi-periodic": "locked to the rotation and the ball passes (VC torus; the paper would draw period-1)",
-    "quasi-periodic": "quasi-periodic: a frequency of the rotor's own beside the forcing",
-    "chaotic": "chaotic: irregular, a broad spectrum",
-    "indeterminate": "undecided: the tests disagree",
-    "unsettled": "unsettled: still changing at the end of the longest run (no steady state yet)",
+    Motion.VC_QUASI_PERIODIC: "locked to the rotation and the ball passes (VC torus; the paper would draw period-1)",
+    Motion.QUASI_PERIODIC: "quasi-periodic: a frequency of the rotor's own beside the forcing",
+    Motion.CHAOTIC: "chaotic: irregular, a broad spectrum",
+    Motion.INDETERMINATE: "undecided: the tests disagree",
+    Motion.UNSETTLED: "unsettled: still changing at the end of the longest run (no steady state yet)",
 }
 
 
@@ -179,8 +180,8 @@ def _lines_text(orders, kind) -> str:
     sub = [o for o in orders if o != 1.0]
     if sub:
         return "$f_r$ and " + ", ".join(f"{o:g}" for o in sub) + " $f_r$"
-    return {"chaotic": "$f_r$ above a broad, low spectrum",
-            "quasi-periodic": "$f_r$; the rotor's own lines stay below the level"}.get(kind, "$f_r$ only")
+    return {Motion.CHAOTIC: "$f_r$ above a broad, low spectrum",
+            Motion.QUASI_PERIODIC: "$f_r$; the rotor's own lines stay below the level"}.get(kind, "$f_r$ only")
 
 
 def region_markdown(bif, threshold: float = 0.1) -> str:
@@ -367,10 +368,10 @@ def load_factor_claims(bifs: dict) -> list:
     loads = sorted(bifs)
     n = len(bifs[loads[0]].values)
     counts = [kind_counts(bifs[H]) for H in loads]
-    band = [c["quasi-periodic"] + c["chaotic"] for c in counts]
+    band = [c[Motion.QUASI_PERIODIC] + c[Motion.CHAOTIC] for c in counts]
     p1 = [c["period-1"] for c in counts]
     undecided = [sum(v for k, v in c.items() if k not in ("period-1", "period-2", "other periodic",
-                                                          "quasi-periodic", "chaotic")) for c in counts]
+                                                          Motion.QUASI_PERIODIC, Motion.CHAOTIC)) for c in counts]
     radius = [float(np.median(bifs[H].radius["disc1"])) * 1e6 for H in loads]
     spread = [float(np.median(poincare_spread(bifs[H]))) * 1e6 for H in loads]
     share = [100 * subsync_share(bifs[H]) for H in loads]

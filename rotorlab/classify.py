@@ -49,6 +49,7 @@ Examples
 """
 from __future__ import annotations
 
+import enum
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -59,10 +60,36 @@ from numba.types import UniTuple
 from . import _checks
 from .chaos import neighbour_divergence, zero_one_test
 
-# Every kind of motion, defined here only. ``"unsettled"`` comes from the rotor-level
-# rule only (:func:`rotorlab.classify_rotor.classify_response`): motion locked to its
-# forcing (or with a decaying free line) that has not yet reached its steady state.
-KINDS = ("periodic", "quasi-periodic", "vc-quasi-periodic", "chaotic", "indeterminate", "unsettled")
+class Motion(enum.StrEnum):
+    """Every kind of motion a verdict can name, defined here only.
+
+    A member is its string (``Motion.CHAOTIC == "chaotic"``, same hash), so verdicts
+    read back from a cache as plain strings compare and count with the members.
+    ``UNSETTLED`` comes from the rotor-level rule only
+    (:func:`rotorlab.classify_rotor.classify_response`): motion locked to its forcing
+    (or with a decaying free line) that has not yet reached its steady state.
+
+    Examples
+    --------
+    >>> Motion.VC_QUASI_PERIODIC == "vc-quasi-periodic", f"{Motion.CHAOTIC}"
+    (True, 'chaotic')
+    """
+
+    PERIODIC = "periodic"
+    QUASI_PERIODIC = "quasi-periodic"
+    VC_QUASI_PERIODIC = "vc-quasi-periodic"
+    CHAOTIC = "chaotic"
+    INDETERMINATE = "indeterminate"
+    UNSETTLED = "unsettled"
+
+
+#: The kinds' strings, in the order of :class:`Motion`.
+KINDS = tuple(kind.value for kind in Motion)
+
+#: Fewest strobe samples a verdict reads: with fewer, :func:`classify_motion` says
+#: ``"indeterminate"``, the rotor-level tests (VC torus, free lines) are skipped, and a
+#: sweep refuses a ``discard`` that leaves fewer.
+MIN_SAMPLES = 16
 
 
 @dataclass(frozen=True)
@@ -72,7 +99,7 @@ class MotionClass:
     Attributes
     ----------
     kind : str
-        One of :data:`KINDS`.
+        One of :data:`KINDS` (a :class:`Motion` member given here is stored as its string).
     period : int or None
         Period in samples (revolutions) for periodic motion; branches of a VC torus.
     n_samples : int
@@ -135,12 +162,17 @@ class MotionClass:
     transient: bool = False
     extension: int = 0
 
+    def __post_init__(self):
+        if self.kind not in KINDS:
+            raise ValueError(f"kind must be one of {', '.join(KINDS)}, got {self.kind!r}")
+        object.__setattr__(self, "kind", str(Motion(self.kind)))
+
     @property
     def label(self) -> str:
         """Short name: ``"period-2"``, ``"quasi-periodic"``, ``"vc-quasi-periodic"``, ..."""
-        if self.kind == "periodic":
+        if self.kind == Motion.PERIODIC:
             return f"period-{self.period}"
-        if self.kind == "vc-quasi-periodic" and self.period and self.period > 1:
+        if self.kind == Motion.VC_QUASI_PERIODIC and self.period and self.period > 1:
             return f"vc-quasi-periodic, period-{self.period}"
         return self.kind
 
@@ -260,7 +292,20 @@ def _periodicity(s, tol, max_period):
     return None, ""
 
 
-def _principal_series(s):
+def principal_series(s):
+    """The scalar series that the 0-1 test of :func:`classify_motion` reads from ``(n, d)`` samples.
+
+    The samples less their mean, projected on the direction along which they spread
+    most (their first principal component); a 1-D series is only centred.
+
+    Examples
+    --------
+    >>> t = np.arange(6.0)
+    >>> np.round(np.abs(principal_series(np.c_[t, 2 * t])), 3).tolist()    # along (1, 2)/sqrt(5)
+    [5.59, 3.354, 1.118, 1.118, 3.354, 5.59]
+    """
+    s = np.asarray(s, dtype=float)
+    s = s[:, None] if s.ndim == 1 else s
     c = s - np.mean(s, axis=0)
     if s.shape[1] == 1:
         return c[:, 0]
@@ -282,7 +327,7 @@ def _window(s, d):
 
 
 def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period: int = None,
-                    min_samples: int = 16, horizon: int = 4, zero_one_min_samples: int = 500) -> MotionClass:
+                    min_samples: int = MIN_SAMPLES, horizon: int = 4, zero_one_min_samples: int = 500) -> MotionClass:
     """Classify strobe samples as periodic (with period n), quasi-periodic, chaotic or indeterminate.
 
     Parameters
@@ -299,7 +344,7 @@ def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period
         Longest period searched; default ``min(n // 3, DEFAULT_MAX_PERIOD)`` (a period must
         repeat three times; 200).
     min_samples : int
-        Fewer samples give ``"indeterminate"`` (>= horizon + 8).
+        Fewer samples give ``"indeterminate"`` (>= horizon + 8; default :data:`MIN_SAMPLES`).
     horizon : int
         Samples over which neighbour pairs are followed (see
         :func:`rotorlab.chaos.neighbour_divergence`).
@@ -347,9 +392,9 @@ def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period
     tol = rtol * scale_s
     base = dict(n_samples=n, scale=scale, tolerance=rtol * scale)
     if n < min_samples:
-        return MotionClass("indeterminate", reason=f"too few samples ({n} < {min_samples})", **base)
+        return MotionClass(Motion.INDETERMINATE, reason=f"too few samples ({n} < {min_samples})", **base)
     if scale_s == 0.0:
-        return MotionClass("periodic", 1, n_clusters=1, cluster_counts=(1, 1, 1),
+        return MotionClass(Motion.PERIODIC, 1, n_clusters=1, cluster_counts=(1, 1, 1),
                            reason="all samples are zero", **base)
     max_period = min(n // 3, DEFAULT_MAX_PERIOD) if max_period is None else \
         _checks.integer("max_period", max_period, 1, n // 2)
@@ -359,32 +404,32 @@ def classify_motion(samples, scale: float = None, rtol: float = 1e-3, max_period
     counts = tuple(int(np.sum(births < k)) for k in (max(n // 4, 1), max(n // 2, 1), n))
     base.update(n_clusters=counts[-1], cluster_counts=counts)
     if status == "settled":
-        return MotionClass("periodic", period, reason=f"samples repeat every {period} within {rtol:g} "
+        return MotionClass(Motion.PERIODIC, period, reason=f"samples repeat every {period} within {rtol:g} "
                            "of the motion's size; the count of distinct points is stable", **base)
     if status == "settling":
-        return MotionClass("periodic", period, settling=True, reason=f"the samples settle onto a period-{period} "
+        return MotionClass(Motion.PERIODIC, period, settling=True, reason=f"the samples settle onto a period-{period} "
                            "orbit (the recurrence error decays to within 10 tolerances)", **base)
     if status == "unsettled":
-        return MotionClass("indeterminate", reason=f"still settling: the recurrence error at {period} decays "
+        return MotionClass(Motion.INDETERMINATE, reason=f"still settling: the recurrence error at {period} decays "
                            "but is large at the end of the sample; lengthen discard", **base)
 
     recent = _window(s, s.shape[1])
-    K = zero_one_test(_principal_series(recent)).K
+    K = zero_one_test(principal_series(recent)).K
     try:
         nd = neighbour_divergence(recent, horizon=horizon, floor=1e-9 * scale_s)
     except ValueError:
-        return MotionClass("indeterminate", zero_one=K, reason="too few distinct neighbour pairs", **base)
+        return MotionClass(Motion.INDETERMINATE, zero_one=K, reason="too few distinct neighbour pairs", **base)
     base.update(zero_one=K, divergence=nd.rate, neighbour_rank=nd.rank)
     regular = nd.rank <= 2 and abs(nd.rate) < 0.1
     if regular:
         if K > 0.5 and n >= zero_one_min_samples:
-            return MotionClass("indeterminate", reason=f"neighbours stay together but the 0-1 test gives "
+            return MotionClass(Motion.INDETERMINATE, reason=f"neighbours stay together but the 0-1 test gives "
                                f"K = {K:.2f} on {n} samples", **base)
-        return MotionClass("quasi-periodic", reason="no period; neighbours stay together (invariant circle)",
+        return MotionClass(Motion.QUASI_PERIODIC, reason="no period; neighbours stay together (invariant circle)",
                            **base)
     if K > 0.5:
-        return MotionClass("chaotic", reason=f"neighbours do not stay together (rank {nd.rank:g}, "
+        return MotionClass(Motion.CHAOTIC, reason=f"neighbours do not stay together (rank {nd.rank:g}, "
                            f"separation rate {nd.rate:.2f} per sample); 0-1 test K = {K:.2f}", **base)
-    return MotionClass("indeterminate", reason=f"neighbours mix (rank {nd.rank:g}, separation rate "
+    return MotionClass(Motion.INDETERMINATE, reason=f"neighbours mix (rank {nd.rank:g}, separation rate "
                        f"{nd.rate:.2f} per sample) but the 0-1 test gives K = {K:.2f}: a torus of higher "
                        "dimension, or weak chaos", **base)

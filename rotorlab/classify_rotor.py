@@ -55,7 +55,7 @@ import numpy as np
 
 from . import _checks
 from .chaos import LyapunovEstimate, combined_exponent, rotor_lyapunov
-from .classify import MotionClass, classify_motion
+from .classify import MIN_SAMPLES, Motion, MotionClass, classify_motion
 from .spectrum import amplitude_spectrum, combination_orders
 
 #: A period ``p`` counts as explained by aliasing when a VC torus of the samples'
@@ -193,7 +193,7 @@ def classify_strobe(samples, vc_ratio: float = None, scale: float = None, rtol: 
     vc_ratio = _checks.finite("vc_ratio", vc_ratio)
     s = np.asarray(samples, dtype=float)
     s = s[:, None] if s.ndim == 1 else s
-    if motion.kind == "periodic" and motion.period > max_vc_period:
+    if motion.kind == Motion.PERIODIC and motion.period > max_vc_period:
         p = motion.period
         drift = abs(p * vc_ratio - round(p * vc_ratio))           # VC phase drift over p revolutions, cycles
         spread = _spread(s)
@@ -202,14 +202,14 @@ def classify_strobe(samples, vc_ratio: float = None, scale: float = None, rtol: 
         alias = (f"it nearly repeats every {p} revolutions only because {p} f_vc / f_r = "
                  f"{p * vc_ratio:.3f} is close to an integer")
         torus = _vc_torus(motion, s, vc_ratio, max_vc_period, vc_tolerance)
-        if torus.kind == "vc-quasi-periodic":
+        if torus.kind == Motion.VC_QUASI_PERIODIC:
             return replace(torus, alias_period=p, reason=torus.reason + "; " + alias)
-        return replace(torus, kind="indeterminate", period=None, alias_period=p,
+        return replace(torus, kind=Motion.INDETERMINATE, period=None, alias_period=p,
                        reason=f"{alias}, but the points are not (yet) a smooth function of the VC phase "
                               f"(residual {torus.phase_residual:.3f}): a VC torus still settling, or a more "
                               "complex torus; the rotor has no exactly periodic response of this period, "
                               "as its two forcing frequencies are incommensurate (lengthen the transient)")
-    if motion.kind == "periodic" or motion.n_samples < 16:
+    if motion.kind == Motion.PERIODIC or motion.n_samples < MIN_SAMPLES:
         return motion
     return _vc_torus(motion, s, vc_ratio, max_vc_period, vc_tolerance)
 
@@ -410,7 +410,7 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     ratios = vc_ratios(resp.rotor)
     motion = classify_strobe(samples, ratios[0] if len(ratios) == 1 else None, scale=scale, rtol=rtol, vc=vc,
                              max_vc_period=max_vc_period, vc_tolerance=vc_tolerance, **kw)
-    if motion.kind in ("periodic", "vc-quasi-periodic") or motion.n_samples < 16:
+    if motion.kind in (Motion.PERIODIC, Motion.VC_QUASI_PERIODIC) or motion.n_samples < MIN_SAMPLES:
         return motion
     # subharmonics m f_r / p of a period-p response (p <= max_vc_period) are locked to the forcing too
     locked = list(ratios) + [1.0 / p for p in range(2, _checks.integer("max_vc_period", max_vc_period, minimum=1) + 1)]
@@ -420,10 +420,10 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
         f"a free line at {order:.3f} f_r ({'decaying' if decaying else 'steady'}: x{decay:.2f} from the first " \
         "half of the record to the second)"
     motion = replace(motion, free_line=order, free_line_decay=decay,
-                     transient=motion.kind == "indeterminate" and motion.alias_period is not None)
+                     transient=motion.kind == Motion.INDETERMINATE and motion.alias_period is not None)
     if not lyapunov:
-        if decaying and motion.kind != "chaotic":   # a broadband spectrum's lines come and go
-            return replace(motion, kind="unsettled", period=None, transient=True,
+        if decaying and motion.kind != Motion.CHAOTIC:   # a broadband spectrum's lines come and go
+            return replace(motion, kind=Motion.UNSETTLED, period=None, transient=True,
                            reason=f"{line}: a damped free mode, still dying out ({motion.kind} by the samples)")
         return motion
     n_rev = _checks.integer("lyapunov_revolutions", lyapunov_revolutions, minimum=10)
@@ -451,29 +451,29 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
             + (f", drifting by {change:+.4f} over the record" if drifting else ""))
     motion = replace(motion, lyapunov=lam, lyapunov_error=err, transient=motion.transient or drifting)
     if sign == "positive":
-        return replace(motion, kind="chaotic", period=None, reason=f"{text}: clearly positive")
+        return replace(motion, kind=Motion.CHAOTIC, period=None, reason=f"{text}: clearly positive")
     if sign == "negative" and decay is not None and not decaying and \
             np.exp(lam * motion.n_samples / 2.0) < FREE_LINE_DECAY:
         # a locked motion's free modes decay at least at the exponent's rate: this line does not
-        return replace(motion, kind="indeterminate", period=None, transient=True,
+        return replace(motion, kind=Motion.INDETERMINATE, period=None, transient=True,
                        reason=f"{text}, which says locked, but {line}, where a locked motion would keep "
                               f"x{np.exp(lam * motion.n_samples / 2.0):.2f} of it: the readings disagree")
     if sign == "negative":
-        return replace(motion, kind="unsettled", period=None, transient=True,
+        return replace(motion, kind=Motion.UNSETTLED, period=None, transient=True,
                        reason=f"{text}: locked to its forcing, but not yet periodic or a VC torus; {line}")
     if sign == "straddles":     # leaning locked: a longer run may settle it
-        return replace(motion, kind="indeterminate", period=None, transient=motion.transient or lam < 0.0,
+        return replace(motion, kind=Motion.INDETERMINATE, period=None, transient=motion.transient or lam < 0.0,
                        reason=f"{text}: neither consistent with 0 nor beyond the margin; {line}")
     if order is None:
-        return replace(motion, kind="indeterminate", period=None,
+        return replace(motion, kind=Motion.INDETERMINATE, period=None,
                        reason=f"{text}: consistent with 0, but {line}, and the points are no VC torus")
     if decaying:
-        return replace(motion, kind="unsettled", period=None, transient=True,
+        return replace(motion, kind=Motion.UNSETTLED, period=None, transient=True,
                        reason=f"{text}: consistent with 0; {line}: a free mode still dying out")
-    if motion.kind == "chaotic":    # an exponent that cannot tell 0 from chaos does not overrule the samples
-        return replace(motion, kind="indeterminate", period=None,
+    if motion.kind == Motion.CHAOTIC:    # an exponent that cannot tell 0 from chaos does not overrule the samples
+        return replace(motion, kind=Motion.INDETERMINATE, period=None,
                        reason=f"{text}: consistent with 0, but the samples say chaotic ({motion.reason})")
-    return replace(motion, kind="quasi-periodic", period=None,
+    return replace(motion, kind=Motion.QUASI_PERIODIC, period=None,
                    reason=f"{text}: consistent with 0; {line}: a frequency of the rotor's own")
 
 
@@ -487,7 +487,7 @@ def _vc_torus(motion, samples, ratio, max_vc_period, vc_tolerance):
         res = phase_residual(samples, ratio, p)
         best = res if best is None else min(best, res)
         if res <= vc_tolerance:
-            return replace(motion, kind="vc-quasi-periodic", period=p, vc_ratio=ratio, phase_residual=res,
+            return replace(motion, kind=Motion.VC_QUASI_PERIODIC, period=p, vc_ratio=ratio, phase_residual=res,
                            reason=f"a smooth function of the VC phase (residual {res:.3f}) on {p} "
                                   f"branch{'es' if p > 1 else ''}: a torus forced at f_r and "
                                   f"f_vc = {ratio:.4f} f_r")

@@ -22,6 +22,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from . import _checks
+from .classify import MIN_SAMPLES
 from .classify_rotor import classify_response
 from .jeffcott import CAGES, paper_jeffcott
 from .spectrum import orbit, spectrum
@@ -66,7 +67,7 @@ class JeffcottExplorer(Explorer):
         _checks.in_range("damping_ratio", damping_ratio, 0.005, 0.2)
         _checks.choice("cage", cage, CAGES)
         self.revolutions = _checks.integer("revolutions", revolutions, minimum=20)
-        self.discard = _checks.integer("discard", discard, minimum=0, maximum=self.revolutions - 16)
+        self.discard = _checks.integer("discard", discard, minimum=0, maximum=self.revolutions - MIN_SAMPLES)
         controls = {
             "speed": _slider(widgets.FloatSlider, "speed Ω (rad/s)", value=speed, min=100.0, max=2500.0,
                              step=10.0, readout_format=".0f"),

@@ -44,6 +44,7 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from . import _checks
+from .classify import MIN_SAMPLES
 from .classify_rotor import classify_response, vc_ratios
 from .equilibrium import ConvergenceError
 from .plotting_nonlinear import KIND_COLORS, plot_orbit, plot_poincare, plot_spectrum
@@ -132,7 +133,7 @@ class StudyExplorer(Explorer):
             _checks.in_range(name, value, *RANGES[name])
         n_balls = _checks.integer("n_balls", n_balls, *RANGES["n_balls"])
         self.revolutions = _checks.integer("revolutions", revolutions, minimum=17)
-        self.discard = _checks.integer("discard", discard, minimum=0, maximum=self.revolutions - 16)
+        self.discard = _checks.integer("discard", discard, minimum=0, maximum=self.revolutions - MIN_SAMPLES)
         self.steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=16)
         self.orbit_revolutions = _checks.integer("orbit_revolutions", orbit_revolutions, minimum=1)
         self.part = part

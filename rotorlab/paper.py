@@ -60,6 +60,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _checks
+from .classify import Motion
 
 #: rotorlab words (:func:`paper_word`) that the paper's kinds match.
 MATCHES = {
@@ -67,8 +68,8 @@ MATCHES = {
     "period-2": lambda w: w == "period-2",
     "period-3": lambda w: w == "period-3",
     "multi-period": lambda w: w.startswith("period-") and w != "period-1",
-    "quasi-periodic": lambda w: w in ("quasi-periodic", "chaotic"),
-    "chaotic": lambda w: w == "chaotic",
+    "quasi-periodic": lambda w: w in (Motion.QUASI_PERIODIC, Motion.CHAOTIC),
+    "chaotic": lambda w: w == Motion.CHAOTIC,
 }
 #: How a claim is tested (see the module docstring).
 HOWS = ("region", "mixed", "absent", "peak", "change", "lines", "trend")
@@ -357,9 +358,9 @@ def paper_word(motion) -> str:
     >>> paper_word(MotionClass("vc-quasi-periodic", period=2)), paper_word(MotionClass("chaotic"))
     ('period-2', 'chaotic')
     """
-    if motion.kind in ("periodic", "vc-quasi-periodic"):
+    if motion.kind in (Motion.PERIODIC, Motion.VC_QUASI_PERIODIC):
         return f"period-{motion.period or 1}"
-    return motion.kind
+    return str(motion.kind)
 
 
 def line_tolerance(bif) -> float:

@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from .classify import Motion
+
 #: Colour of each kind of motion in bifurcation diagrams.
-KIND_COLORS = {"periodic": "tab:blue", "quasi-periodic": "tab:orange", "vc-quasi-periodic": "tab:green",
-               "chaotic": "tab:red", "indeterminate": "0.5", "unsettled": "tab:purple"}
+KIND_COLORS = {Motion.PERIODIC: "tab:blue", Motion.QUASI_PERIODIC: "tab:orange", Motion.VC_QUASI_PERIODIC: "tab:green",
+               Motion.CHAOTIC: "tab:red", Motion.INDETERMINATE: "0.5", Motion.UNSETTLED: "tab:purple"}
 
 _UNITS = {"speed": "rad/s", "contact_stiffness": "N/m$^{1.5}$", "clearance": "m", "H": "",
           "n_balls": ""}

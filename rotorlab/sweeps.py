@@ -67,7 +67,7 @@ import numpy as np
 
 from . import _checks
 from .cache import Cache, CacheWarning
-from .classify import MotionClass
+from .classify import MIN_SAMPLES, Motion, MotionClass
 from .equilibrium import ConvergenceError
 from .classify_rotor import classify_response, orbit_radius
 from .regions import Region, RegionTable
@@ -363,9 +363,9 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
             _maneuver(maneuver, 1.0, settings["rate"], 9.8)        # checks the rate
     progress = _checks.flag("progress", progress)
     settings["discard"] = _checks.integer("discard", discard, minimum=0)
-    if settings["discard"] > settings["revolutions"] - 16:
-        raise ValueError(f"discard must leave at least 16 Poincare points: 0 <= discard <= revolutions - 16 "
-                         f"(= {settings['revolutions'] - 16}), got {discard!r}")
+    if settings["discard"] > settings["revolutions"] - MIN_SAMPLES:
+        raise ValueError(f"discard must leave at least {MIN_SAMPLES} Poincare points: 0 <= discard <= revolutions - "
+                         f"{MIN_SAMPLES} (= {settings['revolutions'] - MIN_SAMPLES}), got {discard!r}")
     if not settings["parts"] or not settings["directions"]:
         raise ValueError("parts and directions must each name at least one entry")
     if hasattr(rotor, "dofs"):
@@ -515,7 +515,7 @@ class Bifurcation:
         ``"unsettled"`` (``"unsettled"``), of ``"values"``, for ``part`` (default the first)."""
         ms = self.motions[self._part(part)]
         return {"values": len(ms), "extended": sum(1 for m in ms if m.extension > 0),
-                "unsettled": sum(1 for m in ms if m.kind == "unsettled"),
+                "unsettled": sum(1 for m in ms if m.kind == Motion.UNSETTLED),
                 "max_extension": int(self.settings.get("max_extension", 0))}
 
     def _part(self, part):

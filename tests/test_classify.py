@@ -305,3 +305,31 @@ def test_linear_rotor_response_is_period_1():
     m = classify_response(resp, "disc1")
     assert m.label == "period-1" and m.vc_ratio is None
     assert m.scale == pytest.approx(rl.orbit(resp, "disc1").radius)
+
+
+# ------------------------------------------------------------------ the kinds, one enumeration
+def test_kinds_are_the_motion_enumeration_and_equal_their_strings():
+    import json
+    from rotorlab.classify import KINDS, Motion
+    assert KINDS == ("periodic", "quasi-periodic", "vc-quasi-periodic", "chaotic", "indeterminate", "unsettled")
+    assert tuple(Motion) == KINDS and all(Motion(k) == k and hash(Motion(k)) == hash(k) for k in KINDS)
+    m = MotionClass(Motion.CHAOTIC)
+    assert type(m.kind) is str and m.kind == "chaotic" == Motion.CHAOTIC
+    back = MotionClass.from_dict(json.loads(json.dumps(m.to_dict())))   # as the sweep cache stores it
+    assert back == m and back.kind == Motion.CHAOTIC
+    assert MotionClass("vc-quasi-periodic", period=2).label == "vc-quasi-periodic, period-2"
+
+
+@pytest.mark.parametrize("kind", ["period-1", "Chaotic", "", None])
+def test_unknown_kind_raises_value_error_naming_it(kind):
+    with pytest.raises(ValueError, match="kind"):
+        MotionClass(kind)
+
+
+def test_fewer_than_min_samples_are_indeterminate():
+    from rotorlab.classify import MIN_SAMPLES, Motion
+    k = np.arange(MIN_SAMPLES)
+    circle = np.c_[np.cos(2.4 * k), np.sin(2.4 * k)]
+    assert classify_motion(circle[:-1]).kind == Motion.INDETERMINATE
+    assert "too few samples" in classify_motion(circle[:-1]).reason
+    assert classify_motion(np.tile([[1.0, 0.0], [0.0, 1.0]], (MIN_SAMPLES // 2, 1))).label == "period-2"
