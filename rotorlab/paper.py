@@ -416,8 +416,10 @@ def _inside(values, low, high, low_closed=True, high_closed=True):
 
 
 def _text(values, mask, words, scale):
-    w = Counter(x for x, s in zip(words, mask) if s)
-    return ", ".join(f"{k} ×{n}" for k, n in w.most_common(3)) or "no value"
+    # The three commonest words with their counts, and how many values the rest hold.
+    w = Counter(x for x, s in zip(words, mask) if s).most_common()
+    rest = sum(n for _, n in w[3:])
+    return (", ".join(f"{k} ×{n}" for k, n in w[:3]) + (f", {rest} other" if rest else "")) or "no value"
 
 
 def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:
@@ -524,7 +526,9 @@ def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:
     else:
         verdict = "disagrees"
     names = {"quasi-periodic": "a band (quasi-periodic or chaotic)", "multi-period": "a period of two or more"}
-    what = "the paper's lines" if claim.how == "lines" else " or ".join(names.get(k, k) for k in claim.kinds)
+    shown = [names.get(k, k) for k in claim.kinds + claim.also]    # every kind that counts as a match
+    what = "the paper's lines" if claim.how == "lines" else (
+        shown[0] if len(shown) == 1 else ", ".join(shown[:-1]) + " or " + shown[-1])
     reason = (f"{n_ok} of {n_ref} {'core ' if core.any() else ''}values at {span} show {what} "
               f"({_text(values, ref, labels, scale)})")
     if claim.how == "mixed" and not complete:

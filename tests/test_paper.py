@@ -217,3 +217,18 @@ def test_compare_refuses_trends_and_the_wrong_parameter():
 
 def test_tally():
     assert paper.tally(["agrees", "partly", "agrees"]) == {"agrees": 2, "partly": 1, "disagrees": 0}
+
+
+def test_mixed_reason_names_every_kind_it_counts():
+    # F7-mixed allows multiple periods besides its two kinds: period-2 values count, so the reason names them
+    mixed = paper.claim("F7-mixed")
+    assert mixed.also == ("multi-period",)
+    kinds = ["quasi-periodic", "period-1", "period-2", "chaotic", "period-1", "indeterminate"]
+    at = [kinds[i % len(kinds)] for i in range(SPEEDS.size)]
+    v = paper.compare(sweep(SPEEDS, at), mixed)
+    assert "a period of two or more" in v.reason and "period-1" in v.reason
+    n_ok, n_ref = v.found["n_ok"], v.found["n_ref"]
+    assert v.reason.startswith(f"{n_ok} of {n_ref} ")
+    counts = [int(part.split("×")[1]) if "×" in part else int(part.split()[0])
+              for part in v.reason[v.reason.rindex("(") + 1:v.reason.rindex(")")].split(", ")]
+    assert sum(counts) == n_ref                       # the counts in brackets cover every value read
