@@ -11,8 +11,10 @@ Each case ends as one of
 * ``crash``  - a cache fault that raised;
 * ``hang``   - no answer within the time limit (``--timeout``, default 30 s).
 
-It is not a test: the bad inputs are the table ``BAD_INPUTS`` of ``tests/test_reliability.py``
-(which asserts each of them), plus four requests that must succeed and the cache faults below.
+It is not a test, but it reads the tests' cases and runs them with the tests' runners: the bad
+inputs are the table ``BAD_INPUTS`` of ``tests/test_reliability.py`` (which asserts each of them),
+each ended by its ``input_outcome``, plus four requests that must succeed; the cache faults below
+use its ``FORGERIES`` and its two-writer ``stress_cache``. (The package never imports test code.)
 It prints the counts, and runs on older code too (``PYTHONPATH=/path/to/old/checkout``), which
 is how the "before" counts are measured. Usage::
 
@@ -23,7 +25,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing as mp
 import os
 import shutil
 import signal
@@ -43,15 +44,16 @@ import numpy as np          # noqa: E402
 import rotorlab as rl       # noqa: E402
 
 sys.path.insert(0, str(ROOT / "tests"))
-from test_reliability import BAD_INPUTS, circle, sweep, t3   # noqa: E402
+from test_reliability import (ARRAYS, BAD_INPUTS, FORGERIES, MOTIONS, circle, input_outcome,  # noqa: E402
+                              stress_cache, sweep, t3)
 
 
 def _is_quasi(m):
     return m.kind == "quasi-periodic"
 
 
-class Timeout(Exception):
-    pass
+class Timeout(BaseException):
+    """Not an ``Exception``, so that ``input_outcome`` lets it through."""
 
 
 def _alarm(signum, frame):
@@ -72,10 +74,6 @@ INPUTS = [(case, call, name, error, None) for case, call, name, error in BAD_INP
 
 
 # ----------------------------------------------------------------- cache faults
-MOTIONS = [{"kind": "quasi-periodic", "period": None, "scale": 1.25e-4}]
-ARRAYS = {"x": np.linspace(0.0, 1.0, 1000)}
-
-
 def _entry(tmp):
     c = rl.Cache(tmp, namespace="probe")
     key = c.key({"x": 1})
@@ -125,19 +123,19 @@ def _load_ok(c, key, expect_recompute):
 
 def fault_label(tmp):
     c, key = _entry(tmp)
-    _edit_meta(c, key, lambda r: r["meta"]["motions"][0].update(kind="periodic"))
+    _edit_meta(c, key, FORGERIES["motion label edited"])
     return _load_ok(c, key, True)
 
 
 def fault_scale(tmp):
     c, key = _entry(tmp)
-    _edit_meta(c, key, lambda r: r["meta"]["motions"][0].update(scale=1.35e-4))
+    _edit_meta(c, key, FORGERIES["a digit of scale changed"])
     return _load_ok(c, key, True)
 
 
 def fault_null_payload(tmp):
     c, key = _entry(tmp)
-    _edit_meta(c, key, lambda r: r.update(payload=None))
+    _edit_meta(c, key, FORGERIES["null payload"])
     return _load_ok(c, key, True)
 
 
@@ -233,38 +231,10 @@ def fault_npz_is_directory(tmp):
     return _dir_fault(tmp, ".npz")
 
 
-def _writer(directory, tag, stop_at):
-    c = rl.Cache(directory, namespace="stress")
-    key = c.key({"x": 1})
-    arrays = {"x": np.full(20000, float(tag))}
-    while time.time() < stop_at:
-        c.save(key, arrays, {"tag": tag}, inputs={"x": 1})
-
-
 def fault_torn_reads(tmp, seconds=3.0):
-    """Two writers of different content and one reader on one key: a torn read is a load whose
-    arrays belong to one writer and metadata to the other."""
-    c = rl.Cache(tmp, namespace="stress")
-    key = c.key({"x": 1})
-    stop_at = time.time() + seconds
-    ctx = mp.get_context("fork")
-    writers = [ctx.Process(target=_writer, args=(tmp, tag, stop_at)) for tag in (1, 2)]
-    for w in writers:
-        w.start()
-    loads = torn = 0
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        while time.time() < stop_at:
-            hit = c.load(key)
-            if hit is None:
-                continue
-            loads += 1
-            arrays, meta = hit
-            if not np.all(arrays["x"] == meta["tag"]):
-                torn += 1
-    for w in writers:
-        w.join()
-    crashed = any(w.exitcode != 0 for w in writers)
+    """Two writers of different content and one reader on one key (``stress_cache`` of the tests)."""
+    loads, torn, exit_codes, _ = stress_cache(tmp, seconds)
+    crashed = exit_codes != [0, 0]
     print(f"    torn reads: {torn} of {loads} loads; writer crashed: {crashed}")
     return "crash" if crashed else "silent" if torn else "clear"
 
@@ -299,25 +269,16 @@ FAULTS = [(f.__name__[6:], f) for f in (
 
 
 def run_input(call, name, error, check, timeout):
+    """``input_outcome`` of the tests (a warning naming the parameter counts as clear), with a time limit."""
     signal.signal(signal.SIGALRM, _alarm)
     signal.alarm(timeout)
     try:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            result = call()
+        outcome, message = input_outcome(call, name, error, check, warning_names=True)
     except Timeout:
         return "hang", "no answer"
-    except Exception as exc:  # noqa: BLE001
-        msg = f"{type(exc).__name__}: {str(exc)[:150]}"
-        return ("clear" if error is not None and isinstance(exc, error) and name in str(exc) else "unclear"), msg
     finally:
         signal.alarm(0)
-    named = [str(w.message) for w in caught if name in str(w.message)]
-    if named:
-        return "clear", f"warning: {named[0][:150]}"
-    if check is not None and check(result):
-        return "clear", "correct result"
-    return "silent", f"returned {type(result).__name__}" + (f" {getattr(result, 'label', '')}")
+    return outcome, message[:170]
 
 
 def run_fault(fn, timeout):

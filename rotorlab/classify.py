@@ -83,10 +83,10 @@ class Motion(enum.StrEnum):
     UNSETTLED = "unsettled"
 
 
-#: The kinds' strings, in the order of :class:`Motion`.
+# The kinds' strings, in the order of :class:`Motion` (documented in the API page by autodata).
 KINDS = tuple(kind.value for kind in Motion)
 
-#: Fewest strobe samples a verdict reads: with fewer, :func:`classify_motion` says
+#: Fewest strobe samples a verdict reads. With fewer, :func:`classify_motion` says
 #: ``"indeterminate"``, the rotor-level tests (VC torus, free lines) are skipped, and a
 #: sweep refuses a ``discard`` that leaves fewer.
 MIN_SAMPLES = 16

@@ -416,10 +416,11 @@ def _inside(values, low, high, low_closed=True, high_closed=True):
 
 
 def _text(values, mask, words, scale):
-    # The three commonest words with their counts, and how many values the rest hold.
+    # Every word with its count; beyond four words, the three commonest and how many values the rest hold.
     w = Counter(x for x, s in zip(words, mask) if s).most_common()
-    rest = sum(n for _, n in w[3:])
-    return (", ".join(f"{k} ×{n}" for k, n in w[:3]) + (f", {rest} other" if rest else "")) or "no value"
+    shown = w if len(w) <= 4 else w[:3]
+    rest = sum(n for _, n in w[len(shown):])
+    return (", ".join(f"{k} ×{n}" for k, n in shown) + (f", {rest} other" if rest else "")) or "no value"
 
 
 def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:

@@ -160,13 +160,36 @@ BAD_INPUTS = [
 ]
 
 
+def input_outcome(call, name, error, check=None, warning_names=False):
+    """How one case of ``BAD_INPUTS`` (or a request) ends: ``(outcome, message)``, as the probe counts it.
+
+    ``"clear"``: ``call`` raised ``error`` naming ``name``; or, with ``warning_names``, a
+    warning named it; or the result passes ``check``. ``"unclear"``: another error, or one
+    that does not name ``name``. ``"silent"``: a result came back. Exceptions that are not
+    an ``Exception`` (a probe's timeout, Ctrl-C) pass through.
+    """
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            result = call()
+        except Exception as exc:  # noqa: BLE001
+            message = f"{type(exc).__name__}: {exc}"
+            named = error is not None and isinstance(exc, error) and name in str(exc)
+            return ("clear" if named else "unclear"), message
+    named = [str(w.message) for w in caught if name in str(w.message)]
+    if warning_names and named:
+        return "clear", f"warning: {named[0]}"
+    if check is not None and check(result):
+        return "clear", "correct result"
+    return "silent", f"returned {type(result).__name__}" + (f" {getattr(result, 'label', '')}")
+
+
 @pytest.mark.parametrize("call,name,error", [c[1:] for c in BAD_INPUTS], ids=[c[0] for c in BAD_INPUTS])
 def test_bad_input_gets_an_error_naming_the_parameter(call, name, error):
-    with pytest.raises(error) as info:
-        call()
-    assert name in str(info.value)
-    if error is ValueError and "plausible range" in str(info.value):
-        assert " must lie in [" in str(info.value)          # ... and its allowed range
+    outcome, message = input_outcome(call, name, error)
+    assert outcome == "clear", message
+    if error is ValueError and "plausible range" in message:
+        assert " must lie in [" in message                    # ... and its allowed range
 
 
 def test_displacement_error_names_the_driving_load_and_the_race_gap():
@@ -518,11 +541,16 @@ def _writer(directory, tag, stop_at):
         c.save(key, arrays, {"tag": tag}, inputs={"x": 1})
 
 
-def test_two_writers_one_reader_never_tear_an_entry(tmp_path):
-    c = Cache(tmp_path, namespace="stress")
+def stress_cache(directory, seconds):
+    """Two writers of different content and one reader on one key for ``seconds``.
+
+    Returns ``(loads, torn, exit codes of the writers, cache warnings)``; a torn read is a
+    load whose arrays belong to one writer and its record to the other.
+    """
+    c = Cache(directory, namespace="stress")
     key = c.key({"x": 1})
-    stop_at = time.time() + 2.0
-    writers = [mp.get_context("fork").Process(target=_writer, args=(tmp_path, tag, stop_at)) for tag in (1, 2)]
+    stop_at = time.time() + seconds
+    writers = [mp.get_context("fork").Process(target=_writer, args=(directory, tag, stop_at)) for tag in (1, 2)]
     for w in writers:
         w.start()
     loads = torn = 0
@@ -536,7 +564,12 @@ def test_two_writers_one_reader_never_tear_an_entry(tmp_path):
                 torn += not (np.all(arrays["x"] == meta["tag"]) and np.all(arrays["y"] == -meta["tag"]))
     for w in writers:
         w.join(timeout=30)
+    return loads, torn, [w.exitcode for w in writers], [w for w in caught if issubclass(w.category, CacheWarning)]
+
+
+def test_two_writers_one_reader_never_tear_an_entry(tmp_path):
+    loads, torn, exit_codes, cache_warnings = stress_cache(tmp_path, 2.0)
     print(f"\n  stress: {loads} loads, {torn} torn")
-    assert [w.exitcode for w in writers] == [0, 0]
+    assert exit_codes == [0, 0]
     assert loads > 0 and torn == 0
-    assert not [w for w in caught if issubclass(w.category, CacheWarning)]    # no entry was ever bad
+    assert not cache_warnings                                 # no entry was ever bad
