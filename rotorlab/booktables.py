@@ -28,7 +28,8 @@ from .classify import Motion
 from .paper import paper_word
 
 #: Columns of the kind-count tables, in the paper's words; other kinds get their own column.
-COLUMNS = ("period-1", "period-2", "other periodic", Motion.QUASI_PERIODIC, Motion.CHAOTIC, Motion.INDETERMINATE)
+COLUMNS = ("period-1", "period-2", "other periodic", Motion.QUASI_PERIODIC.value, Motion.CHAOTIC.value,
+           Motion.INDETERMINATE.value)
 #: How the book prints a swept parameter: (factor from SI, unit).
 SCALES = {"speed": (1.0, "rad/s"), "contact_stiffness": (1e-9, "10⁹ N/m$^{1.5}$"), "clearance": (1e6, "µm"),
           "n_balls": (1.0, ""), "H": (1.0, "")}
