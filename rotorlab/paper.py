@@ -60,6 +60,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _checks
+from .classify import Motion
 
 #: rotorlab words (:func:`paper_word`) that the paper's kinds match.
 MATCHES = {
@@ -67,8 +68,8 @@ MATCHES = {
     "period-2": lambda w: w == "period-2",
     "period-3": lambda w: w == "period-3",
     "multi-period": lambda w: w.startswith("period-") and w != "period-1",
-    "quasi-periodic": lambda w: w in ("quasi-periodic", "chaotic"),
-    "chaotic": lambda w: w == "chaotic",
+    "quasi-periodic": lambda w: w in (Motion.QUASI_PERIODIC, Motion.CHAOTIC),
+    "chaotic": lambda w: w == Motion.CHAOTIC,
 }
 #: How a claim is tested (see the module docstring).
 HOWS = ("region", "mixed", "absent", "peak", "change", "lines", "trend")
@@ -357,9 +358,9 @@ def paper_word(motion) -> str:
     >>> paper_word(MotionClass("vc-quasi-periodic", period=2)), paper_word(MotionClass("chaotic"))
     ('period-2', 'chaotic')
     """
-    if motion.kind in ("periodic", "vc-quasi-periodic"):
+    if motion.kind in (Motion.PERIODIC, Motion.VC_QUASI_PERIODIC):
         return f"period-{motion.period or 1}"
-    return motion.kind
+    return str(motion.kind)
 
 
 def line_tolerance(bif) -> float:
@@ -415,8 +416,11 @@ def _inside(values, low, high, low_closed=True, high_closed=True):
 
 
 def _text(values, mask, words, scale):
-    w = Counter(x for x, s in zip(words, mask) if s)
-    return ", ".join(f"{k} ×{n}" for k, n in w.most_common(3)) or "no value"
+    # Every word with its count; beyond four words, the three commonest and how many values the rest hold.
+    w = Counter(x for x, s in zip(words, mask) if s).most_common()
+    shown = w if len(w) <= 4 else w[:3]
+    rest = sum(n for _, n in w[len(shown):])
+    return (", ".join(f"{k} ×{n}" for k, n in shown) + (f", {rest} other" if rest else "")) or "no value"
 
 
 def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:
@@ -523,7 +527,9 @@ def compare(bif, claim: Claim, scale: float = 1.0) -> Verdict:
     else:
         verdict = "disagrees"
     names = {"quasi-periodic": "a band (quasi-periodic or chaotic)", "multi-period": "a period of two or more"}
-    what = "the paper's lines" if claim.how == "lines" else " or ".join(names.get(k, k) for k in claim.kinds)
+    shown = [names.get(k, k) for k in claim.kinds + claim.also]    # every kind that counts as a match
+    what = "the paper's lines" if claim.how == "lines" else (
+        shown[0] if len(shown) == 1 else ", ".join(shown[:-1]) + " or " + shown[-1])
     reason = (f"{n_ok} of {n_ref} {'core ' if core.any() else ''}values at {span} show {what} "
               f"({_text(values, ref, labels, scale)})")
     if claim.how == "mixed" and not complete:
