@@ -5,8 +5,11 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
 # Compiled numba kernels are cached inside the project (ignored by git), so the
-# compile time is paid once per machine.
-export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
+# compile time is paid once per machine. Numba checks only the timestamp of the file that
+# defines a kernel, not of the files whose kernels it calls (newmark_fast calls bearing's), so
+# the directory is named after a hash of rotorlab's top-level sources: any edit compiles afresh.
+KERNEL_SOURCES := $(shell cat rotorlab/*.py | sha256sum | cut -c1-16)
+export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache/$(KERNEL_SOURCES)
 # rotorlab's sweep cache, shared by the tests, the book and live sessions.
 export ROTORLAB_CACHE_DIR ?= $(CURDIR)/.rotorlab_cache
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
