@@ -29,7 +29,8 @@ from .elements import BearingRing, Disc, LinearBearing, ShaftElement
 from .presets import paper_rotor, preset_parameters
 from .loads import (EquationsOfMotion, equations_of_motion, flight_speed, maneuver_load, maneuver_matrices,
                     unbalance_vectors)
-from .maneuvers import Maneuver, ManeuverTerms, entering_turn, level_turn, maneuver_terms, pull_up, roll
+from .maneuvers import (DEFAULT_YAW_RATE, Maneuver, ManeuverTerms, entering_turn, level_turn, load_case,
+                        maneuver_terms, pull_up, roll)
 from .response import State, TimeResponse
 from .equilibrium import ConvergenceError, Equilibrium, static_equilibrium
 from .simulate import min_steps_per_rev, simulate

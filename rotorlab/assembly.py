@@ -39,6 +39,11 @@ from .bearing import BallBearing
 from .elements import BearingRing, Disc, LinearBearing, ShaftElement
 
 NODE_DIRECTIONS = ("x", "y", "theta_x", "theta_y")
+#: What an old ``Rotor(..., yaw_rate=...)`` call is told.
+YAW_RATE_MOVED = ("yaw_rate is no longer a property of the Rotor (a rotor is a machine, a maneuver is a load "
+                  "case): give it to the maneuver, rl.level_turn(H, yaw_rate=...), or to the solver, "
+                  "rl.simulate(rotor, speed, H=..., yaw_rate=...); the default is "
+                  "rotorlab.maneuvers.DEFAULT_YAW_RATE = 0.05 rad/s")
 RING_DIRECTIONS = ("x", "y")
 
 
@@ -154,9 +159,28 @@ class Rotor:
         ``g``, m/s^2 (>= 0); acts along ``-y``.
     shaft_weight : bool
         Include the shaft's own weight (the paper does not).
-    yaw_rate : float
-        Default yaw rate ``omega_y`` of the maneuver, rad/s.
     name : str
+
+    Attributes
+    ----------
+    dofs : DofMap
+    M, K, G, C : ndarray
+        Global mass, stiffness (shaft, linear bearings, ring supports), gyroscopic and damping matrices.
+    M_rotor, K_shaft : ndarray
+        Mass of the shaft and discs, stiffness of the shaft alone (the Rayleigh fit's inputs).
+    rayleigh_alpha, rayleigh_beta : float
+    damping_fit_frequencies : (float, float)
+        The two frequencies (rad/s) of the Rayleigh fit.
+
+    Notes
+    -----
+    A rotor is a machine; a maneuver is a load case. The yaw rate of a turn is not a
+    field of the rotor: it belongs to the maneuver (:func:`rotorlab.level_turn`, or the
+    ``H=``/``yaw_rate=`` shorthand of the solvers, default
+    :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`). ``Rotor(..., yaw_rate=...)`` raises
+    and says so. Gravity stays: it is where the machine is (its weight on the bearings
+    in level flight), it sets the flight speed of a turn of load factor ``H``, and it
+    is a model parameter that studies sweep (:meth:`with_parameter`).
     """
 
     elements: tuple
@@ -168,9 +192,34 @@ class Rotor:
     damping_basis: object = "supports"
     gravity: float = 9.8
     shaft_weight: bool = False
-    yaw_rate: float = 0.05
     name: str = "rotor"
+    # derived in __post_init__ (not arguments, not compared: the fields above decide them)
+    dofs: DofMap = field(init=False, repr=False, compare=False)
+    M: np.ndarray = field(init=False, repr=False, compare=False)
+    M_rotor: np.ndarray = field(init=False, repr=False, compare=False)
+    K_shaft: np.ndarray = field(init=False, repr=False, compare=False)
+    K: np.ndarray = field(init=False, repr=False, compare=False)
+    G: np.ndarray = field(init=False, repr=False, compare=False)
+    C: np.ndarray = field(init=False, repr=False, compare=False)
+    rayleigh_alpha: float = field(init=False, repr=False, compare=False)
+    rayleigh_beta: float = field(init=False, repr=False, compare=False)
+    damping_fit_frequencies: tuple = field(init=False, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def __new__(cls, *args, **kwargs):
+        if "yaw_rate" in kwargs:
+            raise TypeError(YAW_RATE_MOVED)
+        return super().__new__(cls)
+
+    def __getattr__(self, name):           # only for attributes not found otherwise
+        if name == "yaw_rate":
+            raise AttributeError(YAW_RATE_MOVED)
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+    def _set(self, **values):
+        """Set fields of the frozen rotor while it is built (only :meth:`__post_init__` calls this)."""
+        for k, v in values.items():
+            object.__setattr__(self, k, v)
 
     # ------------------------------------------------------------------ setup
     def __post_init__(self):
@@ -182,10 +231,11 @@ class Rotor:
                              f"got {self.damping_ratios!r}")
         for k, v in enumerate(xi, 1):
             _checks.in_range(f"damping_ratios[{k - 1}] (xi_{k})", v, 0.0, 1.0, high_open=True)
-        object.__setattr__(self, "damping_ratios", xi)
+        self._set(damping_ratios=xi)
         _checks.plausible("gravity", self.gravity)
-        _checks.plausible("yaw_rate", self.yaw_rate)
         _checks.flag("shaft_weight", self.shaft_weight)
+        if not isinstance(self.name, str):
+            raise ValueError(f"name must be a string, got {self.name!r}")
         if isinstance(self.damping_basis, str):
             _checks.choice("damping_basis", self.damping_basis, {"supports"})
         else:
@@ -194,7 +244,7 @@ class Rotor:
                 raise ValueError("damping_basis must be 'supports' or a pair (omega_1, omega_2) in rad/s")
             for k, v in enumerate(w, 1):
                 _checks.positive(f"damping_basis[{k - 1}] (omega_{k})", v, "rad/s")
-            object.__setattr__(self, "damping_basis", w)
+            self._set(damping_basis=w)
 
         # names, in order along the shaft
         discs = tuple(replace(d, name=d.name or f"disc{k}") for k, d in
@@ -216,14 +266,11 @@ class Rotor:
                 raise ValueError(f"{b.name}.ring must name one of {ring_names}, got {b.ring!r}")
             if isinstance(b, LinearBearing) and b.ring is not None and b.ring not in ring_names:
                 raise ValueError(f"{b.name}.ring must be None or one of {ring_names}, got {b.ring!r}")
-        object.__setattr__(self, "discs", discs)
-        object.__setattr__(self, "rings", rings)
-        object.__setattr__(self, "linear_bearings", lin)
-        object.__setattr__(self, "ball_bearings", ball)
         part_nodes = {d.name: d.node for d in discs}
         part_nodes.update({b.name: b.node for b in list(lin) + list(ball)})
-        object.__setattr__(self, "dofs", DofMap(n_nodes, part_nodes, ring_names))
-        self._assemble()
+        self._set(discs=discs, rings=rings, linear_bearings=lin, ball_bearings=ball,
+                  dofs=DofMap(n_nodes, part_nodes, ring_names))
+        self._set(**self._assemble())
 
     #: Fields of each kind of part checked against ``rotorlab._checks.PLAUSIBLE``.
     _PLAUSIBLE_FIELDS = {
@@ -248,7 +295,7 @@ class Rotor:
                     raise ValueError(f"{group}[{k}] must be a {cls.__name__}, got {type(part).__name__}")
                 for name in self._PLAUSIBLE_FIELDS[group]:
                     _checks.plausible(f"{group}[{k}].{name}", getattr(part, name), name)
-            object.__setattr__(self, group, tuple(parts))
+            self._set(**{group: tuple(parts)})
         if not self.elements:
             raise ValueError("elements must hold at least one ShaftElement")
 
@@ -278,7 +325,7 @@ class Rotor:
         "contact_stiffness": "ball_bearings", "clearance": "ball_bearings", "n_balls": "ball_bearings",
         "inner_race_radius": "ball_bearings", "outer_race_radius": "ball_bearings",
         "ring_mass": "rings", "support_stiffness": "supports", "support_damping": "supports",
-        "eccentricity": "discs", "damping_ratios": "rotor", "gravity": "rotor", "yaw_rate": "rotor",
+        "eccentricity": "discs", "damping_ratios": "rotor", "gravity": "rotor",
     }
 
     def with_parameter(self, name: str, value) -> "Rotor":
@@ -289,7 +336,8 @@ class Rotor:
         bearings), ``"ring_mass"`` (all rings), ``"support_stiffness"``,
         ``"support_damping"`` (ring supports, or linear bearings where there are no
         rings), ``"eccentricity"`` (all discs), ``"damping_ratios"`` (a pair, or one number
-        for both ratios, which is how a sweep sets it), ``"gravity"``, ``"yaw_rate"``.
+        for both ratios, which is how a sweep sets it), ``"gravity"``. (The yaw rate belongs
+        to the maneuver: :func:`rotorlab.bifurcation` sweeps ``"yaw_rate"`` as a load case.)
 
         Examples
         --------
@@ -298,6 +346,8 @@ class Rotor:
         >>> [b.n_balls for b in r.ball_bearings]
         [12, 12]
         """
+        if name == "yaw_rate":
+            raise ValueError(YAW_RATE_MOVED)
         _checks.choice("name", name, set(self.PARAMETERS))
         where = self.PARAMETERS[name]
         if where == "ball_bearings":
@@ -322,7 +372,8 @@ class Rotor:
         return replace(self, **{name: value})
 
     # -------------------------------------------------------------- assembly
-    def _assemble(self):
+    def _assemble(self) -> dict:
+        """The global matrices and the Rayleigh fit, from the parts (the derived fields, by name)."""
         n = self.n_dof
         M_r = np.zeros((n, n))   # shaft + discs
         K_s = np.zeros((n, n))   # shaft bending only
@@ -358,19 +409,13 @@ class Rotor:
                     C_sup[pair] += b.C()
 
         alpha, beta, fit = self._rayleigh(M_r, K_s)
-        object.__setattr__(self, "M", M)
-        object.__setattr__(self, "M_rotor", M_r)
-        object.__setattr__(self, "K_shaft", K_s)
-        object.__setattr__(self, "K", K_s + K_sup)
-        object.__setattr__(self, "G", G)
-        object.__setattr__(self, "rayleigh_alpha", alpha)
-        object.__setattr__(self, "rayleigh_beta", beta)
-        object.__setattr__(self, "damping_fit_frequencies", fit)
-        object.__setattr__(self, "C", alpha * M_r + beta * K_s + C_sup)
+        built = dict(M=M, M_rotor=M_r, K_shaft=K_s, K=K_s + K_sup, G=G, C=alpha * M_r + beta * K_s + C_sup,
+                     rayleigh_alpha=alpha, rayleigh_beta=beta, damping_fit_frequencies=fit)
         for name in ("M", "K", "G", "C"):
-            if not np.all(np.isfinite(getattr(self, name))):
+            if not np.all(np.isfinite(built[name])):
                 raise ValueError(f"the {name} matrix is not finite: a parameter of the rotor is too large "
                                  "or too small for double precision (see rotorlab._checks.PLAUSIBLE)")
+        return built
 
     def support_stiffness_matrix(self) -> np.ndarray:
         """Stiffness that holds each bearing node to ground in the ``"supports"`` basis.

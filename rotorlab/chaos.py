@@ -364,7 +364,7 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
     return LyapunovEstimate(float(running[-1]), running, interval)
 
 
-def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, discard: int = 200,
+def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int = 200, discard: int = 200,
                    steps_per_rev: int = 256, separation: float = 1e-9, initial_state=None,
                    align: int = 20, direction=None, **simulate_kw) -> LyapunovEstimate:
     """Largest Lyapunov exponent of the rotor's response, per second (two-trajectory method).
@@ -376,7 +376,11 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
 
     Parameters
     ----------
-    rotor, speed, H, steps_per_rev
+    rotor : Rotor or OperatingPoint
+        The rotor (with ``speed``, ``H``, ``steps_per_rev`` and ``simulate_kw``), or a
+        whole :class:`rotorlab.OperatingPoint`, whose every setting the runs keep (then
+        give none of those).
+    speed, H, steps_per_rev
         As :func:`rotorlab.simulate`.
     revolutions : int
         Revolutions averaged.
@@ -391,7 +395,8 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
     direction : array_like, optional
         Initial separation of ``(q, v / speed)``, shape ``(2 n_dof,)``; default all ones.
     **simulate_kw
-        Passed on to :func:`rotorlab.simulate` (``solver``, ``yaw_rate``, ...).
+        The rest of the operating point, as :func:`rotorlab.simulate` takes it (``solver``,
+        ``yaw_rate``, ``maneuver``, ``beta``, ``gamma``, ``maneuver_on_shaft``).
 
     Returns
     -------
@@ -400,9 +405,24 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
     """
     import importlib
 
-    sim = importlib.import_module("rotorlab.simulate").simulate
+    simulate_at = importlib.import_module("rotorlab.simulate").simulate_at
     State = importlib.import_module("rotorlab.response").State
-    speed = _checks.positive("speed", speed, "rad/s")
+    OperatingPoint = importlib.import_module("rotorlab.operating_point").OperatingPoint
+    if isinstance(rotor, OperatingPoint):
+        if speed is not None or H != 0.0 or steps_per_rev != 256 or simulate_kw:
+            raise ValueError("give either an OperatingPoint or speed, H, steps_per_rev and the simulate "
+                             "settings, not both")
+        point = rotor
+    else:
+        _checks.rotor("rotor", rotor)
+        if speed is None:
+            raise ValueError("speed (rad/s, > 0) is required with a rotor")
+        point = OperatingPoint.build(rotor, speed, H=H, steps_per_rev=steps_per_rev, **simulate_kw)
+    if not point.maneuver.is_steady:
+        raise ValueError("the Lyapunov estimate needs a steady maneuver (point.at(t) freezes a ramp)")
+    rotor, speed = point.rotor, point.speed
+    if speed == 0.0:
+        raise ValueError("speed must be > 0 rad/s to integrate in time (in (0, 2e4])")
     record = [rotor.dofs.parts[0]]
     n = rotor.n_dof
     e = np.ones(2 * n) if direction is None else _checks.finite_array("direction", direction, ndim=1)
@@ -410,8 +430,7 @@ def rotor_lyapunov(rotor, speed: float, H: float = 0.0, revolutions: int = 200, 
         raise ValueError(f"direction must be a non-zero vector of 2 n_dof = {2 * n} entries, got shape {e.shape}")
 
     def run(st, revs):
-        return sim(rotor, speed, H=H, revolutions=revs, discard=0, steps_per_rev=steps_per_rev,
-                   initial_state=st, record=record, **simulate_kw).final_state
+        return simulate_at(point, revolutions=revs, discard=0, initial_state=st, record=record).final_state
 
     def pack(st):    # the cage angle rides along as the last entry; the norm ignores it
         return np.concatenate([st.q, st.v / speed, np.atleast_1d(st.cage_angle)])

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks
-from .loads import equations_of_motion
+from .loads import equations_at
 from .response import State
 
 
@@ -46,6 +46,9 @@ class Equilibrium:
     q : ndarray
     rotor : Rotor
     H, speed, yaw_rate, cage_angle : float
+    maneuver : Maneuver
+    operating_point : OperatingPoint
+        The point it was computed at.
     iterations : int
         Newton iterations over all homotopy stages.
     residual : float
@@ -64,6 +67,7 @@ class Equilibrium:
     residual: float
     contact_forces: dict
     maneuver: object = None
+    operating_point: object = None
 
     def displacement(self, part: str, direction: str = "x") -> float:
         """Static displacement of ``part`` in ``direction`` (m or rad)."""
@@ -164,14 +168,16 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
 
     Parameters
     ----------
-    rotor : Rotor
-        Linear (table1) or nonlinear (table3) rotor.
+    rotor : Rotor or OperatingPoint
+        Linear (table1) or nonlinear (table3) rotor, or a whole :class:`rotorlab.OperatingPoint`
+        (then give only ``cage_angle``).
     H : float
         Maneuver load factor ``omega_y V / g`` (see :mod:`rotorlab.loads` for its sign).
     speed : float
         Spin speed, rad/s (>= 0): sets the maneuver's gyroscopic moment ``J_p Omega omega_y``.
     yaw_rate : float, optional
-        ``omega_y``, rad/s; default ``rotor.yaw_rate``.
+        ``omega_y``, rad/s; default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`
+        (:func:`rotorlab.maneuvers.load_case`).
     cage_angle : float
         Angle of ball 1 of each bearing, rad (held fixed).
     maneuver_on_shaft : bool
@@ -195,16 +201,28 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
     >>> eq = rl.static_equilibrium(rl.paper_rotor("table3"), H=1.0)
     >>> eq.displacement("disc1", "x") < 0          # H > 0 pushes along -x
     True
+    >>> op = rl.OperatingPoint.build(rl.paper_rotor("table3"), 1000.0, H=1.0)
+    >>> bool(np.array_equal(rl.static_equilibrium(op).q, rl.static_equilibrium(op.rotor, 1.0, 1000.0).q))
+    True
     """
-    _checks.rotor("rotor", rotor)
+    from .operating_point import OperatingPoint
+    if isinstance(rotor, OperatingPoint):
+        if H != 0.0 or speed != 0.0 or yaw_rate is not None or maneuver_on_shaft or maneuver is not None:
+            raise ValueError("give either an OperatingPoint or rotor, speed and the load case, not both")
+        point = rotor
+    else:
+        point = OperatingPoint.build(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
+                                     maneuver_on_shaft=maneuver_on_shaft)
+    return equilibrium_at(point, cage_angle)
+
+
+def equilibrium_at(point, cage_angle: float = 0.0) -> Equilibrium:
+    """:func:`static_equilibrium` of an :class:`rotorlab.OperatingPoint` (steady maneuver), cage at ``cage_angle``."""
     cage_angle = _checks.finite("cage_angle", cage_angle)
-    _checks.flag("maneuver_on_shaft", maneuver_on_shaft)
-    _checks.plausible("H", H)
-    speed = _checks.plausible("speed", speed)
-    if maneuver is not None and not maneuver.is_steady:
+    if not point.maneuver.is_steady:
         raise ValueError("maneuver must be steady for a static equilibrium (ramp_time == 0); "
                          "use maneuver.frozen(t)")
-    eom = equations_of_motion(rotor, speed, H, yaw_rate, maneuver_on_shaft, maneuver=maneuver)
+    eom = equations_at(point)
     K, f = eom.K, eom.f_static
     force_scale = max(np.max(np.abs(f)), 1.0)
     if not eom.contacts:
@@ -251,4 +269,5 @@ def _result(eom, q, cage_angle, iterations, residual):
     q.flags.writeable = False
     return Equilibrium(q=q, rotor=eom.rotor, H=eom.H, speed=eom.speed, yaw_rate=eom.yaw_rate,
                        cage_angle=cage_angle, iterations=iterations, residual=residual,
-                       contact_forces=forces, maneuver=eom.maneuver)
+                       contact_forces=forces, maneuver=eom.maneuver,
+                       operating_point=eom.operating_point)

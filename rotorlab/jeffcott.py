@@ -48,6 +48,7 @@ from .loads import BearingContact, EquationsOfMotion
 from .newmark import RecordPlan, check_newmark_parameters, newmark_reference
 from .newmark_fast import newmark_fast
 from .response import State, TimeResponse
+from .operating_point import OperatingPoint
 
 DIRECTIONS = ("x", "y")
 CAGES = ("running", "frozen")
@@ -376,12 +377,13 @@ class JeffcottRotor:
         cage_end = float(np.fmod(cage0[0] + eom.contacts[0].cage_speed * n_steps * dt, 2 * math.pi)) \
             if eom.contacts else float(np.atleast_1d(initial_state.cage_angle)[0])
         return TimeResponse(
-            t=dt * (plan.start + np.arange(plan.n_record)), speed=speed, H=0.0, yaw_rate=0.0,
-            steps_per_rev=steps_per_rev, revolutions=revolutions, discard=discard, decimate=1, rotor=self,
-            parts=self.dofs.parts, dof_indices=np.arange(self.n_dof), q_record=out.q_record,
+            t=dt * (plan.start + np.arange(plan.n_record)),
+            operating_point=OperatingPoint(self, speed, steps_per_rev=steps_per_rev, solver=solver, beta=beta,
+                                           gamma=gamma),
+            revolutions=revolutions, discard=discard, decimate=1, parts=self.dofs.parts, dof_indices=np.arange(self.n_dof), q_record=out.q_record,
             v_record=out.v_record, q_per_rev=out.q_per_rev, v_per_rev=out.v_per_rev,
             final_state=State(out.q, out.v, cage_end), n_newton_max=out.newton_max,
-            n_newton_mean=out.newton_mean, solver=solver, beta=beta, gamma=gamma)
+            n_newton_mean=out.newton_mean)
 
 
 def pinned_shaft_frequency(rotor) -> float:

@@ -22,8 +22,8 @@ The equation of motion of the nonlinear rotor, in the paper's sign, is
   ``V > 0``); ``H < 0`` loads ``+x``. The load ``-m H g`` does not depend on the
   sign of ``omega_y``; the gyroscopic moment does.
 
-  **H = 0 is straight flight.** With ``yaw_rate=None`` the yaw rate is the
-  rotor's (``0.05`` rad/s in the paper's preset) whenever ``H != 0`` and zero
+  **H = 0 is straight flight.** With ``yaw_rate=None`` the yaw rate is
+  :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE` (``0.05`` rad/s, our reading of Table 3) whenever ``H != 0`` and zero
   when ``H = 0``: the paper's "no maneuver load" case has neither the lateral
   load nor the gyroscopic moment. (Holding ``omega_y`` at 0.05 with ``H = 0``
   would be a yaw on the spot, ``V = 0``, which still twists the discs.) Pass
@@ -69,11 +69,13 @@ def flight_speed(H: float, yaw_rate: float, gravity: float) -> float:
     return H * _checks.non_negative("gravity", gravity, "m/s^2") / yaw_rate
 
 
-def _yaw(rotor, yaw_rate, H=None):
-    """The yaw rate in use: explicit, else the rotor's, except in straight flight (``H == 0``)."""
+def _yaw(yaw_rate, H=None):
+    """The yaw rate in use: explicit, else :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`, except in
+    straight flight (``H == 0``)."""
+    from .maneuvers import DEFAULT_YAW_RATE
     if yaw_rate is not None:
         return _checks.finite("yaw_rate", yaw_rate)
-    return 0.0 if H is not None and H == 0 else rotor.yaw_rate
+    return 0.0 if H is not None and H == 0 else DEFAULT_YAW_RATE
 
 
 def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
@@ -88,7 +90,7 @@ def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
     speed : float
         Spin speed ``Omega``, rad/s (the gyroscopic moment ``J_p Omega omega_y``).
     yaw_rate : float, optional
-        ``omega_y``, rad/s; default ``rotor.yaw_rate``.
+        ``omega_y``, rad/s; default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`.
     on_shaft : bool
         Also load the shaft elements (consistent nodal loads). The paper does not.
 
@@ -100,7 +102,7 @@ def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
     -7.84
     """
     H = _checks.finite("H", H)
-    w = _yaw(rotor, yaw_rate, H)
+    w = _yaw(yaw_rate, H)
     V = flight_speed(H, w, rotor.gravity)
     speed = _checks.finite("speed", speed)
     f = np.zeros(rotor.n_dof)
@@ -111,12 +113,19 @@ def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
     for r in rotor.rings:
         f[rotor.dofs.index(r.name, "x")] -= r.mass * a
     if on_shaft:
-        for k, el in enumerate(rotor.elements):
-            L = el.length
-            fe = np.zeros(8)
-            fe[XZ] = -el.density * el.area * a * np.array([L / 2, L**2 / 12, L / 2, -L**2 / 12])
-            fe[[1, 5]] = -el.density * el.polar_moment * speed * w * np.array([1.0, -1.0])
-            f[4 * k:4 * k + 8] += fe
+        f += _shaft_yaw_load(rotor, a, w, speed)
+    return f
+
+
+def _shaft_yaw_load(rotor, a, w, speed):
+    """Consistent nodal loads of a yaw on the shaft: ``-rho A a`` along ``x``, ``-rho I_p Omega w`` on ``theta_x``."""
+    f = np.zeros(rotor.n_dof)
+    for k, el in enumerate(rotor.elements):
+        L = el.length
+        fe = np.zeros(8)
+        fe[XZ] = -el.density * el.area * a * np.array([L / 2, L**2 / 12, L / 2, -L**2 / 12])
+        fe[[1, 5]] = -el.density * el.polar_moment * speed * w * np.array([1.0, -1.0])
+        f[4 * k:4 * k + 8] += fe
     return f
 
 
@@ -134,7 +143,7 @@ def maneuver_matrices(rotor, yaw_rate: float = None, on_shaft: bool = False):
     >>> float(abs(C_b).max()), round(float(K_b[r.dofs.index("disc1", "x")].sum()), 6)
     (0.0, -0.0375)
     """
-    w = _yaw(rotor, yaw_rate)
+    w = _yaw(yaw_rate)
     n = rotor.n_dof
     C_b = np.zeros((n, n))
     K_b = np.zeros((n, n))
@@ -147,14 +156,22 @@ def maneuver_matrices(rotor, yaw_rate: float = None, on_shaft: bool = False):
         i = rotor.dofs.index(r.name, "x")
         K_b[i, i] -= r.mass * w**2
     if on_shaft:
-        for k, el in enumerate(rotor.elements):
-            nn, dd, _ = _planar(el.length, el.shear_parameter)   # Timoshenko shape functions with shear=True
-            ke = np.zeros((8, 8))
-            ke[np.ix_(XZ, XZ)] = -el.density * el.area * w**2 * nn
-            ke[np.ix_(YZ, YZ)] = (el.density * (el.second_moment - el.polar_moment) * w**2
-                                  * (_FLIP @ dd @ _FLIP))
-            K_b[4 * k:4 * k + 8, 4 * k:4 * k + 8] += ke
+        K_b += _shaft_yaw_stiffness(rotor, w)
     return C_b, K_b
+
+
+def _shaft_yaw_stiffness(rotor, w):
+    """Consistent ``K_m`` of a yaw at ``w`` (rad/s) on the shaft elements."""
+    n = rotor.n_dof
+    K = np.zeros((n, n))
+    for k, el in enumerate(rotor.elements):
+        nn, dd, _ = _planar(el.length, el.shear_parameter)   # Timoshenko shape functions with shear=True
+        ke = np.zeros((8, 8))
+        ke[np.ix_(XZ, XZ)] = -el.density * el.area * w**2 * nn
+        ke[np.ix_(YZ, YZ)] = (el.density * (el.second_moment - el.polar_moment) * w**2
+                              * (_FLIP @ dd @ _FLIP))
+        K[4 * k:4 * k + 8, 4 * k:4 * k + 8] += ke
+    return K
 
 
 def unbalance_vectors(rotor, speed: float):
@@ -230,6 +247,7 @@ class EquationsOfMotion:
     unbalance_sin: np.ndarray
     contacts: tuple
     maneuver: object = None
+    operating_point: object = None
 
     @property
     def n_dof(self) -> int:
@@ -272,19 +290,21 @@ class EquationsOfMotion:
         return f, Kt
 
 
-def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = None,
+def equations_of_motion(rotor, speed: float = None, H: float = 0.0, yaw_rate: float = None,
                         maneuver_on_shaft: bool = False, maneuver=None) -> EquationsOfMotion:
     """Assemble the matrices and loads of the rotor at spin speed ``speed`` and load factor ``H``.
 
     Parameters
     ----------
-    rotor : Rotor
+    rotor : Rotor or OperatingPoint
+        The rotor, or a whole :class:`rotorlab.OperatingPoint` (then give nothing else).
     speed : float
         Spin speed ``Omega``, rad/s (>= 0; 0 gives the static problem).
     H : float
         Maneuver load factor (see the module's sign convention).
     yaw_rate : float, optional
-        ``omega_y``, rad/s; default ``rotor.yaw_rate``, or 0 when ``H = 0`` (straight flight).
+        ``omega_y``, rad/s; default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`, or 0 when
+        ``H = 0`` (straight flight; :func:`rotorlab.maneuvers.load_case`).
     maneuver_on_shaft : bool
         Apply the maneuver terms to the shaft elements too (default off, as the paper).
     maneuver : rotorlab.Maneuver, optional
@@ -298,21 +318,39 @@ def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = N
     >>> eom.n_dof, len(eom.contacts), round(eom.flight_speed, 3)
     (28, 2, 78.4)
     """
-    speed = _checks.non_negative("speed", speed, "rad/s")
-    H = _checks.finite("H", H)
-    if maneuver is not None:
-        from .maneuvers import maneuver_terms
-        if H != 0.0 or yaw_rate is not None or maneuver_on_shaft:
-            raise ValueError("give the maneuver either as maneuver=... or by H/yaw_rate/maneuver_on_shaft, "
-                             "not both")
-        terms = maneuver_terms(rotor, maneuver, speed)
-        C_b, K_b, F_h = terms.damping, terms.stiffness, terms.force
-        H, w, V = maneuver.load_factor, maneuver.angular_velocity[1], maneuver.flight_speed
-    else:
-        w = _yaw(rotor, yaw_rate, H)
-        V = flight_speed(H, w, rotor.gravity)
-        C_b, K_b = maneuver_matrices(rotor, w, maneuver_on_shaft)
-        F_h = maneuver_load(rotor, H, speed, w, maneuver_on_shaft)
+    from .operating_point import OperatingPoint
+    if isinstance(rotor, OperatingPoint):
+        if speed is not None or H != 0.0 or yaw_rate is not None or maneuver_on_shaft or maneuver is not None:
+            raise ValueError("give either an OperatingPoint or rotor, speed and the load case, not both")
+        return equations_at(rotor)
+    if speed is None:
+        raise ValueError("speed (rad/s, >= 0) is required with a rotor")
+    return equations_at(OperatingPoint.build(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
+                                             maneuver_on_shaft=maneuver_on_shaft))
+
+
+def equations_at(point) -> EquationsOfMotion:
+    """The equations of motion of an :class:`rotorlab.OperatingPoint` (its maneuver's terms at ``t = 0``).
+
+    The maneuver's load, ``C_b`` and ``K_b`` come from :func:`rotorlab.maneuver_terms`; with
+    ``point.maneuver_on_shaft`` the level turn's consistent shaft terms
+    (:func:`maneuver_load`, :func:`maneuver_matrices` with ``on_shaft``) are added.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> eom = equations_at(rl.OperatingPoint.build(rl.paper_rotor("table3"), 1000.0, H=0.4))
+    >>> round(eom.H, 12), eom.yaw_rate
+    (0.4, 0.05)
+    """
+    from .maneuvers import maneuver_terms
+    rotor, speed, m = point.rotor, point.speed, point.maneuver
+    terms = maneuver_terms(rotor, m, speed)
+    C_b, K_b, F_h = terms.damping, terms.stiffness, terms.force
+    w, V = m.angular_velocity[1], m.flight_speed
+    if point.maneuver_on_shaft:          # a pure yaw (checked by the point): the shaft's terms on top
+        F_h = F_h + _shaft_yaw_load(rotor, V * w, w, speed)
+        K_b = K_b + _shaft_yaw_stiffness(rotor, w)
     u_c, u_s = unbalance_vectors(rotor, speed)
     contacts = tuple(
         BearingContact(b.name, (rotor.dofs.index(b.name, "x"), rotor.dofs.index(b.name, "y")),
@@ -320,7 +358,7 @@ def equations_of_motion(rotor, speed: float, H: float = 0.0, yaw_rate: float = N
                        b.n_balls, float(b.contact_stiffness), float(b.clearance), b.cage_speed(speed))
         for b in rotor.ball_bearings)
     return EquationsOfMotion(
-        rotor=rotor, speed=speed, H=H, yaw_rate=w, flight_speed=V,
+        rotor=rotor, speed=speed, H=m.load_factor, yaw_rate=w, flight_speed=V,
         M=rotor.M.copy(), C=rotor.damping_matrix(speed) + C_b, K=rotor.K + K_b,
         f_static=rotor.gravity_vector() + F_h,
-        unbalance_cos=u_c, unbalance_sin=u_s, contacts=contacts, maneuver=maneuver)
+        unbalance_cos=u_c, unbalance_sin=u_s, contacts=contacts, maneuver=m, operating_point=point)

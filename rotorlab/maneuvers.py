@@ -36,7 +36,7 @@ Examples
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -47,6 +47,9 @@ KINDS = ("custom", "level_turn", "pull_up", "roll", "entering_turn")
 GRAVITY = 9.8
 #: Largest base rate accepted, rad/s (a fighter rolls at a few rad/s).
 MAX_RATE = 100.0
+#: Yaw rate of a level turn that does not say, rad/s: our reading of the paper's Table 3
+#: (``omega_H = 0.05``). It is what the ``H=`` shorthand of the solvers means (:func:`load_case`).
+DEFAULT_YAW_RATE = 0.05
 
 
 def _vector(name, value):
@@ -82,7 +85,7 @@ class Maneuver:
     kind : str
         One of ``KINDS``; set by the constructors, used for :attr:`load_factor` and labels.
     gravity : float
-        ``g`` used in :attr:`load_factor`, m/s^2.
+        ``g`` used in :attr:`load_factor`, m/s^2 (>= 0; with 0, as with ``V = 0``, the load factor is 0).
     angular_acceleration : (float, float, float)
         ``W'`` held with a steady ``W``, rad/s^2: the snapshot :meth:`frozen` takes of a
         ramp, so that a piecewise-constant run keeps the Euler terms. Default zero.
@@ -109,7 +112,7 @@ class Maneuver:
                            _checks.finite("rotation_centre_z", self.rotation_centre_z))
         object.__setattr__(self, "ramp_time", _checks.non_negative("ramp_time", self.ramp_time, "s"))
         _checks.choice("kind", self.kind, set(KINDS))
-        object.__setattr__(self, "gravity", _checks.positive("gravity", self.gravity, "m/s^2"))
+        object.__setattr__(self, "gravity", _checks.non_negative("gravity", self.gravity, "m/s^2"))
         object.__setattr__(self, "angular_acceleration",
                            _vector("angular_acceleration", self.angular_acceleration))
         if self.ramp_time > 0 and any(self.angular_acceleration):
@@ -142,6 +145,8 @@ class Maneuver:
         """Load factor of the final motion, in g: ``V omega_y / g`` for a turn (the paper's ``H``),
         ``-V omega_x / g`` for a pull-up, otherwise the magnitude ``|W x V e_z| / g``."""
         wx, wy, _ = self.angular_velocity
+        if self.flight_speed == 0.0 or self.gravity == 0.0:   # no acceleration of the origin (or no g to count in)
+            return 0.0
         if self.kind in ("level_turn", "entering_turn"):
             return self.flight_speed * wy / self.gravity
         if self.kind == "pull_up":
@@ -168,7 +173,7 @@ def _speed_for(H, rate, gravity, rate_name):
     return H * gravity / rate, rate
 
 
-def level_turn(H: float, yaw_rate: float = 0.05, rotation_centre_z: float = 0.0,
+def level_turn(H: float, yaw_rate: float = DEFAULT_YAW_RATE, rotation_centre_z: float = 0.0,
                gravity: float = GRAVITY) -> Maneuver:
     """The paper's steady level turn: yaw ``yaw_rate`` (rad/s) about ``+y``, ``V = H g / yaw_rate``.
 
@@ -184,7 +189,7 @@ def level_turn(H: float, yaw_rate: float = 0.05, rotation_centre_z: float = 0.0,
     return Maneuver((0.0, w, 0.0), V, rotation_centre_z, 0.0, "level_turn", gravity)
 
 
-def pull_up(H: float, pitch_rate: float = 0.05, rotation_centre_z: float = 0.0,
+def pull_up(H: float, pitch_rate: float = DEFAULT_YAW_RATE, rotation_centre_z: float = 0.0,
             gravity: float = GRAVITY) -> Maneuver:
     """A steady nose-up pitch at ``pitch_rate`` (rad/s): ``omega_x = -pitch_rate``, ``V = H g / pitch_rate``.
 
@@ -199,6 +204,30 @@ def pull_up(H: float, pitch_rate: float = 0.05, rotation_centre_z: float = 0.0,
     """
     V, w = _speed_for(H, pitch_rate, gravity, "pitch_rate")
     return Maneuver((-w, 0.0, 0.0), V, rotation_centre_z, 0.0, "pull_up", gravity)
+
+
+def load_case(H: float = 0.0, yaw_rate: float = None, gravity: float = GRAVITY) -> Maneuver:
+    """What ``H=`` and ``yaw_rate=`` of the solvers mean: the paper's level turn, or straight flight.
+
+    ``yaw_rate=None`` takes :data:`DEFAULT_YAW_RATE` when ``H != 0``; ``H = 0`` is then
+    straight flight (no base motion), the paper's "no maneuver load". An explicit
+    ``yaw_rate`` with ``H = 0`` is a yaw on the spot (``V = 0``), which still loads the
+    discs with the gyroscopic moment ``J_p Omega omega_y``.
+
+    Examples
+    --------
+    >>> load_case(1.0) == level_turn(1.0, DEFAULT_YAW_RATE)
+    True
+    >>> load_case(0.0).angular_velocity, load_case(0.0, yaw_rate=0.05).angular_velocity
+    ((0.0, 0.0, 0.0), (0.0, 0.05, 0.0))
+    """
+    if yaw_rate is None:
+        return level_turn(H, DEFAULT_YAW_RATE, gravity=gravity)
+    w = _checks.plausible("yaw_rate", yaw_rate)
+    turn = level_turn(H, w, gravity=gravity)
+    if turn.flight_speed == 0.0 and w != 0.0:       # H = 0 with an explicit rate: yaw on the spot
+        return replace(turn, angular_velocity=(0.0, w, 0.0))
+    return turn
 
 
 def roll(rate: float, flight_speed: float = 0.0, rotation_centre_z: float = 0.0) -> Maneuver:

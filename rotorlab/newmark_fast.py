@@ -327,7 +327,8 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
 
 
 def prepare(eom, dt: float, beta: float, gamma: float, steps_per_rev: int):
-    """The precomputed matrices of :func:`newmark_kernel` for one run (a dict of arrays)."""
+    """The precomputed matrices of :func:`newmark_kernel` for one run: a dict of arrays keyed by the
+    kernel's parameter names (:func:`newmark_fast` passes it by keyword)."""
     n = eom.n_dof
     S = eom.M + gamma * dt * eom.C + beta * dt**2 * eom.K
     S_inv = np.linalg.inv(S)
@@ -398,12 +399,12 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
     n_max, n_total, step0 = 0, 0, 0
     while step0 < plan.n_steps:
         n_end = min(step0 + chunk, int(plan.n_steps))
-        status, step, resid, c_max, c_total = newmark_kernel(
-            q, v, a, p["A"], p["g"], p["uc"], p["us"], p["W"], p["Wuu"], p["shaft"], p["ring"],
-            p["n_balls"], p["stiffness"], p["clearance"], cage0, p["cage_speed"], p["cos_tab"], p["sin_tab"],
-            float(dt), float(beta), float(gamma), step0, n_end, spr, dofs, int(plan.start),
-            int(plan.decimate), int(plan.first_rev), q_rec, v_rec, q_rev, v_rev, NEWTON_RTOL, NEWTON_MAX_ITER,
-            F, F_old, F_old2, counters)
+        status, step, resid, c_max, c_total = newmark_kernel(     # by name: no two can swap silently
+            q=q, v=v, a=a, **p, cage0=cage0, dt=float(dt), beta=float(beta), gamma=float(gamma), step0=step0,
+            n_end=n_end, steps_per_rev=spr, rec_dofs=dofs, start=int(plan.start), decimate=int(plan.decimate),
+            first_rev=int(plan.first_rev), q_rec=q_rec, v_rec=v_rec, q_rev=q_rev, v_rev=v_rev,
+            newton_rtol=NEWTON_RTOL, max_iter=NEWTON_MAX_ITER, F=F, F_old=F_old, F_old2=F_old2,
+            counters=counters)
         n_max, n_total = max(n_max, c_max), n_total + c_total
         if status == 1:
             raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s) did not converge in "

@@ -1,25 +1,66 @@
 """One operating point: the rotor, its spin speed, the maneuver and the integration settings, validated once.
 
-A :class:`OperatingPoint` is frozen, so a run can be repeated from it exactly,
-and :meth:`OperatingPoint.from_response` reads it back from a
-:class:`rotorlab.TimeResponse`, so that nothing a run depends on is dropped
-between a first run and a rerun (the tests check the round trip).
+Every solver takes its settings from an :class:`OperatingPoint`:
+:func:`rotorlab.simulate`, :func:`rotorlab.static_equilibrium`,
+:func:`rotorlab.equations_of_motion`, :func:`rotorlab.bifurcation` (one point per
+swept value), :func:`rotorlab.rotor_lyapunov` and the Lyapunov rerun of
+:func:`rotorlab.classify_response`. A public call with loose arguments
+(``simulate(rotor, 1000.0, H=0.4, beta=0.3)``) builds the point once, with
+:meth:`OperatingPoint.build`, and hands it down; the result keeps it
+(:attr:`rotorlab.TimeResponse.operating_point`), and so does the cache key of a
+sweep. A rerun from a response therefore repeats every setting of the first run:
+nothing can be dropped on the way (the tests check it).
+
+The point is frozen; :func:`dataclasses.replace` makes a changed copy, validated again.
 
 Examples
 --------
 >>> import rotorlab as rl
 >>> op = OperatingPoint(rl.paper_rotor("table3"), 1000.0, rl.pull_up(1.0, pitch_rate=0.05))
 >>> resp = op.simulate(revolutions=3, discard=1)
->>> OperatingPoint.from_response(resp) == op
+>>> resp.operating_point is op, OperatingPoint.from_response(resp) == op
+(True, True)
+>>> OperatingPoint.build(op.rotor, 1000.0, H=0.4).maneuver == rl.level_turn(0.4)   # the H shorthand
 True
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from . import _checks
-from .maneuvers import Maneuver, level_turn
-from .newmark import check_newmark_parameters
+from .maneuvers import Maneuver, load_case
+
+#: Fewest steps per revolution accepted, whatever the bearing.
+MIN_STEPS_PER_REV = 16
+#: Fewest steps per varying-compliance period (``2 pi / (N_b omega_cage)``) accepted.
+MIN_STEPS_PER_VC_PERIOD = 8
+#: Steps per revolution of a point that does not say (the book's resolution), unless the
+#: rotor needs more (:func:`min_steps_per_rev`).
+DEFAULT_STEPS_PER_REV = 256
+#: The settings of a point besides the rotor and the speed, and their defaults in :meth:`OperatingPoint.build`.
+SETTINGS = ("steps_per_rev", "solver", "beta", "gamma", "maneuver_on_shaft")
+
+
+def min_steps_per_rev(rotor) -> int:
+    """Smallest ``steps_per_rev`` that :func:`rotorlab.simulate` accepts for ``rotor``.
+
+    At least :data:`MIN_STEPS_PER_REV`, and :data:`MIN_STEPS_PER_VC_PERIOD` steps
+    in each period of the varying-compliance excitation ``N_b omega_cage``.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> min_steps_per_rev(rl.paper_rotor("table3")), min_steps_per_rev(rl.paper_rotor("table3", n_balls=30))
+    (23, 76)
+    """
+    vc = max([b.vc_ratio() for b in rotor.ball_bearings], default=0.0)
+    return max(MIN_STEPS_PER_REV, math.ceil(MIN_STEPS_PER_VC_PERIOD * vc))
+
+
+def _is_pure_yaw(m: Maneuver) -> bool:
+    wx, _, wz = m.angular_velocity
+    return m.is_steady and wx == 0.0 and wz == 0.0 and not any(m.angular_acceleration)
 
 
 @dataclass(frozen=True)
@@ -30,72 +71,130 @@ class OperatingPoint:
     ----------
     rotor : Rotor
     speed : float
-        Spin speed, rad/s, in (0, 2e4].
+        Spin speed, rad/s, in [0, 2e4] (0: the static problem; a time integration needs > 0).
     maneuver : Maneuver, optional
-        Default: straight flight (no base motion).
-    steps_per_rev : int
-        Time steps per revolution (>= :func:`rotorlab.min_steps_per_rev`).
+        The load case (:mod:`rotorlab.maneuvers`). Default: straight flight (no base motion).
+    steps_per_rev : int, optional
+        Time steps per revolution (>= :func:`min_steps_per_rev`); default
+        :data:`DEFAULT_STEPS_PER_REV`, or the rotor's minimum if that is larger.
     solver : {"fast", "reference"}
     beta, gamma : float
-        Newmark parameters.
+        Newmark parameters (default: average acceleration).
+    maneuver_on_shaft : bool
+        Apply the maneuver's terms to the shaft elements too (the paper does not). Only the
+        level turn's shaft terms are derived: other base motions raise.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> op = OperatingPoint(rl.paper_rotor("table3"), 1000.0, rl.roll(1.0), beta=0.3, gamma=0.55)
+    >>> op.steps_per_rev, op.maneuver.kind
+    (256, 'roll')
     """
 
     rotor: object
     speed: float
     maneuver: Maneuver = field(default_factory=Maneuver)
-    steps_per_rev: int = 256
+    steps_per_rev: int = None
     solver: str = "fast"
     beta: float = 0.25
     gamma: float = 0.5
+    maneuver_on_shaft: bool = False
 
     def __post_init__(self):
-        from .simulate import min_steps_per_rev
+        from .newmark import check_newmark_parameters
         _checks.rotor("rotor", self.rotor)
-        speed = _checks.plausible("speed", _checks.positive("speed", self.speed, "rad/s"))
+        speed = _checks.plausible("speed", _checks.non_negative("speed", self.speed, "rad/s"))
         object.__setattr__(self, "speed", speed)
         if not isinstance(self.maneuver, Maneuver):
             raise ValueError(f"maneuver must be a rotorlab Maneuver, got {type(self.maneuver).__name__}")
-        object.__setattr__(self, "steps_per_rev", _checks.integer(
-            "steps_per_rev", self.steps_per_rev, minimum=min_steps_per_rev(self.rotor)))
+        low = min_steps_per_rev(self.rotor)
+        steps = max(DEFAULT_STEPS_PER_REV, low) if self.steps_per_rev is None else self.steps_per_rev
+        object.__setattr__(self, "steps_per_rev", _checks.integer("steps_per_rev", steps, minimum=low))
         _checks.choice("solver", self.solver, {"fast", "reference"})
         beta, gamma = check_newmark_parameters(self.beta, self.gamma)
         object.__setattr__(self, "beta", beta)
         object.__setattr__(self, "gamma", gamma)
+        _checks.flag("maneuver_on_shaft", self.maneuver_on_shaft)
+        if self.maneuver_on_shaft and not _is_pure_yaw(self.maneuver):
+            raise ValueError("maneuver_on_shaft=True needs a steady level turn (a yaw about y only): the "
+                             "shaft's terms of other base motions are not derived; got a "
+                             f"{self.maneuver.kind} with angular_velocity {self.maneuver.angular_velocity}")
 
     @classmethod
-    def level_turn(cls, rotor, speed: float, H: float, yaw_rate: float = None, **settings):
-        """The paper's operating point: a level turn of load factor ``H`` (yaw rate: the rotor's)."""
-        w = rotor.yaw_rate if yaw_rate is None else yaw_rate
-        return cls(rotor, speed, level_turn(H, yaw_rate=w, gravity=rotor.gravity), **settings)
+    def build(cls, rotor, speed: float, H: float = 0.0, yaw_rate: float = None, maneuver: Maneuver = None,
+              **settings) -> "OperatingPoint":
+        """The point of a call with loose arguments: ``H``/``yaw_rate`` or ``maneuver``, and ``settings``.
+
+        ``H`` and ``yaw_rate`` are shorthand for :func:`rotorlab.maneuvers.load_case`
+        (the level turn at the rotor's gravity, yaw rate
+        :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE` unless given); ``settings`` are
+        fields of :data:`SETTINGS` (``steps_per_rev``, ``solver``, ``beta``, ``gamma``,
+        ``maneuver_on_shaft``).
+
+        Examples
+        --------
+        >>> import rotorlab as rl
+        >>> rotor = rl.paper_rotor("table3")
+        >>> OperatingPoint.build(rotor, 1000.0, H=1.0, yaw_rate=0.1).maneuver.flight_speed
+        98.0
+        """
+        unknown = set(settings) - set(SETTINGS)
+        if unknown:
+            raise ValueError(f"unknown setting(s) {sorted(unknown)} of an operating point; allowed: {list(SETTINGS)}")
+        if maneuver is not None:
+            if (H is not None and H != 0.0) or yaw_rate is not None:
+                raise ValueError("give the maneuver either as maneuver=... or by H/yaw_rate, not both")
+        else:
+            _checks.rotor("rotor", rotor)
+            maneuver = load_case(0.0 if H is None else H, yaw_rate, gravity=rotor.gravity)
+        return cls(rotor, speed, maneuver, **settings)
 
     @classmethod
-    def from_response(cls, response):
+    def level_turn(cls, rotor, speed: float, H: float, yaw_rate: float = None, **settings) -> "OperatingPoint":
+        """The paper's operating point: a level turn of load factor ``H`` (default yaw rate
+        :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`)."""
+        return cls.build(rotor, speed, H=H, yaw_rate=yaw_rate, **settings)
+
+    @classmethod
+    def from_response(cls, response) -> "OperatingPoint":
         """The operating point a :class:`rotorlab.TimeResponse` was computed at."""
-        m = response.maneuver
-        if m is None:
-            m = level_turn(response.H, yaw_rate=response.yaw_rate, gravity=response.rotor.gravity) \
-                if response.H != 0 else Maneuver((0.0, response.yaw_rate, 0.0), 0.0)
-        return cls(response.rotor, response.speed, m, response.steps_per_rev, response.solver,
-                   response.beta, response.gamma)
+        return response.operating_point
 
+    # ------------------------------------------------------------ what the maneuver says
+    @property
+    def H(self) -> float:
+        """Load factor of the maneuver (:attr:`rotorlab.Maneuver.load_factor`)."""
+        return self.maneuver.load_factor
+
+    @property
+    def yaw_rate(self) -> float:
+        """``omega_y`` of the maneuver (its final value for a ramp), rad/s."""
+        return self.maneuver.angular_velocity[1]
+
+    def at(self, t: float) -> "OperatingPoint":
+        """The steady point with the maneuver's rates (and Euler terms) of time ``t``
+        (:meth:`rotorlab.Maneuver.frozen`); a steady point is returned as it is."""
+        if self.maneuver.is_steady:
+            return self
+        from dataclasses import replace
+        return replace(self, maneuver=self.maneuver.frozen(t))
+
+    # ------------------------------------------------------------ the solvers
     def equations(self):
-        """The equations of motion at this point (:func:`rotorlab.equations_of_motion`, ``t = 0``)."""
-        from .loads import equations_of_motion
-        return equations_of_motion(self.rotor, self.speed, maneuver=self.maneuver)
+        """The equations of motion at this point (:func:`rotorlab.loads.equations_at`, ``t = 0``)."""
+        from .loads import equations_at
+        return equations_at(self)
 
     def static_equilibrium(self, cage_angle: float = 0.0):
         """:func:`rotorlab.static_equilibrium` under the maneuver's rates at ``t = 0``."""
         from .equilibrium import static_equilibrium
-        return static_equilibrium(self.rotor, speed=self.speed, cage_angle=cage_angle,
-                                  maneuver=self.maneuver.frozen(0.0) if not self.maneuver.is_steady
-                                  else self.maneuver)
+        return static_equilibrium(self.at(0.0), cage_angle=cage_angle)
 
     def simulate(self, revolutions: int = 300, discard: int = 200, **run):
         """:func:`rotorlab.simulate` at this point; ``run`` takes ``initial_state``, ``record``, ``decimate``."""
         from .simulate import simulate
-        for name in ("H", "yaw_rate", "maneuver", "steps_per_rev", "solver", "beta", "gamma"):
+        for name in ("speed", "H", "yaw_rate", "maneuver") + SETTINGS:
             if name in run:
                 raise ValueError(f"{name} is part of the operating point; make a new OperatingPoint instead")
-        return simulate(self.rotor, self.speed, revolutions=revolutions, discard=discard,
-                        maneuver=self.maneuver, steps_per_rev=self.steps_per_rev, solver=self.solver,
-                        beta=self.beta, gamma=self.gamma, **run)
+        return simulate(self, revolutions=revolutions, discard=discard, **run)

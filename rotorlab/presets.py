@@ -17,7 +17,9 @@ chapters and ``../shared/paper/NOTES.md``):
   frequencies of the shaft at rest on its support stiffnesses; not stated.
 * ``gravity = 9.8`` m/s^2 (Table 3; the text uses 10 when defining ``H``).
 * ``shaft_weight = False``: the paper's gravity vector loads only discs and rings.
-* ``yaw_rate = 0.05`` rad/s (Table 3's ``omega_H``); the flight speed follows from ``H``.
+* The yaw rate of Table 3 (``omega_H = 0.05`` rad/s) is not a property of the rotor: it is
+  :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`, the default of :func:`rotorlab.level_turn` and
+  of the solvers' ``H=`` shorthand; the flight speed follows from ``H``.
 * ``clearance = 5e-5`` m, ``contact_stiffness = 5e9`` N/m^1.5, ``n_balls = 9`` (Table 3),
   although the paper's parameter studies sweep ranges that exclude some of these.
 
@@ -58,7 +60,6 @@ _COMMON = dict(
     damping_basis="supports",
     gravity=9.8,
     shaft_weight=False,
-    yaw_rate=0.05,
 )
 
 PRESETS = {
@@ -86,7 +87,7 @@ def preset_parameters(name: str) -> dict:
 _SCALARS = {   # preset key -> quantity of rotorlab._checks.PLAUSIBLE
     "shaft_radius": "outer_radius", "shaft_inner_radius": "inner_radius", "density": "density",
     "youngs_modulus": "youngs_modulus", "support_stiffness": "support_stiffness",
-    "support_damping": "support_damping", "gravity": "gravity", "yaw_rate": "yaw_rate", "ring_mass": "mass",
+    "support_damping": "support_damping", "gravity": "gravity", "ring_mass": "mass",
     "contact_stiffness": "contact_stiffness", "clearance": "clearance",
     "inner_race_radius": "inner_race_radius", "outer_race_radius": "outer_race_radius",
 }
@@ -163,6 +164,9 @@ def paper_rotor(name: str = "table3", **overrides) -> Rotor:
     (12, 1e-05)
     """
     p = preset_parameters(name)
+    if "yaw_rate" in overrides:
+        from .assembly import YAW_RATE_MOVED
+        raise ValueError(YAW_RATE_MOVED)
     unknown = set(overrides) - set(p)
     if unknown:
         raise ValueError(f"unknown override(s) {sorted(unknown)} for preset {name!r}; "
@@ -191,4 +195,4 @@ def paper_rotor(name: str = "table3", **overrides) -> Rotor:
     return Rotor(elements=elements, discs=discs, linear_bearings=linear, rings=rings,
                  ball_bearings=balls, damping_ratios=tuple(p["damping_ratios"]),
                  damping_basis=p["damping_basis"], gravity=p["gravity"],
-                 shaft_weight=p["shaft_weight"], yaw_rate=p["yaw_rate"], name=name)
+                 shaft_weight=p["shaft_weight"], name=name)

@@ -70,38 +70,35 @@ class State:
 
 @dataclass
 class TimeResponse:
-    """Time response of the rotor at one speed and load factor (made by :func:`rotorlab.simulate`).
+    """Time response of the rotor at one operating point (made by :func:`rotorlab.simulate`).
 
     Attributes
     ----------
     t : ndarray
         Times of the continuous record, s (from ``discard`` revolutions on).
-    speed, H, yaw_rate : float
-        Spin speed (rad/s), maneuver load factor, yaw rate (rad/s).
-    steps_per_rev, revolutions, discard, decimate : int
-    rotor : Rotor
+    operating_point : OperatingPoint
+        Rotor, speed, maneuver and integration settings of the run
+        (:class:`rotorlab.OperatingPoint`); a rerun from it repeats every one of them.
+    revolutions, discard, decimate : int
     parts : list of str
         Recorded parts.
     final_state : State
         State at ``t = revolutions * 2 pi / speed``.
     n_newton_max, n_newton_mean : int, float
         Newton iterations per step (largest, mean).
-    solver : str
     wall_time : float
         Seconds spent in the integrator.
-    maneuver : rotorlab.Maneuver or None
-        The base motion, when the run was given one (``None``: ``H`` and ``yaw_rate`` say it).
+    rotor, speed, maneuver, steps_per_rev, solver, beta, gamma, maneuver_on_shaft
+        Read from :attr:`operating_point` (properties).
+    H, yaw_rate : float
+        Load factor and yaw rate (rad/s) of the maneuver (its final values for a ramp).
     """
 
     t: np.ndarray
-    speed: float
-    H: float
-    yaw_rate: float
-    steps_per_rev: int
+    operating_point: object
     revolutions: int
     discard: int
     decimate: int
-    rotor: object
     parts: list
     dof_indices: np.ndarray
     q_record: np.ndarray
@@ -111,15 +108,24 @@ class TimeResponse:
     final_state: State
     n_newton_max: int = 0
     n_newton_mean: float = 0.0
-    solver: str = "fast"
     wall_time: float = 0.0
-    beta: float = 0.25
-    gamma: float = 0.5
-    maneuver: object = None
     _column: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self):
         self._column = {int(k): c for c, k in enumerate(self.dof_indices)}
+
+    # ------------------------------------------------------- the operating point
+    rotor = property(lambda self: self.operating_point.rotor, doc="The rotor.")
+    speed = property(lambda self: self.operating_point.speed, doc="Spin speed, rad/s.")
+    maneuver = property(lambda self: self.operating_point.maneuver, doc="The maneuver (a Maneuver).")
+    steps_per_rev = property(lambda self: self.operating_point.steps_per_rev, doc="Time steps per revolution.")
+    solver = property(lambda self: self.operating_point.solver, doc="``'fast'`` or ``'reference'``.")
+    beta = property(lambda self: self.operating_point.beta, doc="Newmark beta.")
+    gamma = property(lambda self: self.operating_point.gamma, doc="Newmark gamma.")
+    maneuver_on_shaft = property(lambda self: self.operating_point.maneuver_on_shaft,
+                                 doc="Whether the maneuver's terms act on the shaft too.")
+    H = property(lambda self: self.operating_point.H, doc="Load factor of the maneuver.")
+    yaw_rate = property(lambda self: self.operating_point.yaw_rate, doc="``omega_y`` of the maneuver, rad/s.")
 
     # ---------------------------------------------------------------- access
     @property

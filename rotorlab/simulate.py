@@ -15,43 +15,24 @@ Examples
 """
 from __future__ import annotations
 
-import math
 import time
 
 import numpy as np
 
 from . import _checks
-from .equilibrium import ConvergenceError, check_displacement, static_equilibrium
-from .loads import equations_of_motion
-from .newmark import RecordPlan, check_newmark_parameters, newmark_reference
+from .equilibrium import ConvergenceError, check_displacement, equilibrium_at
+from .loads import equations_at
+from .newmark import RecordPlan, newmark_reference
 from .newmark_fast import newmark_fast
+from .operating_point import (MIN_STEPS_PER_REV, MIN_STEPS_PER_VC_PERIOD, OperatingPoint,  # noqa: F401
+                              min_steps_per_rev)
 from .response import State, TimeResponse
 
-#: Fewest steps per revolution accepted, whatever the bearing.
-MIN_STEPS_PER_REV = 16
-#: Fewest steps per varying-compliance period (``2 pi / (N_b omega_cage)``) accepted.
-MIN_STEPS_PER_VC_PERIOD = 8
 #: Largest record :func:`simulate` allocates, bytes (2 GiB). The record costs
 #: ``16 * n_dofs * (steps_per_rev / decimate + 1)`` bytes per recorded revolution
 #: (displacements and velocities, float64): 112.4 KiB for all 28 DOFs of the paper's
 #: rotor at 256 steps, i.e. about 18 600 revolutions within the limit.
 MAX_RECORD_BYTES = 2 << 30
-
-
-def min_steps_per_rev(rotor) -> int:
-    """Smallest ``steps_per_rev`` that :func:`simulate` accepts for ``rotor``.
-
-    At least :data:`MIN_STEPS_PER_REV`, and :data:`MIN_STEPS_PER_VC_PERIOD` steps
-    in each period of the varying-compliance excitation ``N_b omega_cage``.
-
-    Examples
-    --------
-    >>> import rotorlab as rl
-    >>> min_steps_per_rev(rl.paper_rotor("table3")), min_steps_per_rev(rl.paper_rotor("table3", n_balls=30))
-    (23, 76)
-    """
-    vc = max([b.vc_ratio() for b in rotor.ball_bearings], default=0.0)
-    return max(MIN_STEPS_PER_REV, math.ceil(MIN_STEPS_PER_VC_PERIOD * vc))
 
 
 def _record_dofs(rotor, record):
@@ -86,7 +67,7 @@ def _check_record_size(revolutions, discard, steps_per_rev, decimate, n_dofs):
             "fewer parts (record=[...]), or run in pieces continued from resp.final_state")
 
 
-def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discard: int = 200,
+def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300, discard: int = 200,
              steps_per_rev: int = 256, solver: str = "fast", yaw_rate: float = None,
              initial_state: State = None, record=None, decimate: int = 1, beta: float = 0.25,
              gamma: float = 0.5, maneuver_on_shaft: bool = False, maneuver=None) -> TimeResponse:
@@ -94,8 +75,11 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
 
     Parameters
     ----------
-    rotor : Rotor
-        Nonlinear (``paper_rotor("table3")``) or linear (``"table1"``) rotor.
+    rotor : Rotor or OperatingPoint
+        Nonlinear (``paper_rotor("table3")``) or linear (``"table1"``) rotor; or a whole
+        :class:`rotorlab.OperatingPoint`, which then sets the speed, the maneuver and
+        the integration settings (give only ``revolutions``, ``discard``,
+        ``initial_state``, ``record``, ``decimate``).
     speed : float
         Spin speed ``Omega``, rad/s, in (0, 2e4] (see ``rotorlab._checks.PLAUSIBLE``).
     H : float
@@ -110,7 +94,8 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     solver : {"fast", "reference"}
         Compiled solver, or the plain-numpy textbook one (same result, ~50x slower).
     yaw_rate : float, optional
-        ``omega_y``, rad/s; default ``rotor.yaw_rate``. The flight speed is ``V = H g / omega_y``.
+        ``omega_y``, rad/s; default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE` (0.05).
+        The flight speed is ``V = H g / omega_y``.
     initial_state : State, optional
         Where to start; default: the static equilibrium at this speed and ``H``
         (cage angle 0), at rest.
@@ -125,17 +110,18 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     beta, gamma : float
         Newmark parameters (default: average acceleration).
     maneuver_on_shaft : bool
-        Apply the maneuver terms to the shaft too (default off, as the paper).
+        Apply the maneuver terms to the shaft too (default off, as the paper; level turns only).
     maneuver : rotorlab.Maneuver, optional
         Any base motion (:mod:`rotorlab.maneuvers`) in place of ``H``/``yaw_rate``;
-        ``H=h`` is shorthand for ``maneuver=rl.level_turn(h, rotor.yaw_rate)``. A
-        time-varying one (``ramp_time > 0``) runs revolution by revolution with the
-        rates and Euler terms of each revolution's midpoint held over it
+        ``H=h`` is shorthand for ``maneuver=rl.maneuvers.load_case(h)``, the level turn
+        at the default yaw rate. A time-varying one (``ramp_time > 0``) runs revolution by
+        revolution with the rates and Euler terms of each revolution's midpoint held over it
         (:func:`rotorlab.transient.simulate_transient`).
 
     Returns
     -------
     TimeResponse
+        With :attr:`~rotorlab.TimeResponse.operating_point` the point of the run.
 
     Raises
     ------
@@ -148,33 +134,48 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
         When a Newton iteration fails (with the step, time and residual, and the
         ``steps_per_rev`` to try).
     """
-    _checks.rotor("rotor", rotor)
-    if maneuver is not None and not getattr(maneuver, "is_steady", True):
+    if isinstance(rotor, OperatingPoint):
+        given = dict(speed=speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver, steps_per_rev=steps_per_rev,
+                     solver=solver, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft)
+        loose = [k for k, v in given.items() if v != _LOOSE_DEFAULTS[k]]
+        if loose:
+            raise ValueError(f"give either an OperatingPoint or {', '.join(loose)}, not both "
+                             "(dataclasses.replace(point, ...) changes a point)")
+        point = rotor
+    else:
+        _checks.rotor("rotor", rotor)
+        if speed is None:
+            raise ValueError("speed (rad/s, > 0) is required with a rotor")
+        point = OperatingPoint.build(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
+                                     steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma,
+                                     maneuver_on_shaft=maneuver_on_shaft)
+    if not point.maneuver.is_steady:
         from .transient import simulate_transient
-        return simulate_transient(rotor, speed, maneuver, revolutions=revolutions, discard=discard,
-                                  steps_per_rev=steps_per_rev, solver=solver, initial_state=initial_state,
-                                  record=record, decimate=decimate, beta=beta, gamma=gamma)
-    speed = _checks.positive("speed", speed, "rad/s")
-    speed = _checks.plausible("speed", speed)
-    H = _checks.plausible("H", H)
-    maneuver_on_shaft = _checks.flag("maneuver_on_shaft", maneuver_on_shaft)
-    if yaw_rate is not None:
-        _checks.plausible("yaw_rate", yaw_rate)
+        return simulate_transient(point, revolutions=revolutions, discard=discard, initial_state=initial_state,
+                                  record=record, decimate=decimate)
+    return simulate_at(point, revolutions, discard, initial_state, record, decimate)
+
+
+_LOOSE_DEFAULTS = dict(speed=None, H=0.0, yaw_rate=None, maneuver=None, steps_per_rev=256, solver="fast",
+                       beta=0.25, gamma=0.5, maneuver_on_shaft=False)
+
+
+def simulate_at(point, revolutions: int = 300, discard: int = 200, initial_state: State = None, record=None,
+                decimate: int = 1) -> TimeResponse:
+    """:func:`simulate` at an :class:`rotorlab.OperatingPoint` with a steady maneuver (validated already)."""
+    rotor, speed, steps_per_rev, solver = point.rotor, point.speed, point.steps_per_rev, point.solver
+    if speed == 0.0:
+        raise ValueError("speed must be > 0 rad/s to integrate in time (in (0, 2e4])")
     revolutions = _checks.integer("revolutions", revolutions, minimum=1)
     discard = _checks.integer("discard", discard, minimum=0, maximum=revolutions - 1)
-    steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=min_steps_per_rev(rotor))
     decimate = _checks.integer("decimate", decimate, minimum=1)
-    _checks.choice("solver", solver, {"fast", "reference"})
-    beta, gamma = check_newmark_parameters(beta, gamma)
     parts, dofs = _record_dofs(rotor, record)
     _check_record_size(revolutions, discard, steps_per_rev, decimate, len(dofs))
 
-    eom = equations_of_motion(rotor, speed, H, yaw_rate, maneuver_on_shaft, maneuver=maneuver)
+    eom = equations_at(point)
     nb = len(eom.contacts)
-    if initial_state is None and maneuver is not None:
-        initial_state = static_equilibrium(rotor, speed=speed, maneuver=maneuver).state
-    elif initial_state is None:
-        initial_state = static_equilibrium(rotor, H, speed, eom.yaw_rate, 0.0, maneuver_on_shaft).state
+    if initial_state is None:
+        initial_state = equilibrium_at(point).state
     if not isinstance(initial_state, State):
         raise ValueError("initial_state must be a rotorlab State or None, "
                          f"got {type(initial_state).__name__}")
@@ -192,10 +193,11 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
     tic = time.perf_counter()
     try:
         if solver == "fast":
-            out = newmark_fast(eom, initial_state.q, initial_state.v, cage0, dt, plan, beta, gamma,
+            out = newmark_fast(eom, initial_state.q, initial_state.v, cage0, dt, plan, point.beta, point.gamma,
                                monitor=monitor)
         else:
-            out = newmark_reference(eom, initial_state.q, initial_state.v, cage0, dt, plan, beta, gamma)
+            out = newmark_reference(eom, initial_state.q, initial_state.v, cage0, dt, plan, point.beta,
+                                    point.gamma)
             monitor(out.q, n_steps)
     except ConvergenceError as exc:
         raise ConvergenceError(f"{exc}; at speed = {speed:g} rad/s a step is {dt:.3g} s: a larger "
@@ -211,9 +213,7 @@ def simulate(rotor, speed: float, H: float = 0.0, revolutions: int = 300, discar
         cage_end = cage_end[0]
     t = dt * (plan.start + decimate * np.arange(plan.n_record))
     return TimeResponse(
-        t=t, speed=speed, H=eom.H, yaw_rate=eom.yaw_rate, steps_per_rev=steps_per_rev,
-        revolutions=revolutions, discard=discard, decimate=decimate, rotor=rotor, parts=parts,
+        t=t, operating_point=point, revolutions=revolutions, discard=discard, decimate=decimate, parts=parts,
         dof_indices=dofs, q_record=out.q_record, v_record=out.v_record, q_per_rev=out.q_per_rev,
         v_per_rev=out.v_per_rev, final_state=State(out.q, out.v, cage_end),
-        n_newton_max=out.newton_max, n_newton_mean=out.newton_mean, solver=solver, wall_time=wall,
-        beta=beta, gamma=gamma, maneuver=maneuver)
+        n_newton_max=out.newton_max, n_newton_mean=out.newton_mean, wall_time=wall)

@@ -79,6 +79,8 @@ from .spectrum import Cascade, Spectrum, spectrum
 #: the free mode near 0.08 f_r decays at about 0.006 per revolution, and at 2350 and 2450 rad/s
 #: the response passes the VC-torus test 1200-1500 revolutions after the default record.
 MAX_EXTENSION = 1800
+#: Fewest Poincare points (``revolutions - discard``) a sweep keeps per value.
+MIN_POINTS = 16
 
 
 def default_chunk_size(n_values: int) -> int:
@@ -96,8 +98,9 @@ def _key(part, direction=None, what="points"):
     return f"{what}__{part}" + (f"__{direction}" if direction else "")
 
 
-def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
-    """Compute one chunk: continuation over ``values`` from the static equilibrium.
+def run_chunk(simulate, points, parameter, values, settings) -> tuple:
+    """Compute one chunk: continuation over ``values`` (one :class:`rotorlab.OperatingPoint` each)
+    from the static equilibrium.
 
     A value whose verdict is ``transient`` (:func:`rotorlab.classify_response`: still
     settling) for any part runs on from its final state, ``revolutions`` at a time
@@ -114,22 +117,14 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     orders = np.arange(int(math.floor(settings["max_order"] * n_rec + 1e-9)) + 1) / n_rec
     lists, motions, state = {}, {p: [] for p in parts}, None
     cap = settings.get("max_extension", 0)
-    for v in values:
-        rot = rotor if parameter in _LOAD_CASE else rotor.with_parameter(parameter, v)
-        speed = v if parameter == "speed" else settings["speed"]
-        H = v if parameter == "H" else settings["H"]
-        run = dict(H=H, revolutions=settings["revolutions"], discard=settings["discard"],
-                   steps_per_rev=settings["steps_per_rev"], solver=settings["solver"], record=list(parts))
-        if "maneuver" in settings:      # a maneuver other than the rotor's level turn
-            run.pop("H")
-            run["maneuver"] = _maneuver(settings["maneuver"], H, v if parameter in _RATES else settings["rate"],
-                                        rot.gravity)
+    run = dict(revolutions=settings["revolutions"], discard=settings["discard"], record=list(parts))
+    for v, point in zip(values, points):
         try:
-            resp = simulate(rot, speed, initial_state=state, **run)
+            resp = simulate(point, initial_state=state, **run)
             verdicts = {p: classify_response(resp, p, directions, lyapunov=settings["lyapunov"]) for p in parts}
             extension = 0
             while any(m.transient for m in verdicts.values()) and extension + settings["revolutions"] <= cap:
-                resp = simulate(rot, speed, initial_state=resp.final_state, **run)
+                resp = simulate(point, initial_state=resp.final_state, **run)
                 extension += settings["revolutions"]
                 verdicts = {p: replace(classify_response(resp, p, directions, lyapunov=settings["lyapunov"]),
                                        extension=extension) for p in parts}
@@ -148,15 +143,50 @@ def run_chunk(simulate, rotor, parameter, values, settings) -> tuple:
     return arrays, motions
 
 
+#: Sweep parameters that are rates of a maneuver, and the maneuver each belongs to.
+RATE_PARAMETERS = {"yaw_rate": "level_turn", "pitch_rate": "pull_up", "roll_rate": "roll"}
+_RATES = tuple(RATE_PARAMETERS)
 #: Sweep parameters that change the load case, not the rotor.
-_RATES = ("yaw_rate", "pitch_rate")
 _LOAD_CASE = ("speed", "H") + _RATES
+#: Maneuvers a sweep can run (``maneuver=`` of :func:`bifurcation`).
+MANEUVERS = ("level_turn", "pull_up", "roll")
 
 
 def _maneuver(kind, H, rate, gravity):
-    """The :class:`rotorlab.Maneuver` of a sweep value: ``kind`` is "level_turn" or "pull_up"."""
-    from .maneuvers import level_turn, pull_up
-    return (pull_up if kind == "pull_up" else level_turn)(H, rate, gravity=gravity)
+    """The :class:`rotorlab.Maneuver` of a sweep value: a level turn or pull-up of load factor ``H``
+    at ``rate`` (default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`), or a roll at ``rate``."""
+    from .maneuvers import DEFAULT_YAW_RATE, level_turn, pull_up, roll
+    if kind == "roll":
+        if H != 0.0:
+            raise ValueError(f"H must be 0 with maneuver='roll' (a roll about the shaft carries no load "
+                             f"factor), got {H!r}")
+        if rate is None:
+            raise ValueError("rate (the roll rate, rad/s) is required with maneuver='roll'")
+        return roll(rate)
+    return (pull_up if kind == "pull_up" else level_turn)(H, DEFAULT_YAW_RATE if rate is None else rate,
+                                                         gravity=gravity)
+
+
+def sweep_point(base, parameter, value, maneuver="level_turn", H=0.0, rate=None):
+    """The :class:`rotorlab.OperatingPoint` of one value of a sweep.
+
+    ``base`` holds the rotor, the fixed speed (any, for a speed sweep) and the integration
+    settings; the swept ``parameter`` takes ``value``; the load case is ``maneuver`` at
+    ``H`` and ``rate`` unless one of them is swept.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> base = rl.OperatingPoint(rl.paper_rotor("table3"), 1000.0)
+    >>> sweep_point(base, "roll_rate", 2.0, maneuver="roll").maneuver.angular_velocity
+    (0.0, 0.0, 2.0)
+    >>> sweep_point(base, "clearance", 1e-5, H=1.0).rotor.ball_bearings[0].clearance
+    1e-05
+    """
+    rotor = base.rotor if parameter in _LOAD_CASE else base.rotor.with_parameter(parameter, value)
+    m = _maneuver(maneuver, value if parameter == "H" else H, value if parameter in _RATES else rate,
+                  rotor.gravity)
+    return replace(base, rotor=rotor, speed=value if parameter == "speed" else base.speed, maneuver=m)
 
 
 def _die_with_parent(parent_pid: int):
@@ -190,10 +220,16 @@ def _die_with_parent(parent_pid: int):
 _DEATH_SIGNAL_SET = False
 
 
-def _run_job(simulate, rotor, parameter, settings, job):
+def _run_job(simulate, parameter, settings, job):
     if "parent_pid" in job:
         _die_with_parent(job["parent_pid"])
-    return (job["index"],) + run_chunk(simulate, rotor, parameter, job["values"], settings)
+    return (job["index"],) + run_chunk(simulate, job["points"], parameter, job["values"], settings)
+
+
+def _run_settings(settings):
+    """The settings a chunk reads besides its points (what the points hold is left out of the key)."""
+    return {k: settings[k] for k in ("revolutions", "discard", "parts", "directions", "max_order", "lyapunov",
+                                     "max_extension")}
 
 
 def effective_n_jobs(n_jobs: int, n_chunks: int, local: bool = True) -> int:
@@ -268,21 +304,23 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
                 sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
                 solver: str = "fast", max_order: float = 5.0, lyapunov: bool = False,
                 max_extension: int = MAX_EXTENSION, maneuver: str = "level_turn",
-                rate: float = None) -> "Bifurcation":
+                rate: float = None, beta: float = 0.25, gamma: float = 0.5,
+                maneuver_on_shaft: bool = False) -> "Bifurcation":
     """Bifurcation sweep over one parameter, with continuation, parallel chunks and a cache.
 
     Parameters
     ----------
     rotor : Rotor
     parameter : str
-        ``"speed"`` (rad/s), ``"H"``, ``"yaw_rate"`` (with ``maneuver="level_turn"``),
-        ``"pitch_rate"`` (with ``maneuver="pull_up"``), rad/s, or a name of
+        ``"speed"`` (rad/s), ``"H"``, a rate of the maneuver (:data:`RATE_PARAMETERS`:
+        ``"yaw_rate"`` with ``maneuver="level_turn"``, ``"pitch_rate"`` with ``"pull_up"``,
+        ``"roll_rate"`` with ``"roll"``; rad/s), or a name of
         :attr:`rotorlab.Rotor.PARAMETERS` (``"contact_stiffness"``, ``"clearance"``, ``"n_balls"``, ...).
     values : array_like
         Distinct values of the parameter (any order; they are sorted).
     H : float
-        Maneuver load factor (when ``parameter`` is not ``"H"``).
-    revolutions, discard, steps_per_rev, solver
+        Maneuver load factor (when ``parameter`` is not ``"H"``; 0 for a roll).
+    revolutions, discard, steps_per_rev, solver, beta, gamma, maneuver_on_shaft
         Per value, as :func:`rotorlab.simulate`; ``revolutions - discard`` Poincare points.
     speed : float, optional
         Fixed speed, rad/s; required unless ``parameter == "speed"``.
@@ -310,24 +348,28 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         settling (``MotionClass.transient``), in steps of ``revolutions`` (>= 0; default
         :data:`MAX_EXTENSION`; 0 turns the extension off). A value still unsettled at
         the cap keeps its last verdict, typically ``"unsettled"``.
-    maneuver : {"level_turn", "pull_up"}
-        The load case of ``H`` (:mod:`rotorlab.maneuvers`); the level turn with the rotor's
-        yaw rate is what ``H`` has always meant.
+    maneuver : {"level_turn", "pull_up", "roll"}
+        The load case (:mod:`rotorlab.maneuvers`); the level turn at the default yaw rate
+        is what ``H`` has always meant.
     rate : float, optional
-        Yaw rate of the turn or pitch rate of the pull-up, rad/s (default: the rotor's
-        ``yaw_rate``), unless it is the swept parameter.
+        Yaw rate of the turn or pitch rate of the pull-up, rad/s (default
+        :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`), or the roll rate (required for a roll),
+        unless it is the swept parameter.
 
     Returns
     -------
     Bifurcation
+        Its ``points_at`` (one :class:`rotorlab.OperatingPoint` per value, ascending) say
+        exactly what each value ran.
     """
     _checks.rotor("rotor", rotor, needs=("with_parameter",))
     names = set(_LOAD_CASE) | set(getattr(rotor, "PARAMETERS", {}))
     _checks.choice("parameter", parameter, names)
-    _checks.choice("maneuver", maneuver, {"level_turn", "pull_up"})
-    if parameter in _RATES and parameter != {"level_turn": "yaw_rate", "pull_up": "pitch_rate"}[maneuver]:
-        raise ValueError(f"parameter {parameter!r} needs maneuver="
-                         f"{'pull_up' if parameter == 'pitch_rate' else 'level_turn'!r}, got {maneuver!r}")
+    _checks.choice("maneuver", maneuver, set(MANEUVERS))
+    if parameter in _RATES and RATE_PARAMETERS[parameter] != maneuver:
+        raise ValueError(f"parameter {parameter!r} needs maneuver={RATE_PARAMETERS[parameter]!r}, got {maneuver!r}")
+    if parameter == "H" and maneuver == "roll":
+        raise ValueError("parameter 'H' needs maneuver='level_turn' or 'pull_up' (a roll has no load factor)")
     vals = _checks.finite_array("values", values, ndim=1)
     if vals.size == 0 or np.unique(vals).size != vals.size:
         raise ValueError("values must be a non-empty sequence of distinct numbers")
@@ -338,37 +380,38 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
             raise ValueError("values of 'speed' must be > 0 rad/s")
     elif speed is None:
         raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
-    for v in vals.tolist():              # every value checked before any is computed
+    else:
+        _checks.positive("speed", speed, "rad/s")
+    from .operating_point import OperatingPoint
+    base = OperatingPoint(rotor, float(vals[0]) if parameter == "speed" else speed,
+                          steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma)
+    H = 0.0 if parameter == "H" else _checks.plausible("H", H)
+    rate = None if rate is None or parameter in _RATES else _checks.finite("rate", rate)
+    points = {}
+    for v in vals.tolist():              # every value checked, as the point it runs, before any is computed
         try:
-            if parameter in _RATES:
-                _maneuver(maneuver, H, v, 9.8)
-            else:
-                _checks.plausible(parameter, v) if parameter in ("speed", "H") else rotor.with_parameter(parameter, v)
+            points[v] = replace(sweep_point(base, parameter, v, maneuver, H, rate),
+                                maneuver_on_shaft=maneuver_on_shaft)
         except ValueError as exc:
             raise ValueError(f"values: {parameter} = {v!r} is not allowed: {exc}") from None
     settings = dict(
-        H=None if parameter == "H" else _checks.finite("H", H),
-        speed=None if parameter == "speed" else _checks.positive("speed", speed, "rad/s"),
+        H=None if parameter == "H" else H,
+        speed=None if parameter == "speed" else base.speed,
         revolutions=_checks.integer("revolutions", revolutions, minimum=2),
-        steps_per_rev=_checks.integer("steps_per_rev", steps_per_rev, minimum=1),
-        solver=solver, parts=[str(p) for p in parts], directions=[str(d) for d in directions],
+        steps_per_rev=base.steps_per_rev, solver=base.solver, beta=base.beta, gamma=base.gamma,
+        maneuver_on_shaft=maneuver_on_shaft, maneuver=maneuver, rate=rate,
+        parts=[str(p) for p in parts], directions=[str(d) for d in directions],
         max_order=_checks.positive("max_order", max_order),
         lyapunov=_checks.flag("lyapunov", lyapunov),
         max_extension=_checks.integer("max_extension", max_extension, minimum=0))
-    if maneuver != "level_turn" or rate is not None or parameter in _RATES:   # else the cache key of today
-        settings["maneuver"] = maneuver
-        settings["rate"] = None if parameter in _RATES else _checks.finite(
-            "rate", rotor.yaw_rate if rate is None else rate)
-        if parameter not in _RATES:
-            _maneuver(maneuver, 1.0, settings["rate"], 9.8)        # checks the rate
     progress = _checks.flag("progress", progress)
     settings["discard"] = _checks.integer("discard", discard, minimum=0)
-    if settings["discard"] > settings["revolutions"] - 16:
-        raise ValueError(f"discard must leave at least 16 Poincare points: 0 <= discard <= revolutions - 16 "
-                         f"(= {settings['revolutions'] - 16}), got {discard!r}")
+    if settings["discard"] > settings["revolutions"] - MIN_POINTS:
+        raise ValueError(f"discard must leave at least {MIN_POINTS} Poincare points: 0 <= discard <= "
+                         f"revolutions - {MIN_POINTS} (= {settings['revolutions'] - MIN_POINTS}), got {discard!r}")
     if not settings["parts"] or not settings["directions"]:
         raise ValueError("parts and directions must each name at least one entry")
-    if hasattr(rotor, "dofs"):
+    if getattr(rotor, "dofs", None) is not None:
         for p in settings["parts"]:
             for d in settings["directions"]:
                 rotor.dofs.index(p, d)
@@ -385,9 +428,11 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         ordered = np.sort(vals) if way == "up" else np.sort(vals)[::-1]
         for start in range(0, ordered.size, chunk_size):
             chunk = ordered[start:start + chunk_size]
-            inputs = {"simulate": simulate, "rotor": rotor, "parameter": parameter, "values": chunk.tolist(),
-                      "settings": settings}
-            jobs.append({"index": len(jobs), "way": way, "values": chunk.tolist(), "inputs": inputs,
+            # the key: every point the chunk runs (rotor, speed, maneuver, integration settings), and the rest
+            inputs = {"simulate": simulate, "points": [points[v] for v in chunk.tolist()], "parameter": parameter,
+                      "values": chunk.tolist(), "settings": _run_settings(settings)}
+            jobs.append({"index": len(jobs), "way": way, "values": chunk.tolist(), "points": inputs["points"],
+                         "inputs": inputs,
                          "key": store.key(inputs) if store else None})
 
     tic = time.perf_counter()
@@ -407,7 +452,7 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     label = f"{parameter} sweep" + (f" ({sweep})" if sweep != "up" else "")
     with tqdm(total=sum(len(j["values"]) for j in jobs), desc=label, unit="value", disable=not progress) as bar:
         bar.update(sum(len(jobs[i]["values"]) for i in done))
-        for index, arrays, motions in _results(pending, (simulate, rotor, parameter, settings), n_jobs):
+        for index, arrays, motions in _results(pending, (simulate, parameter, settings), n_jobs):
             done[index] = (arrays, motions)
             if store:
                 try:
@@ -423,6 +468,7 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         results[way] = Bifurcation._assemble(parameter, way, [done[i] for i in mine], settings, wall,
                                              n_computed=sum(1 for j in pending if j["way"] == way),
                                              n_chunks=len(mine))
+        results[way].points_at = [points[v] for v in results[way].values.tolist()]
     bif = results[directions_run[0]]
     if sweep == "both":
         bif.down = results["down"]
@@ -456,6 +502,8 @@ class Bifurcation:
         Chunks computed in this call, and in all.
     down : Bifurcation or None
         The down sweep, for ``sweep="both"``.
+    points_at : list of OperatingPoint
+        The operating point of each value (in the order of ``values``).
     """
 
     parameter: str
@@ -471,6 +519,7 @@ class Bifurcation:
     n_computed: int = 0
     n_chunks: int = 0
     down: "Bifurcation" = field(default=None, repr=False)
+    points_at: list = field(default=None, repr=False)
 
     @classmethod
     def _assemble(cls, parameter, way, chunks, settings, wall, n_computed, n_chunks):

@@ -28,11 +28,12 @@ from dataclasses import replace
 import numpy as np
 
 from . import _checks
-from .equilibrium import static_equilibrium
-from .simulate import simulate
+from .equilibrium import equilibrium_at
+from .operating_point import OperatingPoint
+from .simulate import simulate_at
 
 
-def simulate_transient(rotor, speed: float, maneuver, revolutions: int = 300, discard: int = 0,
+def simulate_transient(rotor, speed: float = None, maneuver=None, revolutions: int = 300, discard: int = 0,
                        steps_per_rev: int = 256, solver: str = "fast", initial_state=None, record=None,
                        decimate: int = 1, beta: float = 0.25, gamma: float = 0.5,
                        chunk_revolutions: int = 1):
@@ -40,7 +41,10 @@ def simulate_transient(rotor, speed: float, maneuver, revolutions: int = 300, di
 
     Parameters
     ----------
-    rotor, speed, revolutions, discard, steps_per_rev, solver, record, decimate, beta, gamma
+    rotor : Rotor or OperatingPoint
+        The rotor (with ``speed``, ``maneuver`` and the settings), or a whole
+        :class:`rotorlab.OperatingPoint` (then give none of them).
+    speed, revolutions, discard, steps_per_rev, solver, record, decimate, beta, gamma
         As :func:`rotorlab.simulate`.
     maneuver : rotorlab.Maneuver
         Usually time-varying (``rl.entering_turn``); a steady one gives one chunk's result repeated.
@@ -52,23 +56,32 @@ def simulate_transient(rotor, speed: float, maneuver, revolutions: int = 300, di
     Returns
     -------
     TimeResponse
-        With ``maneuver`` the time-varying maneuver, ``H`` its final load factor.
+        With ``operating_point`` the point of the time-varying maneuver (``H`` its final load factor).
     """
-    speed = _checks.positive("speed", speed, "rad/s")
+    if isinstance(rotor, OperatingPoint):
+        if speed is not None or maneuver is not None or (steps_per_rev, solver, beta, gamma) != (256, "fast", 0.25, 0.5):
+            raise ValueError("give either an OperatingPoint or speed, maneuver and the settings, not both")
+        point = rotor
+    else:
+        if maneuver is None:
+            raise ValueError("maneuver (a rotorlab Maneuver) is required with a rotor")
+        point = OperatingPoint(rotor, speed, maneuver, steps_per_rev, solver, beta, gamma)
+    speed, maneuver = point.speed, point.maneuver
+    if speed == 0.0:
+        raise ValueError("speed must be > 0 rad/s to integrate in time (in (0, 2e4])")
     revolutions = _checks.integer("revolutions", revolutions, minimum=1)
     discard = _checks.integer("discard", discard, minimum=0, maximum=revolutions - 1)
     chunk = _checks.integer("chunk_revolutions", chunk_revolutions, minimum=1)
     period = 2.0 * np.pi / speed
     if initial_state is None:
-        initial_state = static_equilibrium(rotor, speed=speed, maneuver=maneuver.frozen(0.0)).state
+        initial_state = equilibrium_at(point.at(0.0)).state
     state, pieces, newton = initial_state, [], []
     start = 0
     while start < revolutions:
         n = min(chunk, revolutions - start)
         t_mid = (start + n / 2.0) * period
-        piece = simulate(rotor, speed, maneuver=maneuver.frozen(t_mid), revolutions=n, discard=0,
-                         steps_per_rev=steps_per_rev, solver=solver, initial_state=state, record=record,
-                         decimate=decimate, beta=beta, gamma=gamma)
+        piece = simulate_at(replace(point, maneuver=maneuver.frozen(t_mid)), revolutions=n, discard=0,
+                            initial_state=state, record=record, decimate=decimate)
         state = piece.final_state
         newton.append((piece.n_newton_max, piece.n_newton_mean, n))
         pieces.append((start, piece))
@@ -84,12 +97,11 @@ def simulate_transient(rotor, speed: float, maneuver, revolutions: int = 300, di
     first = pieces[0][1]
     t = np.concatenate([cut(s, p, p.t, False) + s * period for s, p in kept])
     return replace(
-        first, t=t, H=maneuver.load_factor, yaw_rate=maneuver.angular_velocity[1],
-        revolutions=revolutions, discard=discard,
+        first, t=t, operating_point=point, revolutions=revolutions, discard=discard,
         q_record=np.concatenate([cut(s, p, p.q_record, False) for s, p in kept]),
         v_record=np.concatenate([cut(s, p, p.v_record, False) for s, p in kept]),
         q_per_rev=np.concatenate([cut(s, p, p.q_per_rev, True) for s, p in kept]),
         v_per_rev=np.concatenate([cut(s, p, p.v_per_rev, True) for s, p in kept]),
         final_state=state, n_newton_max=max(x[0] for x in newton),
         n_newton_mean=sum(x[1] * x[2] for x in newton) / revolutions,
-        wall_time=sum(p.wall_time for _, p in pieces), maneuver=maneuver)
+        wall_time=sum(p.wall_time for _, p in pieces))

@@ -182,14 +182,14 @@ def test_entering_turn_rates_and_bad_input():
 # ------------------------------------------------------------ the solvers take a maneuver
 def test_H_is_shorthand_for_a_level_turn_in_every_solver():
     rotor = rl.paper_rotor("table3")
-    turn = rl.level_turn(1.0, yaw_rate=rotor.yaw_rate, gravity=rotor.gravity)
+    turn = rl.level_turn(1.0, yaw_rate=rl.maneuvers.DEFAULT_YAW_RATE, gravity=rotor.gravity)
     a = rl.static_equilibrium(rotor, H=1.0, speed=1000.0)
     b = rl.static_equilibrium(rotor, speed=1000.0, maneuver=turn)
     assert np.allclose(a.q, b.q, rtol=1e-12, atol=1e-15) and b.maneuver is turn
     r1 = rl.simulate(rotor, 1000.0, H=1.0, revolutions=4, discard=2)
     r2 = rl.simulate(rotor, 1000.0, maneuver=turn, revolutions=4, discard=2)
     assert np.allclose(r1.q_record, r2.q_record, rtol=1e-12, atol=1e-15)
-    assert r2.maneuver is turn and r2.H == pytest.approx(1.0) and r2.yaw_rate == rotor.yaw_rate
+    assert r2.maneuver is turn and r2.H == pytest.approx(1.0) and r2.yaw_rate == rl.maneuvers.DEFAULT_YAW_RATE
     with pytest.raises(ValueError, match="either"):
         rl.simulate(rotor, 1000.0, H=1.0, maneuver=turn, revolutions=2, discard=0)
 
@@ -226,7 +226,7 @@ def test_operating_point_round_trips_through_a_run_and_validates_once():
         assert rl.OperatingPoint.from_response(resp) == op
     # an H run of today reads back as the level turn it is
     resp = rl.simulate(rotor, 1000.0, H=0.4, revolutions=3, discard=1)
-    assert rl.OperatingPoint.from_response(resp).maneuver == rl.level_turn(0.4, rotor.yaw_rate, gravity=rotor.gravity)
+    assert rl.OperatingPoint.from_response(resp).maneuver == rl.level_turn(0.4, rl.maneuvers.DEFAULT_YAW_RATE, gravity=rotor.gravity)
     with pytest.raises(ValueError, match="steps_per_rev"):
         rl.OperatingPoint(rotor, 1000.0, steps_per_rev=4)
     with pytest.raises(ValueError, match="speed"):
@@ -290,7 +290,7 @@ def test_lyapunov_verdict_reruns_the_maneuver_of_the_response():
     original = cr.rotor_lyapunov
 
     def spy(*args, **kw):
-        seen.append(kw)
+        seen.append((args, kw))
         return original(*args, **kw)
 
     cr.rotor_lyapunov = spy
@@ -299,4 +299,7 @@ def test_lyapunov_verdict_reruns_the_maneuver_of_the_response():
     finally:
         cr.rotor_lyapunov = original
     assert seen     # not periodic at 1000 rad/s: the verdict asks for the exponent
-    assert all(kw["maneuver"] is up and kw["beta"] == 0.3 and kw["gamma"] == 0.55 for kw in seen)
+    # the rerun gets the run's own operating point: the maneuver, beta, gamma, steps and solver
+    assert all(args == (resp.operating_point,) and args[0].maneuver is up and args[0].beta == 0.3
+               and args[0].gamma == 0.55 for args, kw in seen)
+    assert all(not set(kw) & {"H", "yaw_rate", "maneuver", "beta", "gamma", "speed"} for _, kw in seen)

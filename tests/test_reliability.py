@@ -129,7 +129,10 @@ BAD_INPUTS = [
     ("n_balls=10**6", lambda: t3(n_balls=10**6), "n_balls", V),
     ("support_damping=1e300", lambda: sim(t3(support_damping=1e300)), "support_damping", V),
     ("diametral_inertias[0]=1e300", lambda: sim(t3(diametral_inertias=(1e300, 0.2))), "diametral_inertias", V),
-    ("yaw_rate=1e300", lambda: sim(t3(yaw_rate=1e300), H=0.4), "yaw_rate", V),
+    ("yaw_rate=1e300", lambda: sim(H=0.4, yaw_rate=1e300), "yaw_rate", V),
+    ("paper_rotor(yaw_rate=...)", lambda: t3(yaw_rate=0.05), "maneuver", V),      # it moved: say where
+    ("Rotor(yaw_rate=...)", lambda: rl.Rotor(elements=(rl.ShaftElement(0.1, 0.02),), yaw_rate=0.05),
+     "level_turn", TypeError),
     ("Rotor(elements=[disc])", lambda: rl.Rotor(elements=(rl.Disc(1, 1.0, 0.1),)), "elements", V),
     ("Rotor(ShaftElement(density=1e300))", lambda: rl.Rotor(elements=(rl.ShaftElement(0.1, 0.02, density=1e300),),
                                                             linear_bearings=(rl.LinearBearing(1, 1e6),)),
@@ -276,9 +279,9 @@ def test_ctrl_c_stops_a_long_run_between_chunks(monkeypatch):
     chunks = []
     real = nf.newmark_kernel
 
-    def counted(*args):
-        chunks.append(args[21])                       # step0 of each chunk
-        return real(*args)
+    def counted(**kw):                                # newmark_fast calls the kernel by name only
+        chunks.append(kw["step0"])                    # step0 of each chunk
+        return real(**kw)
     monkeypatch.setattr(nf, "newmark_kernel", counted)
     sim(revolutions=3, discard=0)                     # compiled and warm
     chunks.clear()

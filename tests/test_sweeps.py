@@ -34,6 +34,8 @@ class FakeRotor:
     damping_ratio: float = 0.05
     forcing: float = 0.3
     PARAMETERS = {"forcing": "", "damping_ratio": ""}
+    # what an OperatingPoint asks of a model: DOFs (none named here), no ball bearings, a gravity for H
+    dofs, n_dof, ball_bearings, gravity = None, 1, (), 9.8
 
     def with_parameter(self, name, value):
         return replace(self, **{name: float(value)})
@@ -67,8 +69,10 @@ class FakeResponse:
         return np.stack([get(part, d)[::self.steps_per_rev] for d in directions], axis=1)
 
 
-def fake_simulate(rotor, speed, H=0.0, revolutions=300, discard=200, steps_per_rev=256, solver="fast",
-                  initial_state=None, record=None, **kw):
+def fake_simulate(point, revolutions=300, discard=200, initial_state=None, record=None, **kw):
+    """A sweep's simulate: called with the value's OperatingPoint (H: the load factor of its level turn)."""
+    rotor, speed, steps_per_rev = point.rotor, point.speed, point.steps_per_rev
+    H = round(point.H, 12)
     if speed == fake_simulate.fail_at:
         raise RuntimeError("killed")
     fake_simulate.calls.append((float(speed), float(H), rotor.forcing, initial_state is None))
