@@ -216,10 +216,10 @@ def empty_chunk_us(eom, q0, v0, dt, calls=2000):
 
     def call():
         for _ in range(calls):
-            out = newmark_kernel(q, v, a, p["A"], p["g"], p["uc"], p["us"], p["W"], p["Wuu"], p["shaft"],
-                                 p["ring"], p["n_balls"], p["stiffness"], p["clearance"], np.zeros(nb),
-                                 p["cage_speed"], p["cos_tab"], p["sin_tab"], dt, 0.25, 0.5, SPR, SPR, SPR,
-                                 dofs, 0, 1, 0, rec, rec, rec, rec, NEWTON_RTOL, NEWTON_MAX_ITER, *F, counters)
+            out = newmark_kernel(q=q, v=v, a=a, **p, cage0=np.zeros(nb), dt=dt, beta=0.25, gamma=0.5,
+                                 step0=SPR, n_end=SPR, steps_per_rev=SPR, rec_dofs=dofs, start=0, decimate=1,
+                                 first_rev=0, q_rec=rec, v_rec=rec, q_rev=rec, v_rev=rec, newton_rtol=NEWTON_RTOL,
+                                 max_iter=NEWTON_MAX_ITER, F=F[0], F_old=F[1], F_old2=F[2], counters=counters)
             min(out[1], 10 ** 9)
     call()
     return min(timings(call, 5)) / calls * 1e6

@@ -41,7 +41,9 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
 6. **Bounded chunks.** Compiled code does not see Ctrl-C, so the run returns to
    Python every :data:`CHUNK_STEPS` steps (whole revolutions; 256 revolutions, about
    0.1 s, for the paper's rotor at 256 steps), carrying its state across the cut
-   exactly: the result is bitwise that of one unbroken call. A cut costs about 11 us
+   exactly: the result is bitwise that of one unbroken call. The kernel is called with
+   every argument by name, so that two of its 38 cannot swap silently (3-9 us more per
+   call than by position, measured on 2026-12-16). A cut costs about 11 us
    (0.013 % of a chunk) and Ctrl-C then acts within 0.05-0.07 s instead of at the
    end of the run (``benchmarks/newmark.py``).
 

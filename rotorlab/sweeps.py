@@ -172,7 +172,8 @@ def sweep_point(base, parameter, value, maneuver="level_turn", H=0.0, rate=None)
 
     ``base`` holds the rotor, the fixed speed (any, for a speed sweep) and the integration
     settings; the swept ``parameter`` takes ``value``; the load case is ``maneuver`` at
-    ``H`` and ``rate`` unless one of them is swept.
+    ``H`` and ``rate`` unless one of them is swept, or ``base.maneuver`` with ``maneuver=None``
+    (then ``parameter`` must be ``"speed"`` or a rotor parameter).
 
     Examples
     --------
@@ -184,8 +185,13 @@ def sweep_point(base, parameter, value, maneuver="level_turn", H=0.0, rate=None)
     1e-05
     """
     rotor = base.rotor if parameter in _LOAD_CASE else base.rotor.with_parameter(parameter, value)
-    m = _maneuver(maneuver, value if parameter == "H" else H, value if parameter in _RATES else rate,
-                  rotor.gravity)
+    if maneuver is None:
+        if parameter in _LOAD_CASE and parameter != "speed":
+            raise ValueError(f"sweeping {parameter!r} needs the maneuver's kind (maneuver=...), not a fixed maneuver")
+        m = base.maneuver
+    else:
+        m = _maneuver(maneuver, value if parameter == "H" else H, value if parameter in _RATES else rate,
+                      rotor.gravity)
     return replace(base, rotor=rotor, speed=value if parameter == "speed" else base.speed, maneuver=m)
 
 
@@ -299,6 +305,10 @@ def _results(jobs, args, n_jobs):
     me = os.getpid()
     yield from parallel(joblib.delayed(_run_job)(*args, dict(job, parent_pid=me)) for job in jobs)
 
+_POINT_DEFAULTS = dict(H=0.0, speed=None, steps_per_rev=256, solver="fast", maneuver="level_turn", rate=None,
+                       beta=0.25, gamma=0.5, maneuver_on_shaft=False)
+
+
 def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int = 300, discard: int = 200,
                 steps_per_rev: int = 256, speed: float = None, parts=("disc1",), directions=("x", "y"),
                 sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
@@ -310,7 +320,11 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
 
     Parameters
     ----------
-    rotor : Rotor
+    rotor : Rotor or OperatingPoint
+        The rotor; or a whole :class:`rotorlab.OperatingPoint`, whose maneuver, speed and
+        integration settings every value keeps (then sweep ``"speed"`` or a rotor
+        parameter, and give none of ``H``, ``speed``, ``steps_per_rev``, ``solver``,
+        ``beta``, ``gamma``, ``maneuver``, ``rate``, ``maneuver_on_shaft``).
     parameter : str
         ``"speed"`` (rad/s), ``"H"``, a rate of the maneuver (:data:`RATE_PARAMETERS`:
         ``"yaw_rate"`` with ``maneuver="level_turn"``, ``"pitch_rate"`` with ``"pull_up"``,
@@ -362,6 +376,18 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         Its ``points_at`` (one :class:`rotorlab.OperatingPoint` per value, ascending) say
         exactly what each value ran.
     """
+    from .operating_point import OperatingPoint
+    given = None
+    if isinstance(rotor, OperatingPoint):      # a whole point: its maneuver and settings, over speed or the rotor
+        loose = [k for k, v in dict(H=H, speed=speed, steps_per_rev=steps_per_rev, solver=solver, maneuver=maneuver,
+                                    rate=rate, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft).items()
+                 if v != _POINT_DEFAULTS[k]]
+        if loose:
+            raise ValueError(f"give either an OperatingPoint or {', '.join(loose)}, not both")
+        if parameter in _LOAD_CASE and parameter != "speed":
+            raise ValueError(f"sweeping {parameter!r} needs a rotor and maneuver=... (a point fixes its maneuver)")
+        given, rotor = rotor, rotor.rotor
+        speed = None if parameter == "speed" else given.speed
     _checks.rotor("rotor", rotor, needs=("with_parameter",))
     names = set(_LOAD_CASE) | set(getattr(rotor, "PARAMETERS", {}))
     _checks.choice("parameter", parameter, names)
@@ -382,16 +408,18 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
     else:
         _checks.positive("speed", speed, "rad/s")
-    from .operating_point import OperatingPoint
-    base = OperatingPoint(rotor, float(vals[0]) if parameter == "speed" else speed,
-                          steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma)
-    H = 0.0 if parameter == "H" else _checks.plausible("H", H)
-    rate = None if rate is None or parameter in _RATES else _checks.finite("rate", rate)
+    if given is not None:
+        base, maneuver, H, rate = given, None, given.H, None
+    else:
+        base = OperatingPoint(rotor, float(vals[0]) if parameter == "speed" else speed,
+                              steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma)
+        H = 0.0 if parameter == "H" else _checks.plausible("H", H)
+        rate = None if rate is None or parameter in _RATES else _checks.finite("rate", rate)
     points = {}
     for v in vals.tolist():              # every value checked, as the point it runs, before any is computed
         try:
-            points[v] = replace(sweep_point(base, parameter, v, maneuver, H, rate),
-                                maneuver_on_shaft=maneuver_on_shaft)
+            p = sweep_point(base, parameter, v, maneuver, H, rate)
+            points[v] = p if given is not None else replace(p, maneuver_on_shaft=maneuver_on_shaft)
         except ValueError as exc:
             raise ValueError(f"values: {parameter} = {v!r} is not allowed: {exc}") from None
     settings = dict(
@@ -399,7 +427,8 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         speed=None if parameter == "speed" else base.speed,
         revolutions=_checks.integer("revolutions", revolutions, minimum=2),
         steps_per_rev=base.steps_per_rev, solver=base.solver, beta=base.beta, gamma=base.gamma,
-        maneuver_on_shaft=maneuver_on_shaft, maneuver=maneuver, rate=rate,
+        maneuver_on_shaft=base.maneuver_on_shaft if given is not None else maneuver_on_shaft,
+        maneuver=base.maneuver.kind if given is not None else maneuver, rate=rate,
         parts=[str(p) for p in parts], directions=[str(d) for d in directions],
         max_order=_checks.positive("max_order", max_order),
         lyapunov=_checks.flag("lyapunov", lyapunov),

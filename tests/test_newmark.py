@@ -139,3 +139,27 @@ def test_record_plan_counts():
 def test_bad_newmark_parameters(beta, gamma, name):
     with pytest.raises(ValueError, match=name):
         run("fast", oscillator_equations(1.0, 0.0, 1.0), 1.0, 0.0, 0.1, 10, beta=beta, gamma=gamma)
+
+
+def test_fast_solver_passes_every_kernel_argument_by_name(monkeypatch):
+    """No argument of the 38-parameter kernel travels by position, so two cannot swap silently;
+    and the by-name call still gives the reference solver's run on the nonlinear rotor."""
+    import inspect
+
+    from rotorlab import newmark_fast as nf
+
+    params = set(inspect.signature(nf.newmark_kernel.py_func).parameters)
+    calls = []
+    real = nf.newmark_kernel
+
+    def by_name_only(**kw):               # a positional argument would raise TypeError here
+        calls.append(set(kw))
+        return real(**kw)
+
+    monkeypatch.setattr(nf, "newmark_kernel", by_name_only)
+    rotor = rl.paper_rotor("table3")
+    point = rl.OperatingPoint(rotor, 1000.0, rl.pull_up(1.0), steps_per_rev=64, beta=0.3, gamma=0.6)
+    fast = rl.simulate(point, revolutions=3, discard=0)
+    assert calls and all(c == params for c in calls)
+    ref = rl.simulate(dataclasses.replace(point, solver="reference"), revolutions=3, discard=0)
+    assert np.allclose(fast.q_record, ref.q_record, rtol=1e-9, atol=1e-13)

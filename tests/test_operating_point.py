@@ -232,3 +232,19 @@ def test_the_rotors_derived_fields_are_declared_and_not_compared():
     assert other == ROTOR and other.K is not ROTOR.K and np.array_equal(other.K, ROTOR.K)
     changed = ROTOR.with_parameter("support_stiffness", 3e6)
     assert changed != ROTOR and not np.array_equal(changed.K, ROTOR.K)
+
+
+def test_a_sweep_from_a_point_keeps_its_maneuver_and_settings():
+    point = rl.OperatingPoint(ROTOR, 1000.0, rl.pull_up(1.0, 0.1), steps_per_rev=128, beta=0.3, gamma=0.6)
+    run = dict(revolutions=30, discard=10, n_jobs=1, cache=False, progress=False, max_extension=0)
+    bif = rl.bifurcation(point, "clearance", [4e-5, 5e-5], chunk_size=1, **run)
+    assert bif.points_at == [dataclasses.replace(point, rotor=ROTOR.with_parameter("clearance", c))
+                             for c in (4e-5, 5e-5)]
+    direct = rl.simulate(bif.points_at[1], revolutions=30, discard=10, record=["disc1"])
+    assert np.array_equal(bif.points["disc1"]["y"][1], direct.poincare("disc1", ("y",))[:, 0])
+    speeds = rl.bifurcation(point, "speed", [900.0, 1000.0], chunk_size=1, **run)
+    assert speeds.points_at == [dataclasses.replace(point, speed=s) for s in (900.0, 1000.0)]
+    with pytest.raises(ValueError, match="not both"):
+        rl.bifurcation(point, "speed", [900.0], beta=0.25 + 1e-3, **run)
+    with pytest.raises(ValueError, match="maneuver"):
+        rl.bifurcation(point, "H", [0.0, 1.0], **run)
