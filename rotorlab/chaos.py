@@ -407,17 +407,8 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
 
     simulate_at = importlib.import_module("rotorlab.simulate").simulate_at
     State = importlib.import_module("rotorlab.response").State
-    OperatingPoint = importlib.import_module("rotorlab.operating_point").OperatingPoint
-    if isinstance(rotor, OperatingPoint):
-        if speed is not None or H != 0.0 or steps_per_rev != 256 or simulate_kw:
-            raise ValueError("give either an OperatingPoint or speed, H, steps_per_rev and the simulate "
-                             "settings, not both")
-        point = rotor
-    else:
-        _checks.rotor("rotor", rotor)
-        if speed is None:
-            raise ValueError("speed (rad/s, > 0) is required with a rotor")
-        point = OperatingPoint.build(rotor, speed, H=H, steps_per_rev=steps_per_rev, **simulate_kw)
+    resolve = importlib.import_module("rotorlab.operating_point").resolve
+    point = resolve(rotor, speed, H=H, steps_per_rev=steps_per_rev, **simulate_kw)   # the point, built once
     if not point.maneuver.is_steady:
         raise ValueError("the Lyapunov estimate needs a steady maneuver (point.at(t) freezes a ramp)")
     rotor, speed = point.rotor, point.speed

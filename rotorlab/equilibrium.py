@@ -205,14 +205,9 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
     >>> bool(np.array_equal(rl.static_equilibrium(op).q, rl.static_equilibrium(op.rotor, 1.0, 1000.0).q))
     True
     """
-    from .operating_point import OperatingPoint
-    if isinstance(rotor, OperatingPoint):
-        if H != 0.0 or speed != 0.0 or yaw_rate is not None or maneuver_on_shaft or maneuver is not None:
-            raise ValueError("give either an OperatingPoint or rotor, speed and the load case, not both")
-        point = rotor
-    else:
-        point = OperatingPoint.build(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
-                                     maneuver_on_shaft=maneuver_on_shaft)
+    from .operating_point import resolve
+    point = resolve(rotor, speed, speed_default=0.0, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
+                    maneuver_on_shaft=maneuver_on_shaft)
     return equilibrium_at(point, cage_angle)
 
 

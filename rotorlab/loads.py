@@ -318,15 +318,9 @@ def equations_of_motion(rotor, speed: float = None, H: float = 0.0, yaw_rate: fl
     >>> eom.n_dof, len(eom.contacts), round(eom.flight_speed, 3)
     (28, 2, 78.4)
     """
-    from .operating_point import OperatingPoint
-    if isinstance(rotor, OperatingPoint):
-        if speed is not None or H != 0.0 or yaw_rate is not None or maneuver_on_shaft or maneuver is not None:
-            raise ValueError("give either an OperatingPoint or rotor, speed and the load case, not both")
-        return equations_at(rotor)
-    if speed is None:
-        raise ValueError("speed (rad/s, >= 0) is required with a rotor")
-    return equations_at(OperatingPoint.build(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
-                                             maneuver_on_shaft=maneuver_on_shaft))
+    from .operating_point import resolve
+    return equations_at(resolve(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
+                                maneuver_on_shaft=maneuver_on_shaft))
 
 
 def equations_at(point) -> EquationsOfMotion:

@@ -198,3 +198,36 @@ class OperatingPoint:
             if name in run:
                 raise ValueError(f"{name} is part of the operating point; make a new OperatingPoint instead")
         return simulate(self, revolutions=revolutions, discard=discard, **run)
+
+
+#: Defaults of the loose arguments of the public calls (a point given whole must leave them so).
+LOOSE_DEFAULTS = dict(H=0.0, yaw_rate=None, maneuver=None, steps_per_rev=(None, DEFAULT_STEPS_PER_REV),
+                      solver="fast", beta=0.25, gamma=0.5, maneuver_on_shaft=False)
+
+
+def resolve(rotor, speed=None, speed_default=None, **loose) -> OperatingPoint:
+    """The operating point of a public call: ``rotor`` itself if it is an :class:`OperatingPoint`
+    (then ``speed`` and every loose argument must keep its default), else the point
+    :meth:`OperatingPoint.build` makes of ``rotor``, ``speed`` and ``loose``.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> op = resolve(rl.paper_rotor("table3"), 1000.0, H=0.4, beta=0.3)
+    >>> resolve(op) is op, op.beta
+    (True, 0.3)
+    """
+    if isinstance(rotor, OperatingPoint):
+        given = [] if speed == speed_default else ["speed"]
+        for k, v in loose.items():
+            default = LOOSE_DEFAULTS.get(k, ())
+            if not (v in default if isinstance(default, tuple) else (v is None if default is None else v == default)):
+                given.append(k)
+        if given:
+            raise ValueError(f"give either an OperatingPoint or {', '.join(given)}, not both "
+                             "(dataclasses.replace(point, ...) changes a point)")
+        return rotor
+    _checks.rotor("rotor", rotor)
+    if speed is None:
+        raise ValueError("speed (rad/s, >= 0) is required with a rotor")
+    return OperatingPoint.build(rotor, speed, **loose)

@@ -24,8 +24,7 @@ from .equilibrium import ConvergenceError, check_displacement, equilibrium_at
 from .loads import equations_at
 from .newmark import RecordPlan, newmark_reference
 from .newmark_fast import newmark_fast
-from .operating_point import (MIN_STEPS_PER_REV, MIN_STEPS_PER_VC_PERIOD, OperatingPoint,  # noqa: F401
-                              min_steps_per_rev)
+from .operating_point import MIN_STEPS_PER_REV, MIN_STEPS_PER_VC_PERIOD, min_steps_per_rev, resolve  # noqa: F401
 from .response import State, TimeResponse
 
 #: Largest record :func:`simulate` allocates, bytes (2 GiB). The record costs
@@ -134,30 +133,13 @@ def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300,
         When a Newton iteration fails (with the step, time and residual, and the
         ``steps_per_rev`` to try).
     """
-    if isinstance(rotor, OperatingPoint):
-        given = dict(speed=speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver, steps_per_rev=steps_per_rev,
-                     solver=solver, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft)
-        loose = [k for k, v in given.items() if v != _LOOSE_DEFAULTS[k]]
-        if loose:
-            raise ValueError(f"give either an OperatingPoint or {', '.join(loose)}, not both "
-                             "(dataclasses.replace(point, ...) changes a point)")
-        point = rotor
-    else:
-        _checks.rotor("rotor", rotor)
-        if speed is None:
-            raise ValueError("speed (rad/s, > 0) is required with a rotor")
-        point = OperatingPoint.build(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
-                                     steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma,
-                                     maneuver_on_shaft=maneuver_on_shaft)
+    point = resolve(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver, steps_per_rev=steps_per_rev,
+                    solver=solver, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft)
     if not point.maneuver.is_steady:
         from .transient import simulate_transient
         return simulate_transient(point, revolutions=revolutions, discard=discard, initial_state=initial_state,
                                   record=record, decimate=decimate)
     return simulate_at(point, revolutions, discard, initial_state, record, decimate)
-
-
-_LOOSE_DEFAULTS = dict(speed=None, H=0.0, yaw_rate=None, maneuver=None, steps_per_rev=256, solver="fast",
-                       beta=0.25, gamma=0.5, maneuver_on_shaft=False)
 
 
 def simulate_at(point, revolutions: int = 300, discard: int = 200, initial_state: State = None, record=None,

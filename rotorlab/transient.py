@@ -29,7 +29,7 @@ import numpy as np
 
 from . import _checks
 from .equilibrium import equilibrium_at
-from .operating_point import OperatingPoint
+from .operating_point import OperatingPoint, resolve
 from .simulate import simulate_at
 
 
@@ -58,14 +58,10 @@ def simulate_transient(rotor, speed: float = None, maneuver=None, revolutions: i
     TimeResponse
         With ``operating_point`` the point of the time-varying maneuver (``H`` its final load factor).
     """
-    if isinstance(rotor, OperatingPoint):
-        if speed is not None or maneuver is not None or (steps_per_rev, solver, beta, gamma) != (256, "fast", 0.25, 0.5):
-            raise ValueError("give either an OperatingPoint or speed, maneuver and the settings, not both")
-        point = rotor
-    else:
-        if maneuver is None:
-            raise ValueError("maneuver (a rotorlab Maneuver) is required with a rotor")
-        point = OperatingPoint(rotor, speed, maneuver, steps_per_rev, solver, beta, gamma)
+    if maneuver is None and not isinstance(rotor, OperatingPoint):
+        raise ValueError("maneuver (a rotorlab Maneuver) is required with a rotor")
+    point = resolve(rotor, speed, maneuver=maneuver, steps_per_rev=steps_per_rev, solver=solver, beta=beta,
+                    gamma=gamma)
     speed, maneuver = point.speed, point.maneuver
     if speed == 0.0:
         raise ValueError("speed must be > 0 rad/s to integrate in time (in (0, 2e4])")
