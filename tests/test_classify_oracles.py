@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import functools
 import math
+import types
 
 import numpy as np
 import pytest
@@ -231,15 +232,16 @@ def test_lightly_damped_oscillator_settles_after_extension_not_quasi_periodic():
     z0 = (10 * amp, 0.0)                                              # far from the forced orbit
     lyap = lyapunov_of(rhs, periods=40, align=5)
 
-    def simulate(model, speed, H=0.0, revolutions=300, discard=200, steps_per_rev=PER_PERIOD, solver="",
-                 initial_state=None, record=()):
-        return Record(rhs, model, speed, z0 if initial_state is None else initial_state,
+    def simulate(point, revolutions=300, discard=200, initial_state=None, record=()):   # a sweep's call
+        return Record(rhs, point.rotor, point.speed, z0 if initial_state is None else initial_state,
                       revolutions - discard, discard)
+
+    point = types.SimpleNamespace(rotor=Model(), speed=w)             # what run_chunk hands to simulate
 
     settings = dict(parts=["x"], directions=["x", "y"], revolutions=150, discard=50, steps_per_rev=PER_PERIOD,
                     solver="", max_order=3.0, lyapunov=lyap, H=0.0, speed=None)
     # the first run: the free oscillation (order 1/w) is still there and decays
-    first = classify_response(simulate(None, w, revolutions=150, discard=50), "x", lyapunov=lyap)
+    first = classify_response(simulate(point, revolutions=150, discard=50), "x", lyapunov=lyap)
     assert first.kind == "unsettled" and first.transient
     assert first.free_line == pytest.approx(1 / w, abs=0.03)
     # the free line decays as exp(-zeta t) between the two halves of the record (50 periods apart)
@@ -247,9 +249,9 @@ def test_lightly_damped_oscillator_settles_after_extension_not_quasi_periodic():
     assert first.lyapunov == pytest.approx(-zeta * TWO_PI / w, abs=zeta ** 2 * TWO_PI / w)
 
     # with no extension allowed the sweep keeps "unsettled"; with one it settles
-    _, kept = run_chunk(simulate, Model(), "speed", [w], dict(settings, max_extension=0))
+    _, kept = run_chunk(simulate, [point], "speed", [w], dict(settings, max_extension=0))
     assert MotionClass.from_dict(kept["x"][0]).kind == "unsettled"
-    arrays, motions = run_chunk(simulate, Model(), "speed", [w], dict(settings, max_extension=3000))
+    arrays, motions = run_chunk(simulate, [point], "speed", [w], dict(settings, max_extension=3000))
     m = MotionClass.from_dict(motions["x"][0])
     assert m.label == "period-1" and m.kind != "quasi-periodic"
     assert 0 < m.extension <= 3000 and m.extension % 150 == 0
