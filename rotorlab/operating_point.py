@@ -12,6 +12,9 @@ sweep. A rerun from a response therefore repeats every setting of the first run:
 nothing can be dropped on the way (the tests check it).
 
 The point is frozen; :func:`dataclasses.replace` makes a changed copy, validated again.
+:func:`resolve` turns a public call's arguments into its point; :func:`sweep_points` makes
+the points of a sweep, one per value, with the maneuver's rates (:data:`RATE_PARAMETERS`)
+sweepable like any other parameter.
 
 Examples
 --------
@@ -26,7 +29,9 @@ True
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+
+import numpy as np
 
 from . import _checks
 from .maneuvers import Maneuver, load_case
@@ -177,7 +182,6 @@ class OperatingPoint:
         (:meth:`rotorlab.Maneuver.frozen`); a steady point is returned as it is."""
         if self.maneuver.is_steady:
             return self
-        from dataclasses import replace
         return replace(self, maneuver=self.maneuver.frozen(t))
 
     # ------------------------------------------------------------ the solvers
@@ -231,3 +235,139 @@ def resolve(rotor, speed=None, speed_default=None, **loose) -> OperatingPoint:
     if speed is None:
         raise ValueError("speed (rad/s, >= 0) is required with a rotor")
     return OperatingPoint.build(rotor, speed, **loose)
+
+
+# ------------------------------------------------------------------ the points of a sweep
+#: Sweep parameters that are rates of a maneuver, and the maneuver each belongs to.
+RATE_PARAMETERS = {"yaw_rate": "level_turn", "pitch_rate": "pull_up", "roll_rate": "roll"}
+#: Sweep parameters that change the load case, not the rotor.
+LOAD_CASE_PARAMETERS = ("speed", "H") + tuple(RATE_PARAMETERS)
+#: Maneuvers a sweep can run (``maneuver=`` of :func:`rotorlab.bifurcation`).
+SWEEP_MANEUVERS = ("level_turn", "pull_up", "roll")
+_SWEEP_DEFAULTS = dict(H=0.0, speed=None, steps_per_rev=256, solver="fast", maneuver="level_turn", rate=None,
+                       beta=0.25, gamma=0.5, maneuver_on_shaft=False)
+
+
+def sweep_maneuver(kind: str, H: float, rate: float, gravity: float) -> Maneuver:
+    """The :class:`rotorlab.Maneuver` of a sweep value: a level turn or pull-up of load factor ``H``
+    at ``rate`` (default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`), or a roll at ``rate``.
+
+    Examples
+    --------
+    >>> sweep_maneuver("pull_up", 1.0, None, 9.8).angular_velocity
+    (-0.05, 0.0, 0.0)
+    """
+    from .maneuvers import DEFAULT_YAW_RATE, level_turn, pull_up, roll
+    if kind == "roll":
+        if H != 0.0:
+            raise ValueError(f"H must be 0 with maneuver='roll' (a roll about the shaft carries no load "
+                             f"factor), got {H!r}")
+        if rate is None:
+            raise ValueError("rate (the roll rate, rad/s) is required with maneuver='roll'")
+        return roll(rate)
+    return (pull_up if kind == "pull_up" else level_turn)(H, DEFAULT_YAW_RATE if rate is None else rate,
+                                                         gravity=gravity)
+
+
+def sweep_point(base: OperatingPoint, parameter: str, value, maneuver="level_turn", H=0.0, rate=None):
+    """The :class:`OperatingPoint` of one value of a sweep.
+
+    ``base`` holds the rotor, the fixed speed (any, for a speed sweep) and the integration
+    settings; the swept ``parameter`` takes ``value``; the load case is ``maneuver`` at
+    ``H`` and ``rate`` unless one of them is swept, or ``base.maneuver`` with ``maneuver=None``
+    (then ``parameter`` must be ``"speed"`` or a rotor parameter).
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> base = rl.OperatingPoint(rl.paper_rotor("table3"), 1000.0)
+    >>> sweep_point(base, "roll_rate", 2.0, maneuver="roll").maneuver.angular_velocity
+    (0.0, 0.0, 2.0)
+    >>> sweep_point(base, "clearance", 1e-5, H=1.0).rotor.ball_bearings[0].clearance
+    1e-05
+    """
+    load_case = parameter in LOAD_CASE_PARAMETERS
+    rotor = base.rotor if load_case else base.rotor.with_parameter(parameter, value)
+    if maneuver is None:
+        if load_case and parameter != "speed":
+            raise ValueError(f"sweeping {parameter!r} needs the maneuver's kind (maneuver=...), not a fixed maneuver")
+        m = base.maneuver
+    else:
+        m = sweep_maneuver(maneuver, value if parameter == "H" else H,
+                           value if parameter in RATE_PARAMETERS else rate, rotor.gravity)
+    return replace(base, rotor=rotor, speed=value if parameter == "speed" else base.speed, maneuver=m)
+
+
+def sweep_points(rotor, parameter: str, values, H: float = 0.0, speed: float = None, steps_per_rev: int = 256,
+                 solver: str = "fast", beta: float = 0.25, gamma: float = 0.5, maneuver: str = "level_turn",
+                 rate: float = None, maneuver_on_shaft: bool = False):
+    """Check a sweep's parameter, values and load case, and make its points (arguments as
+    :func:`rotorlab.bifurcation`'s).
+
+    Every value is checked as the point it will run before any is computed.
+
+    Returns
+    -------
+    rotor, values, points, load
+        The rotor, the values (float array), ``points[value]`` (:class:`OperatingPoint`), and the
+        load case and integration settings in words (``H``, ``speed``, ``maneuver``, ``rate``,
+        ``steps_per_rev``, ``solver``, ``beta``, ``gamma``, ``maneuver_on_shaft``) for the sweep's record.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> _, _, points, load = sweep_points(rl.paper_rotor("table3"), "roll_rate", [1.0, 2.0], speed=1000.0,
+    ...                                   maneuver="roll")
+    >>> [p.maneuver.angular_velocity[2] for p in points.values()], load["maneuver"]
+    ([1.0, 2.0], 'roll')
+    """
+    given = None
+    if isinstance(rotor, OperatingPoint):      # a whole point: its maneuver and settings, over speed or the rotor
+        loose = [k for k, v in dict(H=H, speed=speed, steps_per_rev=steps_per_rev, solver=solver, maneuver=maneuver,
+                                    rate=rate, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft).items()
+                 if v != _SWEEP_DEFAULTS[k]]
+        if loose:
+            raise ValueError(f"give either an OperatingPoint or {', '.join(loose)}, not both")
+        if parameter in LOAD_CASE_PARAMETERS and parameter != "speed":
+            raise ValueError(f"sweeping {parameter!r} needs a rotor and maneuver=... (a point fixes its maneuver)")
+        given, rotor = rotor, rotor.rotor
+        speed = None if parameter == "speed" else given.speed
+    _checks.rotor("rotor", rotor, needs=("with_parameter",))
+    names = set(LOAD_CASE_PARAMETERS) | set(getattr(rotor, "PARAMETERS", {}))
+    _checks.choice("parameter", parameter, names)
+    _checks.choice("maneuver", maneuver, set(SWEEP_MANEUVERS))
+    if parameter in RATE_PARAMETERS and RATE_PARAMETERS[parameter] != maneuver:
+        raise ValueError(f"parameter {parameter!r} needs maneuver={RATE_PARAMETERS[parameter]!r}, got {maneuver!r}")
+    if parameter == "H" and maneuver == "roll":
+        raise ValueError("parameter 'H' needs maneuver='level_turn' or 'pull_up' (a roll has no load factor)")
+    vals = _checks.finite_array("values", values, ndim=1)
+    if vals.size == 0 or np.unique(vals).size != vals.size:
+        raise ValueError("values must be a non-empty sequence of distinct numbers")
+    if parameter == "speed":
+        if speed is not None:
+            raise ValueError("speed must be None when the swept parameter is 'speed'")
+        if np.any(vals <= 0):
+            raise ValueError("values of 'speed' must be > 0 rad/s")
+    elif speed is None:
+        raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
+    else:
+        _checks.positive("speed", speed, "rad/s")
+    if given is not None:
+        base, maneuver, H, rate = given, None, given.H, None
+    else:
+        base = OperatingPoint(rotor, float(vals[0]) if parameter == "speed" else speed,
+                              steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma)
+        H = 0.0 if parameter == "H" else _checks.plausible("H", H)
+        rate = None if rate is None or parameter in RATE_PARAMETERS else _checks.finite("rate", rate)
+    points = {}
+    for v in vals.tolist():
+        try:
+            p = sweep_point(base, parameter, v, maneuver, H, rate)
+            points[v] = p if given is not None else replace(p, maneuver_on_shaft=maneuver_on_shaft)
+        except ValueError as exc:
+            raise ValueError(f"values: {parameter} = {v!r} is not allowed: {exc}") from None
+    load = dict(H=None if parameter == "H" else H, speed=None if parameter == "speed" else base.speed,
+                steps_per_rev=base.steps_per_rev, solver=base.solver, beta=base.beta, gamma=base.gamma,
+                maneuver_on_shaft=base.maneuver_on_shaft if given is not None else maneuver_on_shaft,
+                maneuver=base.maneuver.kind if given is not None else maneuver, rate=rate)
+    return rotor, vals, points, load

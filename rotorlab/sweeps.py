@@ -69,6 +69,7 @@ from . import _checks
 from .cache import Cache, CacheWarning
 from .classify import MotionClass
 from .equilibrium import ConvergenceError
+from .operating_point import sweep_points
 from .classify_rotor import classify_response, orbit_radius
 from .regions import Region, RegionTable
 from .spectrum import Cascade, Spectrum, spectrum
@@ -141,58 +142,6 @@ def run_chunk(simulate, points, parameter, values, settings) -> tuple:
     arrays.update({k: np.array(v) for k, v in lists.items()})
     arrays["orders"] = orders
     return arrays, motions
-
-
-#: Sweep parameters that are rates of a maneuver, and the maneuver each belongs to.
-RATE_PARAMETERS = {"yaw_rate": "level_turn", "pitch_rate": "pull_up", "roll_rate": "roll"}
-_RATES = tuple(RATE_PARAMETERS)
-#: Sweep parameters that change the load case, not the rotor.
-_LOAD_CASE = ("speed", "H") + _RATES
-#: Maneuvers a sweep can run (``maneuver=`` of :func:`bifurcation`).
-MANEUVERS = ("level_turn", "pull_up", "roll")
-
-
-def _maneuver(kind, H, rate, gravity):
-    """The :class:`rotorlab.Maneuver` of a sweep value: a level turn or pull-up of load factor ``H``
-    at ``rate`` (default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`), or a roll at ``rate``."""
-    from .maneuvers import DEFAULT_YAW_RATE, level_turn, pull_up, roll
-    if kind == "roll":
-        if H != 0.0:
-            raise ValueError(f"H must be 0 with maneuver='roll' (a roll about the shaft carries no load "
-                             f"factor), got {H!r}")
-        if rate is None:
-            raise ValueError("rate (the roll rate, rad/s) is required with maneuver='roll'")
-        return roll(rate)
-    return (pull_up if kind == "pull_up" else level_turn)(H, DEFAULT_YAW_RATE if rate is None else rate,
-                                                         gravity=gravity)
-
-
-def sweep_point(base, parameter, value, maneuver="level_turn", H=0.0, rate=None):
-    """The :class:`rotorlab.OperatingPoint` of one value of a sweep.
-
-    ``base`` holds the rotor, the fixed speed (any, for a speed sweep) and the integration
-    settings; the swept ``parameter`` takes ``value``; the load case is ``maneuver`` at
-    ``H`` and ``rate`` unless one of them is swept, or ``base.maneuver`` with ``maneuver=None``
-    (then ``parameter`` must be ``"speed"`` or a rotor parameter).
-
-    Examples
-    --------
-    >>> import rotorlab as rl
-    >>> base = rl.OperatingPoint(rl.paper_rotor("table3"), 1000.0)
-    >>> sweep_point(base, "roll_rate", 2.0, maneuver="roll").maneuver.angular_velocity
-    (0.0, 0.0, 2.0)
-    >>> sweep_point(base, "clearance", 1e-5, H=1.0).rotor.ball_bearings[0].clearance
-    1e-05
-    """
-    rotor = base.rotor if parameter in _LOAD_CASE else base.rotor.with_parameter(parameter, value)
-    if maneuver is None:
-        if parameter in _LOAD_CASE and parameter != "speed":
-            raise ValueError(f"sweeping {parameter!r} needs the maneuver's kind (maneuver=...), not a fixed maneuver")
-        m = base.maneuver
-    else:
-        m = _maneuver(maneuver, value if parameter == "H" else H, value if parameter in _RATES else rate,
-                      rotor.gravity)
-    return replace(base, rotor=rotor, speed=value if parameter == "speed" else base.speed, maneuver=m)
 
 
 def _die_with_parent(parent_pid: int):
@@ -305,10 +254,6 @@ def _results(jobs, args, n_jobs):
     me = os.getpid()
     yield from parallel(joblib.delayed(_run_job)(*args, dict(job, parent_pid=me)) for job in jobs)
 
-_POINT_DEFAULTS = dict(H=0.0, speed=None, steps_per_rev=256, solver="fast", maneuver="level_turn", rate=None,
-                       beta=0.25, gamma=0.5, maneuver_on_shaft=False)
-
-
 def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int = 300, discard: int = 200,
                 steps_per_rev: int = 256, speed: float = None, parts=("disc1",), directions=("x", "y"),
                 sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
@@ -326,7 +271,8 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         parameter, and give none of ``H``, ``speed``, ``steps_per_rev``, ``solver``,
         ``beta``, ``gamma``, ``maneuver``, ``rate``, ``maneuver_on_shaft``).
     parameter : str
-        ``"speed"`` (rad/s), ``"H"``, a rate of the maneuver (:data:`RATE_PARAMETERS`:
+        ``"speed"`` (rad/s), ``"H"``, a rate of the maneuver
+        (:data:`rotorlab.operating_point.RATE_PARAMETERS`:
         ``"yaw_rate"`` with ``maneuver="level_turn"``, ``"pitch_rate"`` with ``"pull_up"``,
         ``"roll_rate"`` with ``"roll"``; rad/s), or a name of
         :attr:`rotorlab.Rotor.PARAMETERS` (``"contact_stiffness"``, ``"clearance"``, ``"n_balls"``, ...).
@@ -376,59 +322,11 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         Its ``points_at`` (one :class:`rotorlab.OperatingPoint` per value, ascending) say
         exactly what each value ran.
     """
-    from .operating_point import OperatingPoint
-    given = None
-    if isinstance(rotor, OperatingPoint):      # a whole point: its maneuver and settings, over speed or the rotor
-        loose = [k for k, v in dict(H=H, speed=speed, steps_per_rev=steps_per_rev, solver=solver, maneuver=maneuver,
-                                    rate=rate, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft).items()
-                 if v != _POINT_DEFAULTS[k]]
-        if loose:
-            raise ValueError(f"give either an OperatingPoint or {', '.join(loose)}, not both")
-        if parameter in _LOAD_CASE and parameter != "speed":
-            raise ValueError(f"sweeping {parameter!r} needs a rotor and maneuver=... (a point fixes its maneuver)")
-        given, rotor = rotor, rotor.rotor
-        speed = None if parameter == "speed" else given.speed
-    _checks.rotor("rotor", rotor, needs=("with_parameter",))
-    names = set(_LOAD_CASE) | set(getattr(rotor, "PARAMETERS", {}))
-    _checks.choice("parameter", parameter, names)
-    _checks.choice("maneuver", maneuver, set(MANEUVERS))
-    if parameter in _RATES and RATE_PARAMETERS[parameter] != maneuver:
-        raise ValueError(f"parameter {parameter!r} needs maneuver={RATE_PARAMETERS[parameter]!r}, got {maneuver!r}")
-    if parameter == "H" and maneuver == "roll":
-        raise ValueError("parameter 'H' needs maneuver='level_turn' or 'pull_up' (a roll has no load factor)")
-    vals = _checks.finite_array("values", values, ndim=1)
-    if vals.size == 0 or np.unique(vals).size != vals.size:
-        raise ValueError("values must be a non-empty sequence of distinct numbers")
-    if parameter == "speed":
-        if speed is not None:
-            raise ValueError("speed must be None when the swept parameter is 'speed'")
-        if np.any(vals <= 0):
-            raise ValueError("values of 'speed' must be > 0 rad/s")
-    elif speed is None:
-        raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
-    else:
-        _checks.positive("speed", speed, "rad/s")
-    if given is not None:
-        base, maneuver, H, rate = given, None, given.H, None
-    else:
-        base = OperatingPoint(rotor, float(vals[0]) if parameter == "speed" else speed,
-                              steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma)
-        H = 0.0 if parameter == "H" else _checks.plausible("H", H)
-        rate = None if rate is None or parameter in _RATES else _checks.finite("rate", rate)
-    points = {}
-    for v in vals.tolist():              # every value checked, as the point it runs, before any is computed
-        try:
-            p = sweep_point(base, parameter, v, maneuver, H, rate)
-            points[v] = p if given is not None else replace(p, maneuver_on_shaft=maneuver_on_shaft)
-        except ValueError as exc:
-            raise ValueError(f"values: {parameter} = {v!r} is not allowed: {exc}") from None
+    rotor, vals, points, load = sweep_points(
+        rotor, parameter, values, H=H, speed=speed, steps_per_rev=steps_per_rev, solver=solver, beta=beta,
+        gamma=gamma, maneuver=maneuver, rate=rate, maneuver_on_shaft=maneuver_on_shaft)
     settings = dict(
-        H=None if parameter == "H" else H,
-        speed=None if parameter == "speed" else base.speed,
-        revolutions=_checks.integer("revolutions", revolutions, minimum=2),
-        steps_per_rev=base.steps_per_rev, solver=base.solver, beta=base.beta, gamma=base.gamma,
-        maneuver_on_shaft=base.maneuver_on_shaft if given is not None else maneuver_on_shaft,
-        maneuver=base.maneuver.kind if given is not None else maneuver, rate=rate,
+        **load, revolutions=_checks.integer("revolutions", revolutions, minimum=2),
         parts=[str(p) for p in parts], directions=[str(d) for d in directions],
         max_order=_checks.positive("max_order", max_order),
         lyapunov=_checks.flag("lyapunov", lyapunov),
