@@ -7,11 +7,11 @@ swept value), :func:`rotorlab.rotor_lyapunov` and the Lyapunov rerun of
 :func:`rotorlab.classify_response`. A public call with loose arguments
 (``simulate(rotor, 1000.0, H=0.4, beta=0.3)``) builds the point once, with
 :meth:`OperatingPoint.build`, and hands it down; the result keeps it
-(:attr:`rotorlab.TimeResponse.operating_point`), and so does the cache key of a
+(``TimeResponse.operating_point``), and so does the cache key of a
 sweep. A rerun from a response therefore repeats every setting of the first run:
 nothing can be dropped on the way (the tests check it).
 
-The point is frozen; :func:`dataclasses.replace` makes a changed copy, validated again.
+The point is frozen; ``dataclasses.replace`` makes a changed copy, validated again.
 :func:`resolve` turns a public call's arguments into its point; :func:`sweep_points` makes
 the points of a sweep, one per value, with the maneuver's rates (:data:`RATE_PARAMETERS`)
 sweepable like any other parameter.

@@ -120,7 +120,7 @@ def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300,
     Returns
     -------
     TimeResponse
-        With :attr:`~rotorlab.TimeResponse.operating_point` the point of the run.
+        With ``operating_point`` the point of the run.
 
     Raises
     ------
