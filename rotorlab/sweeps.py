@@ -80,8 +80,6 @@ from .spectrum import Cascade, Spectrum, spectrum
 #: the free mode near 0.08 f_r decays at about 0.006 per revolution, and at 2350 and 2450 rad/s
 #: the response passes the VC-torus test 1200-1500 revolutions after the default record.
 MAX_EXTENSION = 1800
-#: Fewest Poincare points (``revolutions - discard``) a sweep keeps per value.
-MIN_POINTS = 16
 
 
 def default_chunk_size(n_values: int) -> int:
@@ -333,9 +331,9 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         max_extension=_checks.integer("max_extension", max_extension, minimum=0))
     progress = _checks.flag("progress", progress)
     settings["discard"] = _checks.integer("discard", discard, minimum=0)
-    if settings["discard"] > settings["revolutions"] - MIN_POINTS:
-        raise ValueError(f"discard must leave at least {MIN_POINTS} Poincare points: 0 <= discard <= "
-                         f"revolutions - {MIN_POINTS} (= {settings['revolutions'] - MIN_POINTS}), got {discard!r}")
+    if settings["discard"] > settings["revolutions"] - 16:
+        raise ValueError(f"discard must leave at least 16 Poincare points: 0 <= discard <= revolutions - 16 "
+                         f"(= {settings['revolutions'] - 16}), got {discard!r}")
     if not settings["parts"] or not settings["directions"]:
         raise ValueError("parts and directions must each name at least one entry")
     if getattr(rotor, "dofs", None) is not None:
