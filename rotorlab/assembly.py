@@ -235,7 +235,9 @@ class Rotor:
         _checks.plausible("gravity", self.gravity)
         _checks.flag("shaft_weight", self.shaft_weight)
         if not isinstance(self.name, str):
-            raise ValueError(f"name must be a string, got {self.name!r}")
+            moved = f" (a number where the yaw rate used to be? {YAW_RATE_MOVED})" \
+                if isinstance(self.name, (int, float)) else ""
+            raise ValueError(f"name must be a string, got {self.name!r}{moved}")
         if isinstance(self.damping_basis, str):
             _checks.choice("damping_basis", self.damping_basis, {"supports"})
         else:

@@ -215,6 +215,9 @@ def test_the_yaw_rate_is_the_maneuvers_and_old_rotor_calls_say_where_it_went():
                  yaw_rate=0.05)
     with pytest.raises(ValueError, match="maneuver"):
         rl.paper_rotor("table3", yaw_rate=0.1)
+    with pytest.raises(ValueError, match="yaw rate used to be"):      # the old positional place of yaw_rate
+        rl.Rotor(ROTOR.elements, (), (rl.LinearBearing(1, 1e6), rl.LinearBearing(6, 1e6)), (), (), (0.02, 0.04),
+                 "supports", 9.8, False, 0.05)
     with pytest.raises(AttributeError, match="DEFAULT_YAW_RATE"):
         ROTOR.yaw_rate
     with pytest.raises(ValueError, match="maneuver"):
