@@ -39,12 +39,12 @@ from .bearing import BallBearing
 from .elements import BearingRing, Disc, LinearBearing, ShaftElement
 
 NODE_DIRECTIONS = ("x", "y", "theta_x", "theta_y")
+RING_DIRECTIONS = ("x", "y")
 #: What an old ``Rotor(..., yaw_rate=...)`` call is told.
 YAW_RATE_MOVED = ("yaw_rate is no longer a property of the Rotor (a rotor is a machine, a maneuver is a load "
                   "case): give it to the maneuver, rl.level_turn(H, yaw_rate=...), or to the solver, "
                   "rl.simulate(rotor, speed, H=..., yaw_rate=...); the default is "
                   "rotorlab.maneuvers.DEFAULT_YAW_RATE = 0.05 rad/s")
-RING_DIRECTIONS = ("x", "y")
 
 
 class DofMap:
