@@ -49,35 +49,39 @@ LIVE_KERNEL_NOTE = ("This is the explorer's initial figure. Moving its sliders n
                     "Python kernel: run this notebook with <code>make lab</code>.")
 
 
-class Explorer:
-    """Base class: named controls, one figure, redrawn whenever a control changes.
+class ControlPanel:
+    """Named controls and one :meth:`redraw`: what every explorer shares.
 
-    Subclasses pass their controls (a dict of ipywidgets value widgets) and a
-    figure size, and implement :meth:`draw`, which receives the current control
-    values as keyword arguments and redraws ``self.figure``.
+    Setting a control's ``value`` redraws; :meth:`update` sets several at once, each
+    checked against its slider's range, and redraws once. Used by :class:`Explorer`
+    (matplotlib) and :class:`rotorlab.explorers_web.LiveExplorer` (Bokeh, in place).
 
     Parameters
     ----------
     controls : dict
-        The sliders (ipywidgets value widgets), keyed by the parameter name that
-        :meth:`draw` receives.
-    figsize : (float, float)
-        Figure size, inches.
-    dpi : int
-        Resolution of the rendered PNG.
+        The controls (ipywidgets value widgets), keyed by parameter name.
+
+    Examples
+    --------
+    >>> class Doubler(ControlPanel):
+    ...     def redraw(self):
+    ...         self.out = 2 * self.controls["x"].value
+    >>> d = Doubler({"x": widgets.FloatSlider(value=1.0, min=0.0, max=3.0)})
+    >>> d.update(x=2.5)
+    >>> d.out
+    5.0
+    >>> d.update(x=4.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: x must lie in [0, 3], got 4.0
     """
 
-    def __init__(self, controls: dict, figsize=(10.0, 4.5), dpi: int = 100):
+    def __init__(self, controls: dict):
         self.controls = dict(controls)
-        self.figure = Figure(figsize=figsize, layout="constrained")
-        self.dpi = _checks.integer("dpi", dpi, minimum=20)
-        self.image = widgets.Image(format="png")
         self._holding = False
-        self._widget = None
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
 
-    # ------------------------------------------------------------ interface
     def values(self) -> dict:
         """Current value of every control, by name."""
         return {name: c.value for name, c in self.controls.items()}
@@ -102,6 +106,47 @@ class Explorer:
             self._holding = False
         self.redraw()
 
+    def redraw(self) -> None:  # pragma: no cover - abstract
+        """Recompute and redraw from the current control values (subclasses)."""
+        raise NotImplementedError
+
+    @staticmethod
+    def _range(control):
+        if isinstance(control, widgets.FloatLogSlider):
+            return control.base ** control.min, control.base ** control.max
+        return control.min, control.max
+
+    def _on_change(self, change):
+        if not self._holding:
+            self.redraw()
+
+
+class Explorer(ControlPanel):
+    """Base class: named controls, one matplotlib figure, redrawn whenever a control changes.
+
+    Subclasses pass their controls (a dict of ipywidgets value widgets) and a
+    figure size, and implement :meth:`draw`, which receives the current control
+    values as keyword arguments and redraws ``self.figure``.
+
+    Parameters
+    ----------
+    controls : dict
+        The sliders (ipywidgets value widgets), keyed by the parameter name that
+        :meth:`draw` receives.
+    figsize : (float, float)
+        Figure size, inches.
+    dpi : int
+        Resolution of the rendered PNG.
+    """
+
+    def __init__(self, controls: dict, figsize=(10.0, 4.5), dpi: int = 100):
+        self.figure = Figure(figsize=figsize, layout="constrained")
+        self.dpi = _checks.integer("dpi", dpi, minimum=20)
+        self.image = widgets.Image(format="png")
+        self._widget = None
+        super().__init__(controls)
+
+    # ------------------------------------------------------------ interface
     def redraw(self) -> None:
         """Recompute and redraw the figure from the current control values."""
         self.draw(**self.values())
@@ -135,16 +180,6 @@ class Explorer:
         return bundle
 
     # ------------------------------------------------------------- plumbing
-    @staticmethod
-    def _range(control):
-        if isinstance(control, widgets.FloatLogSlider):
-            return control.base ** control.min, control.base ** control.max
-        return control.min, control.max
-
-    def _on_change(self, change):
-        if not self._holding:
-            self.redraw()
-
     def _render(self):
         buffer = io.BytesIO()
         self.figure.savefig(buffer, format="png", dpi=self.dpi)

@@ -12,6 +12,8 @@ import re
 import numpy as np
 import pytest
 
+from rotorlab import explorers_maneuver
+from rotorlab.explorers_jeffcott import JeffcottExplorer
 from rotorlab.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer
 from rotorlab.explorers_study import StudyExplorer
 from rotorlab.explorers_web import STATIC_NOTE, web_explorer
@@ -144,6 +146,41 @@ def test_live_figure_draws_the_direct_state_of_its_sliders(cache_dir):
     assert live.heading.text.startswith("β = 0.300")
     with pytest.raises(ValueError, match="steps_per_period"):
         live.update(steps_per_period=500)
+
+
+def test_jeffcott_states_match_the_explorer_and_the_cage_is_a_choice(cache_dir):
+    grid = {"speed": [500.0, 750.0], "clearance": [2e-5], "damping_ratio": [0.02]}
+    ex = web_explorer("jeffcott", grid=grid, cache=cache_dir, speed=750.0, clearance=2e-5, cage="frozen")
+    assert ex.n_states == 2 + 1                    # speed x clearance, then the other cage
+    for speed, cage in ((750.0, "frozen"), (750.0, "running"), (500.0, "frozen")):
+        state = ex.state_data(speed=speed, cage=cage)
+        direct = JeffcottExplorer(speed=speed, clearance=2e-5, damping_ratio=0.02, cage=cage)
+        np.testing.assert_allclose(state["series"]["section"]["x"], direct.section_points.get_xdata(), rtol=1e-9)
+        np.testing.assert_allclose(state["series"]["spectrum"]["y"], direct.spectrum_line.get_ydata(), rtol=1e-9)
+        assert state["texts"]["orbit"] == f"orbit: {direct.motion.label}"
+    live = ex.live()
+    live.update(cage="running", speed=740.0)           # off the grid: computed directly
+    direct = JeffcottExplorer(speed=740.0, clearance=2e-5, damping_ratio=0.02, cage="running")
+    np.testing.assert_allclose(live.sources["section"].data["y"], direct.section_points.get_ydata(), rtol=1e-6)
+    assert live.titles["orbit"].text == f"orbit: {direct.motion.label}"
+
+
+def test_maneuvers_states_match_the_explorer(cache_dir):
+    grid = {"kind": ["level_turn", "pull_up", "roll"], "H": [0.0, 2.0], "rate": [0.05], "speed": [1000.0]}
+    ex = web_explorer("maneuvers", grid=grid, cache=cache_dir, kind="pull_up", H=2.0, rate=0.05, speed=1000.0)
+    assert ex.n_states == 3 * 2
+    direct = explorers_maneuver.ManeuverExplorer(kind="pull_up", H=2.0, rate=0.05, speed=1000.0)
+    for kind, H in (("pull_up", 2.0), ("level_turn", 0.0), ("roll", 2.0)):
+        direct.update(kind=kind, H=H)
+        state = ex.state_data(kind=kind, H=H)
+        forces = np.array(list(direct.equilibrium.contact_forces.values()))
+        np.testing.assert_allclose(state["series"]["load_y"]["top"], forces[:, 1], rtol=1e-12)
+        np.testing.assert_allclose(state["series"]["load_x"]["top"], forces[:, 0], rtol=1e-12, atol=1e-9)
+    # a pull-up at H = 2 loads the bearings (1 + H) = 3 times as much as straight flight would
+    pull = ex.state_data(kind="pull_up", H=2.0)["series"]["load_y"]["top"]
+    assert pull[0] == pytest.approx(465.5, abs=0.05)       # the explorer module's documented value
+    with pytest.raises(ValueError, match="kind"):
+        ex.index(kind="barrel_roll")
 
 
 def test_bad_name_is_a_value_error():

@@ -1,0 +1,558 @@
+"""What each explorer of the book shows: its sliders, its state function and its panels.
+
+An explorer is described once, as a :class:`Spec`: its sliders (:class:`Axis`, with the
+grid of values the static book precomputes), a *state function* (slider values -> the
+arrays and the texts that its panels draw) and a layout (:class:`Panel` figures and the
+:class:`Glyph` series drawn in them). :mod:`rotorlab.explorers_web` evaluates a spec on
+its grid and draws it with Bokeh, in the static book and in a live kernel.
+
+Each state function does what the matplotlib explorer of the same name does
+(:mod:`rotorlab.widgets`, :mod:`rotorlab.explorers_model`, :mod:`rotorlab.explorers_study`,
+:mod:`rotorlab.explorers_jeffcott`, :mod:`rotorlab.explorers_maneuver`), and
+``tests/test_explorers_web.py`` checks that they agree.
+
+Examples
+--------
+>>> state = newmark_state(beta=0.25, gamma=0.5, steps_per_period=16)
+>>> sorted(state["series"])
+['computed', 'error', 'exact']
+>>> "amplitude 1," in state["texts"]["heading"]     # the trapezoidal rule conserves energy
+True
+>>> SPECS["bearing"]().axes[1].name
+'n_balls'
+"""
+from __future__ import annotations
+
+import functools
+import hashlib
+import inspect
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+UM = 1e6
+FW_COLOR, BW_COLOR = "#d62728", "#1f77b4"
+KIND_COLORS = {"periodic": "#1f77b4", "quasi-periodic": "#ff7f0e", "vc-quasi-periodic": "#2ca02c",
+               "chaotic": "#d62728", "indeterminate": "#7f7f7f"}
+
+
+# ----------------------------------------------------------------------------- description
+@dataclass
+class Axis:
+    """One slider: parameter ``name``, its grid ``values`` and the label shown for each."""
+
+    name: str
+    label: str
+    values: list
+    base: object
+    fmt: str = "{:g}"
+    step: float = None       # live slider step (None: integers step by 1, floats by a fortieth of the range)
+    log: bool = False        # live slider on a log scale
+
+    def labels(self):
+        return [self.fmt.format(v) for v in self.values]
+
+    @property
+    def choices(self) -> bool:
+        """True for a choice among named options (strings): buttons live, an index slider static."""
+        return isinstance(self.values[0], str)
+
+    def index_of(self, value, rel_tol=1e-9):
+        """Index of the grid value equal to ``value`` (numbers to ``rel_tol``), or None."""
+        for i, v in enumerate(self.values):
+            if self.choices:
+                if v == value:
+                    return i
+            elif not isinstance(value, str) and math.isclose(float(v), float(value), rel_tol=rel_tol,
+                                                                abs_tol=1e-15):
+                return i
+        return None
+
+    @property
+    def base_index(self) -> int:
+        if self.choices:
+            return self.values.index(self.base)
+        return int(np.argmin([abs(float(v) - float(self.base)) for v in self.values]))
+
+
+@dataclass
+class Glyph:
+    """One drawn series: ``kind`` is a Bokeh glyph method (line, scatter, varea, ...)."""
+
+    panel: str
+    series: str
+    kind: str
+    fields: dict            # glyph argument -> column name, e.g. {"x": "x", "y": "y"}
+    style: dict = field(default_factory=dict)
+
+
+@dataclass
+class Panel:
+    """One Bokeh figure."""
+
+    name: str
+    x_label: str
+    y_label: str
+    width: int = 420
+    height: int = 300
+    y_log: bool = False
+    x_range: tuple = None
+    match_aspect: bool = False
+    title: str = None        # a key of the state's texts, else a fixed title
+
+
+@dataclass
+class Spec:
+    """An explorer for the browser: its axes, its state function, its panels and glyphs."""
+
+    name: str
+    state: object                         # callable(**values) -> {"series": {...}, "texts": {...}}
+    axes: list
+    panels: list
+    glyphs: list
+    rows: list                            # panel names, row by row
+    heading: str = "heading"              # the text key shown above the figure
+    blocks: list = None                   # lists of axis names; None = the full tensor grid
+    thin: dict = None                     # series -> keep every n-th point in the browser (page weight)
+
+
+# ----------------------------------------------------------------------------- state functions
+def _nan_join(pieces):
+    """Concatenate 1-D arrays with a NaN between them (Bokeh breaks a line at NaN)."""
+    out = []
+    for p in pieces:
+        out.extend([np.asarray(p, dtype=float), [np.nan]])
+    return np.concatenate(out[:-1]) if out else np.zeros(0)
+
+
+@functools.lru_cache(maxsize=64)
+def _campbell(support_stiffness, max_speed, n_speeds, n_modes):
+    from .modal import campbell
+    from .presets import paper_rotor
+
+    rotor = paper_rotor("table1", support_stiffness=support_stiffness)
+    return campbell(rotor, np.linspace(0.0, max_speed, n_speeds), n_modes=n_modes)
+
+
+def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes=6):
+    """Campbell diagram and the first four mode shapes (as :class:`rotorlab.widgets.ModalExplorer`)."""
+    from .modal import modal
+    from .plotting import _interpolated_shape
+    from .presets import paper_rotor
+
+    rotor = paper_rotor("table1", support_stiffness=support_stiffness)
+    speeds = np.linspace(0.0, max_speed, n_speeds)
+    camp = _campbell(float(support_stiffness), float(max_speed), int(n_speeds), int(n_modes))
+    f = camp.frequencies_hz
+    fw = camp.whirl == "FW"
+    series = {"campbell_fw": {"x": _nan_join([speeds] * f.shape[1]),
+                              "y": _nan_join([np.where(fw[:, k], f[:, k], np.nan) for k in range(f.shape[1])])},
+              "campbell_bw": {"x": _nan_join([speeds] * f.shape[1]),
+                              "y": _nan_join([np.where(~fw[:, k], f[:, k], np.nan) for k in range(f.shape[1])])},
+              "one_x": {"x": np.array([0.0, max_speed]), "y": np.array([0.0, max_speed / (2 * np.pi)])}}
+    modes = modal(rotor, speed, n_modes=n_modes)
+    fm = modes.frequencies_hz
+    series["markers"] = {"x": np.full(len(fm), float(speed)), "y": np.asarray(fm, dtype=float)}
+    series["speed_line"] = {"x": np.array([speed, speed], dtype=float), "y": np.array([0.0, 1.05 * np.nanmax(f)])}
+    texts = {"heading": f"paper_rotor('table1'), k_b = {support_stiffness:.2e} N/m, at {speed:.0f} rad/s "
+                        f"({speed * 60 / (2 * np.pi):.0f} r/min)"}
+    for k in range(4):
+        zq, X, Y = _interpolated_shape(rotor, modes.shapes[:, k], 11)
+        Xr = X * np.exp(-1j * np.angle(X[np.argmax(np.abs(X))]))
+        Yr = Y * np.exp(-1j * np.angle(Y[np.argmax(np.abs(Y))]))
+        series[f"shape{k}"] = {"z": np.asarray(zq, dtype=float), "x": Xr.real, "y": Yr.real}
+        texts[f"shape{k}"] = f"mode {k + 1}: {fm[k]:.1f} Hz {modes.whirl[k]}"
+    return {"series": series, "texts": texts}
+
+
+def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_deg=0.0, n_points=61, n_cage=16):
+    """Ball loads, force and stiffness curves (as :class:`rotorlab.explorers_model.BearingExplorer`)."""
+    from .bearing import BallBearing
+    from .presets import preset_parameters
+
+    p = preset_parameters("table3")
+    b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, p["inner_race_radius"],
+                    p["outer_race_radius"])
+    cage0 = math.radians(cage_angle_deg)
+    angles, loads = b.ball_loads(0.0, -offset, cage_angle0=cage0)
+    force = np.asarray(b.force(0.0, -offset, cage_angle0=cage0))
+    k_now = b.tangent_stiffness(0.0, -offset, cage_angle0=cage0)[1, 1]
+    top = max(float(np.max(loads)), 1.0)
+    # ball loads as radial spokes (ball at angle theta, load Q: from the ring at radius 1 inwards... drawn outwards)
+    spokes_x = _nan_join([[math.cos(a), (1 + q / top) * math.cos(a)] for a, q in zip(angles, loads)])
+    spokes_y = _nan_join([[math.sin(a), (1 + q / top) * math.sin(a)] for a, q in zip(angles, loads)])
+    d = np.linspace(0.0, 1.5e-4, n_points)
+    pitch = 2 * np.pi / n_balls
+    cages = cage0 + pitch * np.arange(n_cage + 1) / n_cage
+    theta = cages[:, None, None] + 2 * np.pi * np.arange(b.n_balls)[None, None, :] / b.n_balls
+    sin = np.sin(theta)
+    delta = np.clip(-d[None, :, None] * sin - b.clearance, 0.0, None)
+    F = -b.contact_stiffness * np.sum(delta**1.5 * sin, axis=2)
+    K = 1.5 * b.contact_stiffness * np.sum(np.sqrt(delta) * sin**2, axis=2)
+    n_loaded = int((loads > 0).sum())
+    series = {"balls": {"x": np.cos(angles), "y": np.sin(angles)},
+              "spokes": {"x": spokes_x, "y": spokes_y},
+              "force": {"x": d * UM, "y": F[0], "lo": F.min(axis=0), "hi": F.max(axis=0)},
+              "stiffness": {"x": d * UM, "y": K[0], "lo": K.min(axis=0), "hi": K.max(axis=0)},
+              "force_now": {"x": np.array([offset * UM]), "y": np.array([force[1]])},
+              "stiffness_now": {"x": np.array([offset * UM]), "y": np.array([k_now])},
+              "gap": {"x": np.array([0.0, clearance * UM]), "lo": np.zeros(2), "hi": np.full(2, 1.0)}}
+    texts = {"heading": f"K_b = {contact_stiffness:.2e} N/m^1.5, δ₀ = {clearance * UM:.0f} µm, {n_balls} balls, "
+                        f"offset {offset * UM:.0f} µm down",
+             "balls": f"{n_loaded} of {n_balls} balls loaded, largest {float(np.max(loads)):.0f} N",
+             "force": f"bearing force {force[1]:.0f} N up", "stiffness": f"k_yy = {k_now:.3e} N/m"}
+    return {"series": series, "texts": texts}
+
+
+def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, points_per_rev=32):
+    """Static deflection and the orbit of disc 1 (as :class:`rotorlab.explorers_model.ManeuverExplorer`)."""
+    from .equilibrium import static_equilibrium
+    from .loads import flight_speed
+    from .presets import paper_rotor
+    from .simulate import simulate
+
+    rotor = paper_rotor("table3")
+    eq = static_equilibrium(rotor, H=H, speed=speed, yaw_rate=yaw_rate)
+    resp = simulate(rotor, speed, H=H, revolutions=revolutions, discard=discard, yaw_rate=yaw_rate,
+                    initial_state=eq.state, record=["disc1"])
+    z = np.asarray(rotor.node_positions, dtype=float)
+    nodes = [f"node{i}" for i in range(1, rotor.n_nodes + 1)]
+    series = {}
+    for d in ("x", "y"):
+        series[f"shaft_{d}"] = {"x": z, "y": np.array([eq.displacement(n, d) for n in nodes]) * UM}
+        series[f"rings_{d}"] = {"x": np.array([z[r.node - 1] for r in rotor.rings]),
+                                "y": np.array([eq.displacement(r.name, d) for r in rotor.rings]) * UM}
+    x, y = resp.orbit("disc1")
+    step = max(1, len(x) // ((revolutions - discard) * points_per_rev))
+    series["orbit"] = {"x": x[::step] * UM, "y": y[::step] * UM}
+    p = resp.poincare("disc1") * UM
+    series["poincare"] = {"x": p[:, 0], "y": p[:, 1]}
+    series["equilibrium"] = {"x": np.array([eq.displacement("disc1", "x")]) * UM,
+                             "y": np.array([eq.displacement("disc1", "y")]) * UM}
+    V = flight_speed(H, yaw_rate, rotor.gravity)
+    texts = {"heading": f"H = {H:.2f}, ω_y = {yaw_rate:.2f} rad/s: flight speed V = Hg/ω_y = {V:.0f} m/s; "
+                        f"disc 1 at Ω = {speed:.0f} rad/s, revolutions {discard}-{revolutions}"}
+    return {"series": series, "texts": texts}
+
+
+def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
+    """Newmark against ``cos(omega t)`` (as :class:`rotorlab.explorers_model.NewmarkExplorer`).
+
+    The error curve is reduced to at most ``max_points`` points by keeping the
+    largest error of each block of steps (the envelope the eye reads).
+    """
+    from .newmark import RecordPlan, oscillator_equations
+    from .newmark_fast import newmark_fast
+
+    omega = 2.0 * np.pi
+    n = int(steps_per_period)
+    dt = 1.0 / n
+    eqs = oscillator_equations(mass=1.0, damping=0.0, stiffness=omega**2)
+    plan = RecordPlan(n_steps=n_periods * n, start=0, decimate=1, steps_per_rev=n, first_rev=0)
+    out = newmark_fast(eqs, np.array([1.0]), np.array([0.0]), 0.0, dt, plan, beta, gamma)
+    t = dt * np.arange(plan.n_steps + 1)
+    u = np.append(out.q_record[:, 0], out.q[0])
+    error = np.abs(u - np.cos(omega * t))
+    amplitude = float(np.hypot(out.q[0], out.v[0] / omega))
+    phase = float(np.arctan2(out.v[0] / omega, out.q[0]))
+    last = t >= n_periods - 2.0 - 1e-12
+    block = max(1, math.ceil((len(t) - 1) / max_points))
+    e = error[1:]
+    n_blocks = math.ceil(len(e) / block)
+    pad = np.full(n_blocks * block - len(e), -np.inf)
+    env = np.max(np.concatenate([e, pad]).reshape(n_blocks, block), axis=1)
+    t_env = t[1:][np.minimum(np.arange(n_blocks) * block + block - 1, len(e) - 1)]
+    fine = np.linspace(n_periods - 2.0, n_periods, 200)
+    bound = max(1.2, min(float(np.max(np.abs(u[last]))) * 1.1, 1e12))
+    series = {"exact": {"x": fine, "y": np.cos(omega * fine)},
+              "computed": {"x": t[last], "y": np.clip(u[last], -bound, bound)},
+              "error": {"x": t_env, "y": np.maximum(env, 1e-17)}}
+    texts = {"heading": f"β = {beta:.3f}, γ = {gamma:.2f}, ωΔt = {omega * dt:.3f}: after {n_periods} periods "
+                        f"amplitude {amplitude:.4g}, phase lag {math.degrees(phase):.1f}°; "
+                        f"largest error {error.max():.2e}"}
+    return {"series": series, "texts": texts}
+
+
+def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300, discard=200, steps_per_rev=256,
+                orbit_revolutions=10, points_per_rev=64, part="disc1", max_order=5.0):
+    """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.explorers_study.StudyExplorer`)."""
+    from .classify_rotor import classify_response, vc_ratios
+    from .equilibrium import ConvergenceError
+    from .presets import paper_rotor
+    from .simulate import min_steps_per_rev, simulate
+    from .spectrum import combination_orders, orbit, spectrum
+
+    rotor = paper_rotor("table3", clearance=clearance, contact_stiffness=contact_stiffness, n_balls=int(n_balls))
+    vc = vc_ratios(rotor)[0]
+    setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:.1f} µm, K_b = {contact_stiffness:.2e} "
+               f"N/m^1.5, N_b = {int(n_balls)} (f_vc = {vc:.4f} f_r)")
+    steps = max(steps_per_rev, min_steps_per_rev(rotor))
+    empty = {"x": np.zeros(0), "y": np.zeros(0)}
+    try:
+        resp = simulate(rotor, speed, H=H, revolutions=revolutions, discard=discard, steps_per_rev=steps,
+                        record=[part])
+    except ConvergenceError as exc:
+        return {"series": {"orbit": empty, "section": empty, "spectrum": empty, "vc": empty},
+                "texts": {"heading": f"{setting}: the solver failed ({str(exc)[:120]})", "kind": "indeterminate"}}
+    motion = classify_response(resp, part)
+    spec = spectrum(resp, part, "x")
+    orb = orbit(resp, part, revolutions=min(orbit_revolutions, revolutions - discard))
+    step = max(1, steps // points_per_rev)
+    pts = resp.poincare(part) * UM
+    sel = spec.order <= max_order
+    amp = spec.amplitude[sel] * UM
+    top = float(np.max(spec.amplitude[1:])) * UM
+    floor = top * 1e-5 if top > 0 else 1e-12
+    lines = [o for o in combination_orders([vc], 1, max_order) if o > 0 and abs(o - round(o)) > 1e-9]
+    series = {"orbit": {"x": orb.x[::step] * UM, "y": orb.y[::step] * UM},
+              "section": {"x": pts[:, 0], "y": pts[:, 1]},
+              "spectrum": {"x": spec.order[sel], "y": np.maximum(amp, floor)},
+              "vc": {"x": _nan_join([[o, o] for o in lines]),
+                     "y": _nan_join([[floor, 3 * top if top > 0 else 1.0] for _ in lines])}}
+    texts = {"heading": f"{setting}: {motion.label} (revolutions {discard}-{revolutions})", "kind": motion.kind}
+    return {"series": series, "texts": texts}
+
+
+def jeffcott_state(speed, clearance, damping_ratio, cage, revolutions=300, discard=200, orbit_revolutions=16,
+                   points_per_rev=32, max_order=5.0):
+    """Orbit, spectrum and Poincare section (as :class:`rotorlab.explorers_jeffcott.JeffcottExplorer`)."""
+    from .classify_rotor import classify_response
+    from .jeffcott import paper_jeffcott
+    from .spectrum import orbit, spectrum
+
+    rotor = paper_jeffcott(clearance=clearance, damping_ratio=damping_ratio)
+    resp = rotor.simulate(speed, revolutions=revolutions, discard=discard, cage=cage)
+    motion = classify_response(resp, "disc")
+    o = orbit(resp, "disc", revolutions=min(orbit_revolutions, revolutions - discard))
+    step = max(1, len(o.x) // (min(orbit_revolutions, revolutions - discard) * points_per_rev))
+    spec = spectrum(resp, "disc", "y")
+    keep = spec.order <= max_order
+    p = resp.poincare("disc") * UM
+    series = {"orbit": {"x": o.x[::step] * UM, "y": o.y[::step] * UM},
+              "spectrum": {"x": spec.order[keep], "y": np.maximum(spec.amplitude[keep], 1e-12) * UM},
+              "section": {"x": p[:, 0], "y": p[:, 1]}}
+    texts = {"heading": f"Jeffcott rotor on the paper's bearing: Ω = {speed:.0f} rad/s, δ₀ = {clearance * UM:.1f} µm, "
+                        f"ζ = {damping_ratio:.3f}, cage {cage}", "orbit": f"orbit: {motion.label}"}
+    return {"series": series, "texts": texts}
+
+
+@functools.lru_cache(maxsize=1)
+def _table3_rotor():
+    from .presets import paper_rotor
+
+    return paper_rotor("table3")
+
+
+def maneuvers_state(kind, H, rate, speed):
+    """Static deflection and bearing loads under a maneuver (as
+    :class:`rotorlab.explorers_maneuver.ManeuverExplorer`)."""
+    from .equilibrium import static_equilibrium
+    from .maneuvers import level_turn, pull_up, roll
+
+    rotor = _table3_rotor()
+    g = rotor.gravity
+    maneuver = {"level_turn": lambda: level_turn(H, yaw_rate=rate, gravity=g),
+                "pull_up": lambda: pull_up(H, pitch_rate=rate, gravity=g), "roll": lambda: roll(rate)}[kind]()
+    eq = static_equilibrium(rotor, speed=speed, maneuver=maneuver)
+    z = np.asarray(rotor.node_positions, dtype=float)
+    series = {}
+    for d in ("x", "y"):
+        series[f"shaft_{d}"] = {"x": z, "y": np.array([eq.q[rotor.dofs.index(f"node{i + 1}", d)]
+                                                       for i in range(len(z))]) * UM}
+    names = list(eq.contact_forces)
+    f = np.array([eq.contact_forces[n] for n in names], dtype=float)
+    pos = np.arange(1, len(names) + 1, dtype=float)
+    series["load_x"] = {"x": pos - 0.2, "top": f[:, 0]}
+    series["load_y"] = {"x": pos + 0.2, "top": f[:, 1]}
+    loads = ", ".join(f"{n} ({f[k, 0]:.0f}, {f[k, 1]:.0f}) N" for k, n in enumerate(names))
+    texts = {"heading": f"{kind.replace('_', ' ')}, H = {H:.2f}, rate {rate:.3g} rad/s, Ω = {speed:.0f} rad/s "
+                        f"(H is ignored by a roll)", "loads": f"forces on the shaft (F_x, F_y): {loads}"}
+    return {"series": series, "texts": texts}
+
+
+# ----------------------------------------------------------------------------- the explorers
+def _log_values(lo_exp, hi_exp, per_decade):
+    n = int(round((hi_exp - lo_exp) * per_decade)) + 1
+    return [float(f"{v:.3g}") for v in np.logspace(lo_exp, hi_exp, n)]
+
+
+def _with(values, extra):
+    return sorted(set(float(v) for v in values) | {float(extra)})
+
+
+def modal_spec(support_stiffness=2.5e6, speed=2000 * 2 * np.pi / 60, grid=None):
+    grid = grid or {}
+    axes = [Axis("support_stiffness", "support stiffness k_b (N/m)",
+                 grid.get("support_stiffness", _with(_log_values(6, 9, 4), support_stiffness)), support_stiffness,
+                 "{:.2e}", step=0.25, log=True),
+            Axis("speed", "spin speed Ω (rad/s)", grid.get("speed", _with(np.arange(0.0, 2501.0, 100.0), speed)),
+                 speed, "{:.0f}", step=10.0)]
+    panels = [Panel("campbell", "speed Ω (rad/s)", "damped natural frequency (Hz)", width=860, height=320,
+                    title="Campbell diagram (FW red, BW blue, dashed 1x)")] + \
+             [Panel(f"shape{k}", "z (m)", "normalised amplitude", width=430, height=220, title=f"shape{k}")
+              for k in range(4)]
+    glyphs = [Glyph("campbell", "campbell_fw", "line", {"x": "x", "y": "y"}, {"color": FW_COLOR, "line_width": 2}),
+              Glyph("campbell", "campbell_bw", "line", {"x": "x", "y": "y"}, {"color": BW_COLOR, "line_width": 2}),
+              Glyph("campbell", "one_x", "line", {"x": "x", "y": "y"}, {"color": "black", "line_dash": "dashed"}),
+              Glyph("campbell", "speed_line", "line", {"x": "x", "y": "y"}, {"color": "gray", "line_dash": "dotted"}),
+              Glyph("campbell", "markers", "scatter", {"x": "x", "y": "y"},
+                    {"size": 8, "fill_color": None, "line_color": "black"})]
+    for k in range(4):
+        glyphs += [Glyph(f"shape{k}", f"shape{k}", "line", {"x": "z", "y": "x"}, {"color": FW_COLOR}),
+                   Glyph(f"shape{k}", f"shape{k}", "line", {"x": "z", "y": "y"},
+                         {"color": BW_COLOR, "line_dash": "dashed"})]
+    return Spec("modal", modal_state, axes, panels, glyphs, [["campbell"], ["shape0", "shape1"], ["shape2", "shape3"]])
+
+
+def bearing_spec(clearance=5e-5, n_balls=9, offset=6e-5, contact_stiffness=5e9, grid=None):
+    grid = grid or {}
+    axes = [Axis("clearance", "clearance δ₀ (m)", grid.get("clearance", _with(np.arange(0, 101, 10) * 1e-6, clearance)),
+                 clearance, "{:.1e}"),
+            Axis("n_balls", "balls N_b", grid.get("n_balls", sorted({4, 6, 8, 9, 12, 16, 20, 24, 30, int(n_balls)})),
+                 n_balls, "{:d}"),
+            Axis("offset", "shaft offset, down (m)", grid.get("offset", _with(np.arange(0, 151, 10) * 1e-6, offset)),
+                 offset, "{:.1e}")]
+    band = {"fill_alpha": 0.25, "fill_color": "#1f77b4"}
+    panels = [Panel("balls", "", "", width=340, height=340, match_aspect=True, title="balls",
+                    x_range=(-2.1, 2.1)),
+              Panel("force", "downward shaft displacement (µm)", "force F_y (N)", width=520, height=200,
+                    title="force"),
+              Panel("stiffness", "downward shaft displacement (µm)", "stiffness k_yy (N/m)", width=520, height=200,
+                    title="stiffness")]
+    glyphs = [Glyph("balls", "spokes", "line", {"x": "x", "y": "y"}, {"color": "#ff7f0e", "line_width": 4}),
+              Glyph("balls", "balls", "scatter", {"x": "x", "y": "y"},
+                    {"size": 9, "fill_color": "white", "line_color": "black"})]
+    for name in ("force", "stiffness"):
+        glyphs += [Glyph(name, name, "varea", {"x": "x", "y1": "lo", "y2": "hi"}, band),
+                   Glyph(name, name, "line", {"x": "x", "y": "y"}, {"color": "#1f77b4"}),
+                   Glyph(name, f"{name}_now", "scatter", {"x": "x", "y": "y"}, {"size": 7, "color": "black"})]
+    return Spec("bearing", bearing_state, axes, panels, glyphs, [["balls", ("force", "stiffness")]],
+                blocks=None)
+
+
+def maneuver_spec(H=0.4, yaw_rate=0.05, grid=None):
+    grid = grid or {}
+    axes = [Axis("H", "load factor H", grid.get("H", _with(np.arange(0.0, 3.01, 0.25), H)), H, "{:.2f}"),
+            Axis("yaw_rate", "yaw rate ω_y (rad/s)", grid.get("yaw_rate", _with([0.01, 0.05, 0.1, 0.2, 0.3, 0.5],
+                                                                               yaw_rate)), yaw_rate, "{:.2f}")]
+    panels = [Panel("x", "z (m)", "static x (µm)", width=520, height=200),
+              Panel("y", "z (m)", "static y (µm)", width=520, height=200),
+              Panel("orbit", "disc 1: x (µm)", "y (µm)", width=400, height=400, match_aspect=True,
+                    title="orbit of disc 1 (red: once per revolution; +: static equilibrium)")]
+    glyphs = []
+    for d in ("x", "y"):
+        glyphs += [Glyph(d, f"shaft_{d}", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4"}),
+                   Glyph(d, f"shaft_{d}", "scatter", {"x": "x", "y": "y"}, {"size": 5, "color": "#1f77b4"}),
+                   Glyph(d, f"rings_{d}", "scatter", {"x": "x", "y": "y"},
+                         {"size": 9, "marker": "square", "color": "#ff7f0e"})]
+    glyphs += [Glyph("orbit", "orbit", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4", "line_width": 0.8}),
+               Glyph("orbit", "poincare", "scatter", {"x": "x", "y": "y"}, {"size": 4, "color": "#d62728"}),
+               Glyph("orbit", "equilibrium", "scatter", {"x": "x", "y": "y"},
+                     {"size": 14, "marker": "cross", "color": "black"})]
+    return Spec("maneuver", maneuver_state, axes, panels, glyphs, [[("x", "y"), "orbit"]])
+
+
+def newmark_spec(beta=0.25, gamma=0.5, steps_per_period=20, grid=None):
+    grid = grid or {}
+    axes = [Axis("beta", "β", grid.get("beta", _with([0.01, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
+                                                       + [1 / 6], beta)), beta, "{:.3f}"),
+            Axis("gamma", "γ", grid.get("gamma", _with([0.5, 0.55, 0.6, 0.75, 1.0], gamma)), gamma, "{:.2f}"),
+            Axis("steps_per_period", "steps per period",
+                 grid.get("steps_per_period", sorted({4, 6, 8, 12, 16, 20, 32, 50, 100, 200, int(steps_per_period)})),
+                 steps_per_period, "{:d}")]
+    panels = [Panel("u", "t (s)", "u", width=430, height=300, title="last two periods: exact (grey), Newmark (red)"),
+              Panel("error", "t (s)", "error |u_n - cos ωt_n|", width=430, height=300, y_log=True,
+                    title="error (largest over blocks of steps)")]
+    glyphs = [Glyph("u", "exact", "line", {"x": "x", "y": "y"}, {"color": "#555555"}),
+              Glyph("u", "computed", "line", {"x": "x", "y": "y"}, {"color": "#d62728"}),
+              Glyph("u", "computed", "scatter", {"x": "x", "y": "y"}, {"size": 4, "color": "#d62728"}),
+              Glyph("error", "error", "line", {"x": "x", "y": "y"}, {"color": "#d62728"})]
+    return Spec("newmark", newmark_state, axes, panels, glyphs, [["u", "error"]])
+
+
+def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_balls=9, grid=None):
+    grid = grid or {}
+    axes = [Axis("speed", "speed Ω (rad/s)", grid.get("speed", _with(np.arange(500.0, 2501.0, 50.0), speed)),
+                 speed, "{:.0f}"),
+            Axis("H", "load factor H", grid.get("H", _with([0.0, 0.4, 1.0, 1.5, 2.0], H)), H, "{:.2f}"),
+            Axis("clearance", "clearance δ₀ (m)",
+                 grid.get("clearance", _with(np.array([0, 2.5, 5, 10, 20, 30, 40, 50, 60]) * 1e-6, clearance)),
+                 clearance, "{:.1e}"),
+            Axis("contact_stiffness", "contact stiffness K_b (N/m^1.5)",
+                 grid.get("contact_stiffness", _with([1e8, 3e8, 1e9, 2e9, 5e9, 1e10], contact_stiffness)),
+                 contact_stiffness, "{:.2e}", step=0.05, log=True),
+            Axis("n_balls", "balls N_b", grid.get("n_balls", sorted({4, 6, 8, 9, 12, 16, 20, 24, 30, int(n_balls)})),
+                 n_balls, "{:d}")]
+    panels = [Panel("orbit", "disc1 x (µm)", "disc1 y (µm)", width=330, height=330, match_aspect=True,
+                    title="orbit, last 10 revolutions"),
+              Panel("section", "disc1 x (µm)", "disc1 y (µm)", width=330, height=330, title="Poincaré section"),
+              Panel("spectrum", "frequency / rotation frequency f/f_r", "amplitude (µm)", width=430, height=330,
+                    y_log=True, x_range=(0.0, 5.0), title="disc1 x spectrum; dotted: m f_r ± f_vc")]
+    glyphs = [Glyph("orbit", "orbit", "line", {"x": "x", "y": "y"}, {"color": "#737373", "line_width": 0.7}),
+              Glyph("orbit", "section", "scatter", {"x": "x", "y": "y"}, {"size": 4, "color": "color"}),
+              Glyph("section", "section", "scatter", {"x": "x", "y": "y"}, {"size": 5, "color": "color"}),
+              Glyph("spectrum", "spectrum", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4", "line_width": 0.9}),
+              Glyph("spectrum", "vc", "line", {"x": "x", "y": "y"}, {"color": "#2ca02c", "line_dash": "dotted"})]
+    return Spec("study", study_state, axes, panels, glyphs, [["orbit", "section", "spectrum"]],
+                blocks=[["speed", "H"], ["clearance"], ["contact_stiffness"], ["n_balls"]], thin={"orbit": 2})
+
+
+def jeffcott_spec(speed=1000.0, clearance=5e-6, damping_ratio=0.02, cage="running", grid=None):
+    from .jeffcott import CAGES
+
+    grid = grid or {}
+    axes = [Axis("speed", "speed Ω (rad/s)", grid.get("speed", _with(np.arange(100.0, 2501.0, 100.0), speed)),
+                 speed, "{:.0f}", step=10.0),
+            Axis("clearance", "clearance δ₀ (m)",
+                 grid.get("clearance", _with(np.array([0.0, 5.0, 10.0, 20.0, 50.0]) * 1e-6, clearance)),
+                 clearance, "{:.1e}", step=1e-6),
+            Axis("damping_ratio", "damping ratio ζ",
+                 grid.get("damping_ratio", _with([0.005, 0.01, 0.05, 0.1, 0.2], damping_ratio)),
+                 damping_ratio, "{:.3f}", step=0.005),
+            Axis("cage", "cage", grid.get("cage", list(CAGES)), cage, "{}")]
+    panels = [Panel("orbit", "disc x (µm)", "disc y (µm)", width=330, height=330, match_aspect=True, title="orbit"),
+              Panel("spectrum", "order (f / f_r)", "amplitude of y (µm)", width=330, height=330, y_log=True,
+                    x_range=(0.0, 5.0), title="spectrum"),
+              Panel("section", "disc x at t = kT (µm)", "disc y at t = kT (µm)", width=330, height=330,
+                    title="Poincaré section")]
+    glyphs = [Glyph("orbit", "orbit", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4", "line_width": 0.7}),
+              Glyph("spectrum", "spectrum", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4", "line_width": 0.8}),
+              Glyph("section", "section", "scatter", {"x": "x", "y": "y"}, {"size": 4, "color": "#1f77b4"})]
+    return Spec("jeffcott", jeffcott_state, axes, panels, glyphs, [["orbit", "spectrum", "section"]],
+                blocks=[["speed", "clearance"], ["damping_ratio"], ["cage"]])
+
+
+def maneuvers_spec(kind="level_turn", H=1.0, rate=0.05, speed=1000.0, grid=None):
+    grid = grid or {}
+    axes = [Axis("kind", "maneuver", grid.get("kind", ["level_turn", "pull_up", "roll"]), kind, "{}"),
+            Axis("H", "load factor H", grid.get("H", _with(np.arange(0.0, 3.01, 0.5), H)), H, "{:.2f}", step=0.1),
+            Axis("rate", "rate (rad/s)", grid.get("rate", _with([0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0],
+                                                                  rate)), rate, "{:.3g}", step=0.1, log=True),
+            Axis("speed", "Ω (rad/s)", grid.get("speed", _with(np.arange(0.0, 2501.0, 250.0), speed)), speed,
+                 "{:.0f}", step=50.0)]
+    panels = [Panel("deflection", "z (m)", "static displacement (µm)", width=560, height=300,
+                    title="static deflection: x (blue), y (orange)"),
+              Panel("loads", "bearing", "force on the shaft (N)", width=330, height=300, title="loads")]
+    glyphs = [Glyph("deflection", "shaft_x", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4"}),
+              Glyph("deflection", "shaft_x", "scatter", {"x": "x", "y": "y"}, {"size": 6, "color": "#1f77b4"}),
+              Glyph("deflection", "shaft_y", "line", {"x": "x", "y": "y"}, {"color": "#ff7f0e"}),
+              Glyph("deflection", "shaft_y", "scatter", {"x": "x", "y": "y"},
+                    {"size": 6, "marker": "square", "color": "#ff7f0e"}),
+              Glyph("loads", "load_x", "vbar", {"x": "x", "top": "top"}, {"width": 0.4, "color": "#1f77b4"}),
+              Glyph("loads", "load_y", "vbar", {"x": "x", "top": "top"}, {"width": 0.4, "color": "#ff7f0e"})]
+    return Spec("maneuvers", maneuvers_state, axes, panels, glyphs, [["deflection", "loads"]],
+                blocks=[["kind", "H", "rate"], ["speed"]])
+
+
+SPECS = {"modal": modal_spec, "bearing": bearing_spec, "maneuver": maneuver_spec, "newmark": newmark_spec,
+         "study": study_spec, "jeffcott": jeffcott_spec, "maneuvers": maneuvers_spec}
+
+
+@functools.lru_cache(maxsize=None)
+def _state_code(state) -> str:
+    """Hash of the source of state function ``state`` and the helpers the state functions share:
+    a change of what a state holds invalidates that explorer's cache entries, a change of layout
+    (or of another explorer) does not."""
+    functions = (state, _nan_join, _campbell, _table3_rotor)
+    return hashlib.sha256("".join(inspect.getsource(f) for f in functions).encode()).hexdigest()
