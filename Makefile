@@ -52,18 +52,17 @@ verify-data: $(VSTAMP)
 	$(VPY) verify/ross_table1.py
 
 ## make lab: run the book's notebooks live in JupyterLab (--allow-root only when run as root);
-## lab/overrides.json makes JupyterLab save the widgets' state, so a reopened notebook shows its explorer
+## lab/install.py: JupyterLab saves the widgets' state (lab/overrides.json) and loads BokehJS at start-up
+## (lab/rotorlab-bokehjs), so a reopened notebook shows its explorers' sliders and last figures
 lab: $(STAMP)
-	mkdir -p $(VENV)/share/jupyter/lab/settings
-	cp lab/overrides.json $(VENV)/share/jupyter/lab/settings/overrides.json
+	$(PY) lab/install.py
 	$(VENV)/bin/jupyter lab book $(if $(filter 0,$(shell id -u)),--allow-root)
 
 ## make browser-test: after make book, the built book and a live JupyterLab in headless Chromium
 ## (needs Debian's chromium and chromium-driver; skips without them unless CI is set)
 browser-test: $(STAMP)
-	mkdir -p $(VENV)/share/jupyter/lab/settings
-	cp lab/overrides.json $(VENV)/share/jupyter/lab/settings/overrides.json
-	$(PY) -m pytest browser_tests -p no:cacheprovider
+	$(PY) lab/install.py
+	$(PY) -m pytest browser_tests -p no:cacheprovider -s
 
 ## make bench: the solver benchmark (see benchmarks/newmark.py)
 bench: $(STAMP)

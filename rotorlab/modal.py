@@ -200,7 +200,9 @@ def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: flo
     M, K = _linear_matrices(rotor, H=H, speed=speed)
     Cv = rotor.damping_matrix(speed)
     n = M.shape[0]
-    Minv = linalg.inv(M)
+    if "mass_inverse" not in rotor._cache:          # speed-independent: once per rotor, not per speed
+        rotor._cache["mass_inverse"] = linalg.inv(M)
+    Minv = rotor._cache["mass_inverse"]
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ Cv]])
     lam, vec = linalg.eig(A)
     max_damping_ratio = _checks.in_range("max_damping_ratio", max_damping_ratio, 0.0, 1.0, low_open=True)
