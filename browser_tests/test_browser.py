@@ -205,8 +205,52 @@ def test_every_slider_of_every_static_explorer_changes_the_plotted_data(browser,
 
 
 # ------------------------------------------------------------------------------------ live notebook
-# Walk the shadow roots below `node` (Bokeh draws in them) and collect the text.
-_DEEP_TEXT = """
+#: Every live explorer of the book, built as its chapter builds it (the same call on the same base
+#: point, so that its grid comes from the cache the book's build filled): latency family, chapter,
+#: the chapter's names the call uses, the call (verbatim from the chapter, which a test checks).
+LIVE_EXPLORERS = [
+    ("model", "modal_verification", "RPM = 2 * np.pi / 60",
+     'web_explorer("modal", support_stiffness=2.5e6, speed=2000 * RPM)'),
+    ("model", "bearing", "", 'web_explorer("bearing", clearance=5e-5, n_balls=9, contact_stiffness=5e9, offset=6e-5)'),
+    ("model", "maneuver", "", 'web_explorer("maneuver", H=0.4, yaw_rate=0.05)'),
+    ("model", "newmark", "", 'web_explorer("newmark", beta=0.25, gamma=0.5, steps_per_period=20)'),
+    ("model", "jeffcott", "",
+     'web_explorer("jeffcott", speed=750.0, clearance=2e-5, damping_ratio=0.02, cage="frozen")'),
+    ("model", "other_maneuvers", "SPEED = 1000.0",
+     'web_explorer("maneuvers", kind="pull_up", H=1.0, rate=0.05, speed=SPEED)'),
+    ("study", "study1_global", "",
+     'web_explorer("study", speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_balls=9)'),
+    ("study", "study2_load_factor", "",
+     'web_explorer("study", speed=1200.0, H=1.5, clearance=5e-6, contact_stiffness=5e9, n_balls=9)'),
+    ("study", "study3_bearing_parameters", "SPEED, CLEARANCE = bt.STUDY3_SPEED, bt.SMALL",
+     'web_explorer("study", speed=SPEED, H=0.0, clearance=CLEARANCE, contact_stiffness=5e9, n_balls=24)'),
+]
+#: Timed slider moves per explorer (after one untimed), cycling through its sliders.
+MOVES = 6
+SCREENS = ROOT / "_build" / "browser_screens"
+
+
+def test_the_live_notebook_builds_the_explorers_as_the_chapters_do():
+    for family, chapter, setup, call in LIVE_EXPLORERS:
+        source = (ROOT / "book" / f"{chapter}.ipynb").read_text()
+        assert json.dumps(call)[1:-1] in source, f"{chapter} no longer calls {call}"
+
+
+def _live_notebook(path):
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells.append(nbformat.v4.new_code_cell("import numpy as np\nfrom rotorlab import booktables as bt\n"
+                                              "from rotorlab.explorers_web import web_explorer"))
+    for family, chapter, setup, call in LIVE_EXPLORERS:
+        nb.cells.append(nbformat.v4.new_markdown_cell(f"{chapter} ({family})"))
+        nb.cells.append(nbformat.v4.new_code_cell(f"{setup}\n{call}".strip()))
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nbformat.write(nb, path)
+
+
+# Walk the shadow roots below `node` (Bokeh draws in them) and collect the text; count canvases.
+_DEEP = """
 window.__deepText = (node) => {
   let out = '';
   const walk = (n) => {
@@ -217,18 +261,37 @@ window.__deepText = (node) => {
   walk(node);
   return out;
 };
+window.__canvases = (node) => {
+  let count = 0;
+  const walk = (n) => {
+    if (n.tagName === 'CANVAS') { count += 1; }
+    if (n.shadowRoot) { walk(n.shadowRoot); }
+    for (const c of n.children || []) { walk(c); }
+  };
+  walk(node);
+  return count;
+};
+window.__areas = () => [...document.querySelectorAll('.jp-OutputArea-output')]
+  .filter(o => o.querySelector('.widget-slider'));
+window.__figure = (i) => window.__areas()[i].querySelector('.widget-vbox').lastElementChild;
 """
 
-# Press ArrowRight on the first slider handle of the explorer output; resolve with the seconds
-# until the figure's text (its heading, which states the slider values) changes.
+# Press an arrow key on slider handle `k` of explorer `i` (right, unless the handle is at its end, or
+# `arguments[2]` says left and it can go left); resolve with the seconds until the figure's text (its
+# heading, which states every slider value, and is the last thing an update sets) changes.
 _MOVE = """
+const [i, k, left] = arguments;
 const done = arguments[arguments.length - 1];
-const area = [...document.querySelectorAll('.jp-OutputArea-output')].find(o => o.querySelector('.widget-slider'));
-const handle = area.querySelectorAll('.widget-slider .noUi-handle')[arguments[0]];
-const figure = area.querySelector('.widget-vbox').lastElementChild;    // the jupyter_bokeh figure
+const area = window.__areas()[i];
+const handles = area.querySelectorAll('.widget-slider .noUi-handle');
+const handle = handles[k % handles.length];
+const now = +handle.getAttribute('aria-valuenow'), lo = +handle.getAttribute('aria-valuemin'),
+      hi = +handle.getAttribute('aria-valuemax');
+const key = (now >= hi || (left && now > lo)) ? 'ArrowLeft' : 'ArrowRight';
+const figure = window.__figure(i);
 const before = window.__deepText(figure);
 const t0 = performance.now();
-handle.dispatchEvent(new KeyboardEvent('keydown', {key: arguments[1], bubbles: true}));
+handle.dispatchEvent(new KeyboardEvent('keydown', {key: key, bubbles: true}));
 const poll = () => {
   if (window.__deepText(figure) !== before) { done((performance.now() - t0) / 1000); }
   else if (performance.now() - t0 > 20000) { done(-1); }
@@ -238,22 +301,17 @@ poll();
 """
 
 
-_SHOW_EXPLORER = """
-const s = document.querySelector('.widget-slider');
-if (s) { s.closest('.jp-Cell').scrollIntoView(); }
-"""
-
-
 @pytest.fixture()
 def jupyterlab(tmp_path):
+    import importlib.util
+
     import requests
 
-    overrides = Path(sys.prefix) / "share" / "jupyter" / "lab" / "settings" / "overrides.json"
-    overrides.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(ROOT / "lab" / "overrides.json", overrides)
-    shutil.copyfile(ROOT / "book" / "bearing.ipynb", tmp_path / "bearing.ipynb")
-    for name in ("references.bib",):
-        shutil.copyfile(ROOT / "book" / name, tmp_path / name)
+    spec = importlib.util.spec_from_file_location("lab_install", ROOT / "lab" / "install.py")
+    lab_install = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(lab_install)
+    lab_install.install(Path(sys.prefix))            # saved widget state; BokehJS loaded at start-up
+    _live_notebook(tmp_path / "live_explorers.ipynb")
     port, token = _free_port(), "rotorlab-browser-test"
     cmd = [sys.executable, "-m", "jupyterlab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
            f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={tmp_path}"]
@@ -292,47 +350,65 @@ def _wait(driver, script, timeout, *args):
     return None
 
 
-def test_live_notebook_updates_in_place_and_reopens_without_model_not_found(browser, jupyterlab, tmp_path):
+def _show(driver, i):
+    driver.execute_script("window.__areas()[arguments[0]].closest('.jp-Cell').scrollIntoView({block: 'start'});", i)
+
+
+def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_last_figures(
+        browser, jupyterlab, tmp_path):
     import requests
     from selenium.webdriver.common.by import By
 
+    n = len(LIVE_EXPLORERS)
+    SCREENS.mkdir(parents=True, exist_ok=True)
     lab, token = jupyterlab["url"], jupyterlab["token"]
-    browser.get(f"{lab}/lab/tree/bearing.ipynb?token={token}")
+    browser.get(f"{lab}/lab/tree/live_explorers.ipynb?token={token}")
     assert _wait(browser, "return document.querySelector('.jp-Notebook .jp-Cell') !== null", 90), "no notebook"
+    assert _wait(browser, "return window.Bokeh !== undefined", 60), "BokehJS was not loaded at start-up"
     assert _wait(browser, "return document.querySelector('.jp-Notebook-ExecutionIndicator, .jp-KernelStatus') "
                           "!== null", 60)
     time.sleep(3)                                             # the kernel starts
     browser.find_element(By.XPATH, "//div[contains(@class,'lm-MenuBar-itemLabel') and text()='Run']").click()
     browser.find_element(By.XPATH, "//li[contains(@class,'lm-Menu-item')]"
                                    "[.//div[contains(@class,'lm-Menu-itemLabel') and text()='Run All Cells']]").click()
-    found = _wait(browser, "const a = [...document.querySelectorAll('.jp-OutputArea-output')]"
-                           ".find(o => o.querySelector('.widget-slider')); "
-                           "return a !== undefined && a.querySelector('.bk-Canvas, .bk-root, [class*=bk]') !== null "
-                           "|| (a !== undefined && a.innerHTML.length > 2000)", 300)
-    assert found, "the live explorer did not appear: " + browser.find_element(By.TAG_NAME, "body").text[-1500:]
+    browser.execute_script(_DEEP)
+    tic = time.time()
+    found = _wait(browser, "return window.__areas().length === arguments[0] && "
+                           "window.__areas().every((a, i) => window.__canvases(window.__figure(i)) > 0)", 400, n)
+    assert found, "the live explorers did not appear: " + browser.find_element(By.TAG_NAME, "body").text[-1500:]
+    print(f"live notebook: {n} explorers drawn {time.time() - tic:.1f} s after Run All")
     time.sleep(2)
-    browser.execute_script(_SHOW_EXPLORER)
-    browser.execute_script(_DEEP_TEXT)
-    browser.execute_async_script(_MOVE, 2, "ArrowRight")            # a first move, not timed
-    seconds = []
-    for k in range(9):                                              # each slider in turn, there and back
-        s = browser.execute_async_script(_MOVE, k % 3, "ArrowRight" if (k // 3) % 2 else "ArrowLeft")
-        assert s > 0, "moving the slider did not change the figure"
-        seconds.append(s)
-        time.sleep(0.3)
-    median = statistics.median(seconds)
-    print(f"live update, release to new figure: median {median:.3f} s of {[round(s, 3) for s in seconds]}")
-    (tmp_path / "live_update_seconds.json").write_text(json.dumps(seconds))
-    browser.save_screenshot(str(tmp_path / "live.png"))
-    load = os.getloadavg()[0] / (os.cpu_count() or 1)
-    if load > OVERLOAD:
-        warnings.warn(f"latency not asserted: the machine is overloaded (load {load:.1f} per core); "
-                      f"median {median:.3f} s, target {LIVE_TARGET['model']} s")
+    results, load_seen = {}, []
+    for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
+        _show(browser, i)
+        time.sleep(0.5)
+        browser.execute_async_script(_MOVE, i, 0, False)         # a first move, not timed
+        seconds = []
+        for k in range(MOVES):                                   # each slider in turn, there and back
+            s = browser.execute_async_script(_MOVE, i, k, (k // 3) % 2 == 1)
+            assert s > 0, f"{chapter}: moving slider {k} did not change the figure"
+            seconds.append(round(s, 3))
+            time.sleep(0.3)
+        load_seen.append(os.getloadavg()[0] / (os.cpu_count() or 1))
+        results[chapter] = {"family": family, "median_s": statistics.median(seconds), "seconds": seconds,
+                            "load_per_core": round(load_seen[-1], 2)}
+        print(f"live update, {chapter} ({family}): median {results[chapter]['median_s']:.3f} s of {seconds}, "
+              f"load {load_seen[-1]:.2f} per core")
+        browser.save_screenshot(str(SCREENS / f"live-{chapter}.png"))
+    (SCREENS / "live_update_seconds.json").write_text(json.dumps(results, indent=1))
+    slow = [f"{c}: {r['median_s']:.3f} s > {LIVE_TARGET[r['family']]} s" for c, r in results.items()
+            if r["median_s"] > LIVE_TARGET[r["family"]]]
+    if max(load_seen) > OVERLOAD:
+        if slow:
+            warnings.warn(f"latency not asserted: the machine is overloaded (load up to {max(load_seen):.1f} per "
+                          f"core); over target: {slow}")
     else:
-        assert median <= LIVE_TARGET["model"], f"median update {median:.3f} s > {LIVE_TARGET['model']} s"
+        assert not slow, f"median updates over target: {slow}"
 
-    # save, stop the kernel (its widget models die with it), reopen
-    saved = jupyterlab["dir"] / "bearing.ipynb"
+    # the last figures, as drawn; let the explorers bring their saved documents up to date, then save
+    time.sleep(3)
+    last = [browser.execute_script("return window.__deepText(window.__figure(arguments[0]))", i) for i in range(n)]
+    saved = jupyterlab["dir"] / "live_explorers.ipynb"
     stamp = saved.stat().st_mtime
     browser.find_element(By.CSS_SELECTOR, "[data-jp-item-name='save'] button, "
                                           "jp-button[data-command='docmanager:save']").click()
@@ -343,20 +419,22 @@ def test_live_notebook_updates_in_place_and_reopens_without_model_not_found(brow
     time.sleep(1)
     meta = json.loads(saved.read_text())["metadata"]
     assert "widgets" in meta, "the saved notebook holds no widget state"
-    for kernel in requests.get(f"{lab}/api/kernels?token={token}").json():
+    for kernel in requests.get(f"{lab}/api/kernels?token={token}").json():    # no kernel: saved state only
         requests.delete(f"{lab}/api/kernels/{kernel['id']}?token={token}")
     browser.refresh()
     assert _wait(browser, "return document.querySelector('.jp-Notebook .jp-Cell') !== null", 90)
-    time.sleep(5)
-    _wait(browser, "return document.querySelectorAll('.widget-slider').length > 0", 30)
-    browser.execute_script(_SHOW_EXPLORER)
-    time.sleep(5)
+    browser.execute_script(_DEEP)
+    drawn = _wait(browser, "return window.__areas().length === arguments[0] && "
+                           "window.__areas().every((a, i) => window.__canvases(window.__figure(i)) > 0)", 60, n)
     text = browser.execute_script("return document.body.innerText")
-    browser.save_screenshot(str(tmp_path / "reopened.png"))
+    for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
+        if browser.execute_script("return window.__areas().length") > i:
+            _show(browser, i)
+            time.sleep(0.5)
+            browser.save_screenshot(str(SCREENS / f"reopened-{chapter}.png"))
     assert "model not found" not in text
-    # Known gap: the sliders come back from the saved widget state, but jupyter_bokeh's figure view
-    # is restored before BokehJS has loaded, and shows its "javascript error" box until the cell is run.
-    if "javascript error" in text:
-        warnings.warn("reopened notebook: the explorer's sliders are restored, its Bokeh figure needs the cell re-run")
-    assert _wait(browser, "return document.querySelectorAll('.widget-slider').length > 0", 30), \
-        "the reopened notebook does not show the explorer"
+    assert "javascript error" not in text, "a reopened explorer's figure failed to draw"
+    assert drawn, "the reopened notebook does not draw every explorer's figure"
+    for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
+        now = browser.execute_script("return window.__deepText(window.__figure(arguments[0]))", i)
+        assert now == last[i], f"{chapter}: the reopened figure is not the last one drawn"

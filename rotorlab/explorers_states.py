@@ -545,6 +545,7 @@ def maneuvers_spec(kind="level_turn", H=1.0, rate=0.05, speed=1000.0, grid=None)
                 blocks=[["kind", "H", "rate"], ["speed"]])
 
 
+#: The explorers by name: ``SPECS[name](grid=None, **base)`` gives the :class:`Spec` on that base point.
 SPECS = {"modal": modal_spec, "bearing": bearing_spec, "maneuver": maneuver_spec, "newmark": newmark_spec,
          "study": study_spec, "jeffcott": jeffcott_spec, "maneuvers": maneuvers_spec}
 

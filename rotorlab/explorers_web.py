@@ -5,9 +5,9 @@ Each explorer of the book is described once, in :mod:`rotorlab.explorers_states`
 as a *state function* (slider values -> the arrays and the texts that its panels
 draw) and a *layout* (which panel draws which array, how). :func:`web_explorer`
 evaluates the state function on a grid of slider values, through rotorlab's cache
-(:class:`rotorlab.cache.Cache`, namespace ``"web_explorer"``), and returns a :class:`WebExplorer`: a Bokeh layout whose
-sliders (Bokeh widgets, running in the browser) switch between the precomputed
-states with a short ``CustomJS`` callback. The same layout serves a live kernel:
+(:class:`rotorlab.cache.Cache`, namespace ``"web_explorer"``), and returns a
+:class:`WebExplorer`: a Bokeh layout whose sliders (Bokeh widgets, running in the
+browser) switch between the precomputed states with a short ``CustomJS`` callback. The same layout serves a live kernel:
 :meth:`WebExplorer.live` computes the state for any slider value and replaces the
 figure's data in place (``jupyter_bokeh``), so one figure definition draws both.
 
@@ -115,7 +115,7 @@ class WebExplorer:
 
     Made by :func:`web_explorer`. Displayed in a notebook it is the static figure
     (HTML: a Bokeh document that the page's BokehJS renders, see
-    ``book/_ext/bokeh_static.py``); :meth:`live` gives the live version.
+    ``book/_ext/web_pages.py``); :meth:`live` gives the live version.
 
     Attributes
     ----------
@@ -357,8 +357,8 @@ class LiveExplorer(ControlPanel):
         Wall time of the last update in the kernel (state and data), s.
     """
 
-    #: Seconds after the last move at which the figure's saved form is brought up to date (see
-    #: :meth:`_save_figure`).
+    #: Seconds after the last move at which the figure's document in the widget state (what a saved
+    #: notebook keeps) is brought up to date.
     SAVE_DELAY = 1.5
 
     def __init__(self, web: WebExplorer):
@@ -538,7 +538,9 @@ def web_explorer(name: str, grid: dict = None, cache=True, n_jobs: int = 1, **ba
 
     Parameters
     ----------
-    name : {"modal", "bearing", "maneuver", "newmark", "study"}
+    name : {"modal", "bearing", "maneuver", "newmark", "study", "jeffcott", "maneuvers"}
+        The explorer (:data:`rotorlab.explorers_states.SPECS`): "maneuvers" is the Other-maneuvers
+        chapter's (maneuver kind, load factor, rate, speed), "maneuver" the level turn's.
     grid : dict, optional
         Grid values per slider name, replacing the default grid of that slider.
     cache : bool, str or Path
