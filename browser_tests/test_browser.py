@@ -225,6 +225,8 @@ LIVE_EXPLORERS = [
     ("study", "study3_bearing_parameters", "SPEED, CLEARANCE = bt.STUDY3_SPEED, bt.SMALL",
      'web_explorer("study", speed=SPEED, H=0.0, clearance=CLEARANCE, contact_stiffness=5e9, n_balls=24)'),
 ]
+if os.environ.get("ROTORLAB_LIVE_ONLY"):        # a comma-separated list of chapters, to debug a few
+    LIVE_EXPLORERS = [e for e in LIVE_EXPLORERS if e[1] in os.environ["ROTORLAB_LIVE_ONLY"].split(",")]
 #: Timed slider moves per explorer (after one untimed), cycling through its sliders.
 MOVES = 6
 SCREENS = ROOT / "_build" / "browser_screens"
@@ -432,8 +434,13 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
             _show(browser, i)
             time.sleep(0.5)
             browser.save_screenshot(str(SCREENS / f"reopened-{chapter}.png"))
-    assert "model not found" not in text
-    assert "javascript error" not in text, "a reopened explorer's figure failed to draw"
+    outputs = browser.execute_script("return [...document.querySelectorAll('.jp-Cell')].map((c, i) => "
+                                     "[i, (c.querySelector('.jp-InputArea') || c).innerText.slice(0, 60), "
+                                     "[...c.querySelectorAll('.jp-OutputArea-output')].map(o => "
+                                     "o.innerText.slice(0, 80))])")
+    failed = [o for o in outputs if any("model not found" in t or "javascript error" in t for t in o[2])]
+    assert "model not found" not in text, f"reopened: {failed}"
+    assert "javascript error" not in text, f"a reopened explorer's figure failed to draw: {failed}"
     assert drawn, "the reopened notebook does not draw every explorer's figure"
     for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
         now = browser.execute_script("return window.__deepText(window.__figure(arguments[0]))", i)

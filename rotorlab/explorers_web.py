@@ -373,7 +373,8 @@ class LiveExplorer(ControlPanel):
         for a in spec.axes:
             common = dict(description=a.label, style=style, layout=layout)
             if a.choices:
-                controls[a.name] = widgets.ToggleButtons(options=list(a.values), value=a.base, **common)
+                controls[a.name] = widgets.ToggleButtons(options=list(a.values), value=a.base,
+                                                         description=a.label, style=style)
                 continue
             lo, hi = min(a.values), max(a.values)
             common["continuous_update"] = False
