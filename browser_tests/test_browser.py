@@ -444,4 +444,4 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
     assert drawn, "the reopened notebook does not draw every explorer's figure"
     for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
         now = browser.execute_script("return window.__deepText(window.__figure(arguments[0]))", i)
-        assert now == last[i], f"{chapter}: the reopened figure is not the last one drawn"
+        assert now == last[i], f"{chapter}: the reopened figure is not the last one drawn: {now!r} != {last[i]!r}"

@@ -127,21 +127,26 @@ def _nan_join(pieces):
 
 
 @functools.lru_cache(maxsize=64)
-def _campbell(support_stiffness, max_speed, n_speeds, n_modes):
-    from .modal import campbell
+def _table1_rotor(support_stiffness):
+    """The modal rotor on these supports, built once (its speed-independent matrices are reused)."""
     from .presets import paper_rotor
 
-    rotor = paper_rotor("table1", support_stiffness=support_stiffness)
-    return campbell(rotor, np.linspace(0.0, max_speed, n_speeds), n_modes=n_modes)
+    return paper_rotor("table1", support_stiffness=support_stiffness)
+
+
+@functools.lru_cache(maxsize=64)
+def _campbell(support_stiffness, max_speed, n_speeds, n_modes):
+    from .modal import campbell
+
+    return campbell(_table1_rotor(support_stiffness), np.linspace(0.0, max_speed, n_speeds), n_modes=n_modes)
 
 
 def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes=6):
     """Campbell diagram and the first four mode shapes (as :class:`rotorlab.widgets.ModalExplorer`)."""
     from .modal import modal
     from .plotting import _interpolated_shape
-    from .presets import paper_rotor
 
-    rotor = paper_rotor("table1", support_stiffness=support_stiffness)
+    rotor = _table1_rotor(float(support_stiffness))
     speeds = np.linspace(0.0, max_speed, n_speeds)
     camp = _campbell(float(support_stiffness), float(max_speed), int(n_speeds), int(n_modes))
     f = camp.frequencies_hz
@@ -525,12 +530,12 @@ def jeffcott_spec(speed=1000.0, clearance=5e-6, damping_ratio=0.02, cage="runnin
 
 def maneuvers_spec(kind="level_turn", H=1.0, rate=0.05, speed=1000.0, grid=None):
     grid = grid or {}
-    axes = [Axis("kind", "maneuver", grid.get("kind", ["level_turn", "pull_up", "roll"]), kind, "{}"),
-            Axis("H", "load factor H", grid.get("H", _with(np.arange(0.0, 3.01, 0.5), H)), H, "{:.2f}", step=0.1),
+    axes = [Axis("H", "load factor H", grid.get("H", _with(np.arange(0.0, 3.01, 0.5), H)), H, "{:.2f}", step=0.1),
             Axis("rate", "rate (rad/s)", grid.get("rate", _with([0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0],
                                                                   rate)), rate, "{:.3g}", step=0.1, log=True),
             Axis("speed", "Ω (rad/s)", grid.get("speed", _with(np.arange(0.0, 2501.0, 250.0), speed)), speed,
-                 "{:.0f}", step=50.0)]
+                 "{:.0f}", step=50.0),
+            Axis("kind", "maneuver", grid.get("kind", ["level_turn", "pull_up", "roll"]), kind, "{}")]
     panels = [Panel("deflection", "z (m)", "static displacement (µm)", width=560, height=300,
                     title="static deflection: x (blue), y (orange)"),
               Panel("loads", "bearing", "force on the shaft (N)", width=330, height=300, title="loads")]
@@ -550,10 +555,15 @@ SPECS = {"modal": modal_spec, "bearing": bearing_spec, "maneuver": maneuver_spec
          "study": study_spec, "jeffcott": jeffcott_spec, "maneuvers": maneuvers_spec}
 
 
+#: The helpers each state function calls (their source is part of its cache key).
+_HELPERS = {"modal_state": ("_nan_join", "_table1_rotor", "_campbell"), "bearing_state": ("_nan_join",),
+            "study_state": ("_nan_join",), "maneuvers_state": ("_table3_rotor",)}
+
+
 @functools.lru_cache(maxsize=None)
 def _state_code(state) -> str:
-    """Hash of the source of state function ``state`` and the helpers the state functions share:
-    a change of what a state holds invalidates that explorer's cache entries, a change of layout
-    (or of another explorer) does not."""
-    functions = (state, _nan_join, _campbell, _table3_rotor)
+    """Hash of the source of state function ``state`` and of the helpers it calls: a change of
+    what a state holds invalidates that explorer's cache entries, a change of layout (or of
+    another explorer) does not."""
+    functions = [state] + [globals()[h] for h in _HELPERS.get(state.__name__, ())]
     return hashlib.sha256("".join(inspect.getsource(f) for f in functions).encode()).hexdigest()

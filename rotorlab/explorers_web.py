@@ -340,6 +340,51 @@ def _load_bokehjs_in_jupyterlab():
     _BOKEHJS_LOADED = True
 
 
+def _batched_bokeh_model(layout):
+    """A ``jupyter_bokeh.BokehModel`` that can send several changes of its document as one patch.
+
+    ``jupyter_bokeh`` sends every change (each source's new data, each title) as its own
+    PATCH-DOC message, of five comm messages each; a slider move of the modal explorer changes
+    13 sources and 5 texts. Inside ``with model.batched():`` the changes are collected and sent as
+    one PATCH-DOC message holding all of them, which BokehJS applies at once.
+    """
+    import contextlib
+
+    from bokeh.protocol import Protocol
+    from jupyter_bokeh import BokehModel
+
+    class BatchedBokehModel(BokehModel):
+        _batch = None
+
+        def _document_patched(self, event):
+            if event.setter is self:
+                return
+            if self._batch is not None:
+                self._batch.append(event)
+            else:
+                super()._document_patched(event)
+
+        @contextlib.contextmanager
+        def batched(self):
+            self._batch = []
+            try:
+                yield
+            finally:
+                events, self._batch = self._batch, None
+                if events:
+                    self._send_patch(Protocol().create("PATCH-DOC", events))
+
+        def _send_patch(self, msg):                # as BokehModel._document_patched sends one
+            self.send({"msg": "patch", "payload": msg.header_json})
+            self.send({"msg": "patch", "payload": msg.metadata_json})
+            self.send({"msg": "patch", "payload": msg.content_json})
+            for buffer in msg.buffers:
+                self.send({"msg": "patch", "payload": json.dumps(buffer.ref)})
+                self.send({"msg": "patch"}, [buffer.to_bytes()])
+
+    return BatchedBokehModel(layout)
+
+
 class LiveExplorer(ControlPanel):
     """The figure of a :class:`WebExplorer` with ipywidgets sliders that recompute its state.
 
@@ -396,9 +441,8 @@ class LiveExplorer(ControlPanel):
         """The sliders above the Bokeh figure (a ``jupyter_bokeh.BokehModel``)."""
         if self._widget is None:
             import ipywidgets as widgets
-            from jupyter_bokeh import BokehModel
 
-            self.model = BokehModel(self.layout)
+            self.model = _batched_bokeh_model(self.layout)
             box = widgets.HBox(list(self.controls.values()), layout=widgets.Layout(flex_flow="row wrap"))
             self._widget = widgets.VBox([box, self.model])
         return self._widget
@@ -413,6 +457,17 @@ class LiveExplorer(ControlPanel):
             if all(isinstance(x, (int, np.integer)) for x in a.values):
                 v[a.name] = int(v[a.name])
         self.state = self._grid_state(v) or self.web.spec.state(**v)
+        with self._one_patch():
+            self._set_data()
+        self.update_seconds = time.perf_counter() - tic
+        self._schedule_save()
+
+    def _one_patch(self):
+        import contextlib
+
+        return self.model.batched() if self._widget is not None else contextlib.nullcontext()
+
+    def _set_data(self):
         for name, src in self.sources.items():
             data = {c: np.asarray(x, dtype=np.float32) for c, x in self.state["series"][name].items()}
             if "color" in src.data:
@@ -422,8 +477,6 @@ class LiveExplorer(ControlPanel):
         for key, title in self.titles.items():
             title.text = self.state["texts"][key]
         self.heading.text = html.escape(self.state["texts"][self.web.spec.heading])
-        self.update_seconds = time.perf_counter() - tic
-        self._schedule_save()
 
     def _schedule_save(self):
         """Call :meth:`_save_figure` :attr:`SAVE_DELAY` s after the last move (in a kernel's event loop)."""

@@ -186,3 +186,19 @@ def test_maneuvers_states_match_the_explorer(cache_dir):
 def test_bad_name_is_a_value_error():
     with pytest.raises(ValueError, match="name"):
         web_explorer("campbell")
+
+
+def test_live_move_sends_all_its_changes_as_one_patch(cache_dir):
+    ex = web_explorer("newmark", grid={"beta": [0.25, 0.5], "gamma": [0.5], "steps_per_period": [8, 64]},
+                      cache=cache_dir, steps_per_period=8)
+    live = ex.live()
+    live.widget()
+    sent = []
+    live.model._send_patch = sent.append
+    live.update(steps_per_period=37)                     # new computed, error and heading; exact unchanged
+    assert len(sent) == 1
+    events = json.loads(sent[0].content_json)["events"]
+    changed = {e["model"]["id"] for e in events}
+    assert changed == {live.sources["computed"].id, live.sources["error"].id, live.heading.id}
+    live.update(steps_per_period=37)                     # nothing changes: nothing is sent
+    assert len(sent) == 1
