@@ -40,6 +40,9 @@ LIVE_TARGET = {"model": 0.3, "study": 0.5}
 #: Load average per core above which a latency is measured and reported but not asserted (other
 #: processes, not the explorer, then set the time).
 OVERLOAD = 1.5
+#: Where the screenshots go (each static explorer after its slider moves; each live explorer after its
+#: moves and after the notebook is reopened), and the live timings as JSON.
+SCREENS = ROOT / "_build" / "browser_screens"
 
 
 def _unavailable(reason):
@@ -200,7 +203,8 @@ def test_every_slider_of_every_static_explorer_changes_the_plotted_data(browser,
             assert moved[k][1] != value, f"{page}: slider {name} did not move"
             assert after != fingerprint, f"{page}: moving {name} did not change the plotted data"
             fingerprint = after
-        browser.save_screenshot(str(tmp_path / f"{Path(page).name}-{index}.png"))
+        SCREENS.mkdir(parents=True, exist_ok=True)
+        browser.save_screenshot(str(SCREENS / f"static-{Path(page).name}-{index}.png"))
     assert not _errors(browser), _errors(browser)
 
 
@@ -229,7 +233,6 @@ if os.environ.get("ROTORLAB_LIVE_ONLY"):        # a comma-separated list of chap
     LIVE_EXPLORERS = [e for e in LIVE_EXPLORERS if e[1] in os.environ["ROTORLAB_LIVE_ONLY"].split(",")]
 #: Timed slider moves per explorer (after one untimed), cycling through its sliders.
 MOVES = 6
-SCREENS = ROOT / "_build" / "browser_screens"
 
 
 def test_the_live_notebook_builds_the_explorers_as_the_chapters_do():
