@@ -229,6 +229,17 @@ LIVE_EXPLORERS = [
     ("study", "study3_bearing_parameters", "SPEED, CLEARANCE = bt.STUDY3_SPEED, bt.SMALL",
      'web_explorer("study", speed=SPEED, H=0.0, clearance=CLEARANCE, contact_stiffness=5e9, n_balls=24)'),
 ]
+#: ROTORLAB_LIVE_BEFORE=<a checkout of older rotorlab code>: measure the same explorers as that code
+#: displays them (the Jeffcott and Other-maneuvers chapters' PNG explorers), latency only (for the
+#: before/after comparison; nothing is asserted, the reopening is not checked).
+BEFORE = os.environ.get("ROTORLAB_LIVE_BEFORE")
+if BEFORE:
+    LIVE_EXPLORERS = [e if e[1] not in ("jeffcott", "other_maneuvers") else {
+        "jeffcott": ("model", "jeffcott", "from rotorlab.explorers_jeffcott import JeffcottExplorer",
+                     'JeffcottExplorer(speed=750.0, clearance=2e-5, damping_ratio=0.02, cage="frozen")'),
+        "other_maneuvers": ("model", "other_maneuvers", "from rotorlab.explorers_maneuver import ManeuverExplorer",
+                            'ManeuverExplorer(kind="pull_up", H=1.0, rate=0.05, speed=1000.0)')}[e[1]]
+        for e in LIVE_EXPLORERS]
 if os.environ.get("ROTORLAB_LIVE_ONLY"):        # a comma-separated list of chapters, to debug a few
     LIVE_EXPLORERS = [e for e in LIVE_EXPLORERS if e[1] in os.environ["ROTORLAB_LIVE_ONLY"].split(",")]
 #: Timed slider moves per explorer (after one untimed), cycling through its sliders.
@@ -236,6 +247,8 @@ MOVES = 6
 
 
 def test_the_live_notebook_builds_the_explorers_as_the_chapters_do():
+    if BEFORE:
+        pytest.skip("ROTORLAB_LIVE_BEFORE is set: the explorers of older code")
     for family, chapter, setup, call in LIVE_EXPLORERS:
         source = (ROOT / "book" / f"{chapter}.ipynb").read_text()
         assert json.dumps(call)[1:-1] in source, f"{chapter} no longer calls {call}"
@@ -260,6 +273,7 @@ window.__deepText = (node) => {
   let out = '';
   const walk = (n) => {
     if (n.nodeType === 3) { out += n.textContent; }
+    if (n.tagName === 'IMG') { out += n.src; }           // a PNG explorer's figure
     if (n.shadowRoot) { walk(n.shadowRoot); }
     for (const c of n.childNodes || []) { walk(c); }
   };
@@ -269,7 +283,7 @@ window.__deepText = (node) => {
 window.__canvases = (node) => {
   let count = 0;
   const walk = (n) => {
-    if (n.tagName === 'CANVAS') { count += 1; }
+    if (n.tagName === 'CANVAS' || n.tagName === 'IMG') { count += 1; }
     if (n.shadowRoot) { walk(n.shadowRoot); }
     for (const c of n.children || []) { walk(c); }
   };
@@ -322,7 +336,7 @@ def jupyterlab(tmp_path):
            f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={tmp_path}"]
     if os.geteuid() == 0:
         cmd.append("--allow-root")
-    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(tmp_path / ".jupyter"), PYTHONPATH=str(ROOT))
+    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(tmp_path / ".jupyter"), PYTHONPATH=BEFORE or str(ROOT))
     log = open(tmp_path / "lab.log", "w")
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=tmp_path)
     url = f"http://127.0.0.1:{port}"
@@ -400,7 +414,9 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
         print(f"live update, {chapter} ({family}): median {results[chapter]['median_s']:.3f} s of {seconds}, "
               f"load {load_seen[-1]:.2f} per core")
         browser.save_screenshot(str(SCREENS / f"live-{chapter}.png"))
-    (SCREENS / "live_update_seconds.json").write_text(json.dumps(results, indent=1))
+    (SCREENS / f"live_update_seconds{'_before' if BEFORE else ''}.json").write_text(json.dumps(results, indent=1))
+    if BEFORE:
+        return
     slow = [f"{c}: {r['median_s']:.3f} s > {LIVE_TARGET[r['family']]} s" for c, r in results.items()
             if r["median_s"] > LIVE_TARGET[r["family"]]]
     if max(load_seen) > OVERLOAD:
