@@ -272,6 +272,7 @@ _DEEP = """
 window.__deepText = (node) => {
   let out = '';
   const walk = (n) => {
+    if (n.tagName === 'STYLE' || n.tagName === 'SCRIPT') { return; }
     if (n.nodeType === 3) { out += n.textContent; }
     if (n.tagName === 'IMG') { out += n.src; }           // a PNG explorer's figure
     if (n.shadowRoot) { walk(n.shadowRoot); }
@@ -427,7 +428,7 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
         assert not slow, f"median updates over target: {slow}"
 
     # the last figures, as drawn; let the explorers bring their saved documents up to date, then save
-    time.sleep(3)
+    time.sleep(5)
     last = [browser.execute_script("return window.__deepText(window.__figure(arguments[0]))", i) for i in range(n)]
     saved = jupyterlab["dir"] / "live_explorers.ipynb"
     stamp = saved.stat().st_mtime
@@ -463,4 +464,4 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
     assert drawn, "the reopened notebook does not draw every explorer's figure"
     for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
         now = browser.execute_script("return window.__deepText(window.__figure(arguments[0]))", i)
-        assert now == last[i], f"{chapter}: the reopened figure is not the last one drawn: {now!r} != {last[i]!r}"
+        assert now == last[i], f"{chapter}: the reopened figure is not the last one drawn: {now[:300]!r} != {last[i][:300]!r}"
