@@ -30,11 +30,14 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from matplotlib.colors import to_hex
+
+from .plotting_nonlinear import KIND_COLORS as _MATPLOTLIB_KIND_COLORS
 
 UM = 1e6
 FW_COLOR, BW_COLOR = "#d62728", "#1f77b4"
-KIND_COLORS = {"periodic": "#1f77b4", "quasi-periodic": "#ff7f0e", "vc-quasi-periodic": "#2ca02c",
-               "chaotic": "#d62728", "indeterminate": "#7f7f7f"}
+#: The motion classes' colours of the book's matplotlib figures, as hex strings for Bokeh.
+KIND_COLORS = {str(kind): to_hex(color) for kind, color in _MATPLOTLIB_KIND_COLORS.items()}
 
 
 # ----------------------------------------------------------------------------- description
