@@ -163,7 +163,7 @@ def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes
     fm = modes.frequencies_hz
     series["markers"] = {"x": np.full(len(fm), float(speed)), "y": np.asarray(fm, dtype=float)}
     series["speed_line"] = {"x": np.array([speed, speed], dtype=float), "y": np.array([0.0, 1.05 * np.nanmax(f)])}
-    texts = {"heading": f"paper_rotor('table1'), k_b = {support_stiffness:.2e} N/m, at {speed:.0f} rad/s "
+    texts = {"heading": f"paper_rotor('table1'), k_s = {support_stiffness:.2e} N/m, at {speed:.0f} rad/s "
                         f"({speed * 60 / (2 * np.pi):.0f} r/min)"}
     for k in range(4):
         zq, X, Y = _interpolated_shape(rotor, modes.shapes[:, k], 11)
@@ -206,7 +206,7 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
               "force_now": {"x": np.array([offset * UM]), "y": np.array([force[1]])},
               "stiffness_now": {"x": np.array([offset * UM]), "y": np.array([k_now])},
               "gap": {"x": np.array([0.0, clearance * UM]), "lo": np.zeros(2), "hi": np.full(2, 1.0)}}
-    texts = {"heading": f"K_b = {contact_stiffness:.2e} N/m^1.5, δ₀ = {clearance * UM:.0f} µm, {n_balls} balls, "
+    texts = {"heading": f"k_c = {contact_stiffness:.2e} N/m^1.5, δ₀ = {clearance * UM:.0f} µm, {n_balls} balls, "
                         f"offset {offset * UM:.0f} µm down",
              "balls": f"{n_loaded} of {n_balls} balls loaded, largest {float(np.max(loads)):.0f} N",
              "force": f"bearing force {force[1]:.0f} N up", "stiffness": f"k_yy = {k_now:.3e} N/m"}
@@ -293,7 +293,7 @@ def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300
 
     rotor = paper_rotor("table3", clearance=clearance, contact_stiffness=contact_stiffness, n_balls=int(n_balls))
     vc = vc_ratios(rotor)[0]
-    setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:.1f} µm, K_b = {contact_stiffness:.2e} "
+    setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:.1f} µm, k_c = {contact_stiffness:.2e} "
                f"N/m^1.5, N_b = {int(n_balls)} (f_vc = {vc:.4f} f_r)")
     steps = max(steps_per_rev, min_steps_per_rev(rotor))
     empty = {"x": np.zeros(0), "y": np.zeros(0)}
@@ -373,7 +373,7 @@ def maneuvers_state(kind, H, rate, speed):
     pos = np.arange(1, len(names) + 1, dtype=float)
     series["load_x"] = {"x": pos - 0.2, "top": f[:, 0]}
     series["load_y"] = {"x": pos + 0.2, "top": f[:, 1]}
-    loads = ", ".join(f"{n} ({f[k, 0]:.0f}, {f[k, 1]:.0f}) N" for k, n in enumerate(names))
+    loads = ", ".join(f"{n} ({round(f[k, 0])}, {round(f[k, 1])}) N" for k, n in enumerate(names))
     texts = {"heading": f"{kind.replace('_', ' ')}, H = {H:.2f}, rate {rate:.3g} rad/s, Ω = {speed:.0f} rad/s "
                         f"(H is ignored by a roll)", "loads": f"forces on the shaft (F_x, F_y): {loads}"}
     return {"series": series, "texts": texts}
@@ -391,7 +391,7 @@ def _with(values, extra):
 
 def modal_spec(support_stiffness=2.5e6, speed=2000 * 2 * np.pi / 60, grid=None):
     grid = grid or {}
-    axes = [Axis("support_stiffness", "support stiffness k_b (N/m)",
+    axes = [Axis("support_stiffness", "support stiffness k_s (N/m)",
                  grid.get("support_stiffness", _with(_log_values(6, 9, 4), support_stiffness)), support_stiffness,
                  "{:.2e}", step=0.25, log=True),
             Axis("speed", "spin speed Ω (rad/s)", grid.get("speed", _with(np.arange(0.0, 2501.0, 100.0), speed)),
@@ -487,7 +487,7 @@ def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_bal
             Axis("clearance", "clearance δ₀ (m)",
                  grid.get("clearance", _with(np.array([0, 2.5, 5, 10, 20, 30, 40, 50, 60]) * 1e-6, clearance)),
                  clearance, "{:.1e}"),
-            Axis("contact_stiffness", "contact stiffness K_b (N/m^1.5)",
+            Axis("contact_stiffness", "contact constant k_c (N/m^1.5)",
                  grid.get("contact_stiffness", _with([1e8, 3e8, 1e9, 2e9, 5e9, 1e10], contact_stiffness)),
                  contact_stiffness, "{:.2e}", step=0.05, log=True),
             Axis("n_balls", "balls N_b", grid.get("n_balls", sorted({4, 6, 8, 9, 12, 16, 20, 24, 30, int(n_balls)})),
