@@ -430,7 +430,8 @@ class LiveExplorer(ControlPanel):
                 c = widgets.IntSlider(value=int(a.base), min=int(lo), max=int(hi), step=int(a.step or 1), **common)
             else:
                 c = widgets.FloatSlider(value=float(a.base), min=float(lo), max=float(hi),
-                                        step=a.step or (float(hi) - float(lo)) / 40, readout_format=".3g", **common)
+                                        step=a.step or (float(hi) - float(lo)) / 40,
+                                        readout_format=".2e" if float(hi) < 1e-3 else ".3g", **common)  # 5.0e-06 m, not 0.00000500
             controls[a.name] = c
         super().__init__(controls)
         self.update_seconds = 0.0
