@@ -375,7 +375,8 @@ def maneuvers_state(kind, H, rate, speed):
     series["load_y"] = {"x": pos + 0.2, "top": f[:, 1]}
     loads = ", ".join(f"{n} ({round(f[k, 0])}, {round(f[k, 1])}) N" for k, n in enumerate(names))
     texts = {"heading": f"{kind.replace('_', ' ')}, H = {H:.2f}, rate {rate:.3g} rad/s, Ω = {speed:.0f} rad/s "
-                        f"(H is ignored by a roll); forces on the shaft (F_x, F_y): {loads}",
+                        f"(a roll ignores H; H = 0 is straight flight, whatever the rate); "
+                        f"forces on the shaft (F_x, F_y): {loads}",
              "loads": "F_x (blue), F_y (orange)"}
     return {"series": series, "texts": texts}
 
