@@ -144,6 +144,30 @@ class BallBearing:
         angles = self.ball_angles(t, speed, cage_angle0)
         return hertz_contact_tangent(x, y, angles, self.contact_stiffness, self.clearance)
 
+    def vertical_curves(self, displacements, cage_angles):
+        """Vertical force (N, up) and ``k_yy`` (N/m) with the shaft pushed straight down.
+
+        :meth:`force` (y component) and :meth:`tangent_stiffness` (``[1, 1]``) at ``(0, -d)`` for every
+        downward displacement ``d`` (m) and cage angle (rad), evaluated on the whole grid at once:
+        the bearing chapter's force and stiffness curves. Returns two arrays of shape
+        ``(len(cage_angles), len(displacements))``.
+
+        Examples
+        --------
+        >>> b = BallBearing(1, "ring1", 4, 1e9, 1e-5, 0.02, 0.04)
+        >>> force, k_yy = b.vertical_curves([2e-5], [-math.pi / 2])   # a ball at the bottom, 10 µm in
+        >>> np.round(force, 4).tolist(), np.round(k_yy, 1).tolist()
+        ([[31.6228]], [[4743416.5]])
+        """
+        d = np.asarray(displacements, dtype=float)
+        theta = (np.asarray(cage_angles, dtype=float)[:, None, None]
+                 + 2 * np.pi * np.arange(self.n_balls)[None, None, :] / self.n_balls)
+        sin = np.sin(theta)
+        compression = np.clip(-d[None, :, None] * sin - self.clearance, 0.0, None)
+        force = -np.sum(hertz_load(compression, self.contact_stiffness) * sin, axis=2)
+        stiffness = np.sum(hertz_load_slope(compression, self.contact_stiffness) * sin**2, axis=2)
+        return force, stiffness
+
 
 def hertz_load(compression, contact_stiffness, exponent=HERTZ_EXPONENT):
     """Hertz load ``Q = k_c max(delta, 0)^n`` of a contact compressed by ``delta``, N (reference).

@@ -186,3 +186,18 @@ def test_bad_exponent_raises_value_error_naming_it(exponent):
     for law in (hertz_load, hertz_load_slope):
         with pytest.raises(ValueError, match="exponent"):
             law(1e-6, K_B, exponent)
+
+
+def test_vertical_curves_are_the_force_and_tangent_at_each_point():
+    """The whole-grid curves equal BallBearing.force and .tangent_stiffness point by point."""
+    b = BallBearing(1, "ring1", 9, 5e9, 5e-5, 0.0201, 0.0439)
+    displacements = np.linspace(0.0, 1.5e-4, 7)
+    cages = np.array([0.0, 0.2, 0.5])
+    force, k_yy = b.vertical_curves(displacements, cages)
+    assert force.shape == k_yy.shape == (3, 7)
+    for i, c in enumerate(cages):
+        for j, d in enumerate(displacements):
+            np.testing.assert_allclose(force[i, j], b.force(0.0, -d, cage_angle0=c)[1], rtol=1e-12, atol=1e-9)
+            np.testing.assert_allclose(k_yy[i, j], b.tangent_stiffness(0.0, -d, cage_angle0=c)[1, 1],
+                                       rtol=1e-12, atol=1e-6)
+    assert force[:, -1].min() > 0 and force[:, 0].max() == 0   # pushes up once the clearance is closed

@@ -24,7 +24,7 @@ import numpy as np
 import ipywidgets as widgets
 
 from .. import _checks
-from ..bearing import BallBearing, hertz_load, hertz_load_slope
+from ..bearing import BallBearing
 from ..equilibrium import static_equilibrium
 from ..loads import flight_speed
 from ..newmark import RecordPlan, oscillator_equations
@@ -130,18 +130,10 @@ class BearingExplorer(Explorer):
     def _curves(self, cage_angles):
         """Vertical force (N, up) and ``k_yy`` (N/m) over ``self.displacements`` for each cage angle.
 
-        The Hertz law of :func:`rotorlab.bearing.hertz_contact_force` and
-        :func:`rotorlab.bearing.hertz_contact_tangent`, evaluated on the whole grid at
-        once; returns two arrays of shape ``(len(cage_angles), N_POINTS)``.
+        :meth:`rotorlab.bearing.BallBearing.vertical_curves`; two arrays of shape
+        ``(len(cage_angles), N_POINTS)``.
         """
-        b = self.bearing
-        theta = (np.asarray(cage_angles, dtype=float)[:, None, None]
-                 + 2 * np.pi * np.arange(b.n_balls)[None, None, :] / b.n_balls)
-        sin = np.sin(theta)
-        delta = np.clip(-self.displacements[None, :, None] * sin - b.clearance, 0.0, None)
-        force = -np.sum(hertz_load(delta, b.contact_stiffness) * sin, axis=2)
-        stiffness = np.sum(hertz_load_slope(delta, b.contact_stiffness) * sin**2, axis=2)
-        return force, stiffness
+        return self.bearing.vertical_curves(self.displacements, cage_angles)
 
     def draw(self, clearance, n_balls, contact_stiffness, offset, cage_angle_deg):
         """Redraw for the given bearing and offset (SI units, cage angle in degrees)."""

@@ -176,7 +176,7 @@ def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes
 
 def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_deg=0.0, n_points=61, n_cage=16):
     """Ball loads, force and stiffness curves (as :class:`rotorlab.figures.explorers_model.BearingExplorer`)."""
-    from ..bearing import BallBearing, hertz_load, hertz_load_slope
+    from ..bearing import BallBearing
     from ..presets import preset_parameters
 
     p = preset_parameters("table3")
@@ -193,11 +193,7 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
     d = np.linspace(0.0, 1.5e-4, n_points)
     pitch = 2 * np.pi / n_balls
     cages = cage0 + pitch * np.arange(n_cage + 1) / n_cage
-    theta = cages[:, None, None] + 2 * np.pi * np.arange(b.n_balls)[None, None, :] / b.n_balls
-    sin = np.sin(theta)
-    delta = np.clip(-d[None, :, None] * sin - b.clearance, 0.0, None)
-    F = -np.sum(hertz_load(delta, b.contact_stiffness) * sin, axis=2)
-    K = np.sum(hertz_load_slope(delta, b.contact_stiffness) * sin**2, axis=2)
+    F, K = b.vertical_curves(d, cages)
     n_loaded = int((loads > 0).sum())
     series = {"balls": {"x": np.cos(angles), "y": np.sin(angles)},
               "spokes": {"x": spokes_x, "y": spokes_y},

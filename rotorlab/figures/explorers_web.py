@@ -42,7 +42,7 @@ import numpy as np
 from .. import _checks
 from ..cache import Cache
 from .explorers_states import KIND_COLORS, SPECS, Spec, _state_code  # noqa: F401  (Spec: the description)
-from .widgets import ControlPanel
+from .widgets import CONTROL_STYLE, ControlPanel
 
 #: The sentence under every static explorer.
 STATIC_NOTE = ("Precomputed grid of {n} states, drawn in your browser: the sliders step between "
@@ -413,7 +413,7 @@ class LiveExplorer(ControlPanel):
         self.state = web.states[web._lookup[tuple(a.base_index for a in spec.axes)]]
         self.figures, self.sources, self.titles, self.heading = web._figures(self.state)
         self.layout = web._grid_layout(self.figures, self.heading, [], None)
-        style, layout = {"description_width": "initial"}, widgets.Layout(width="420px")
+        style, layout = CONTROL_STYLE, widgets.Layout(width="420px")
         controls = {}
         for a in spec.axes:
             common = dict(description=a.label, style=style, layout=layout)
