@@ -6,8 +6,13 @@ Run after ``make book``: ``make browser-test``. Checks, over a local http server
   once MathJax (served from the book) has typeset it;
 * every static explorer: moving each slider (a key press on its handle, as a reader
   does) changes the data the figure draws;
-* one live notebook in JupyterLab: run all, move a slider, the figure's data changes
-  within the latency target; save, reopen, no "model not found".
+* one live notebook in JupyterLab: run all, move each explorer's sliders, the figure changes
+  in place; save, reopen, no "model not found", the last figures drawn again.
+
+No test asserts a time (a busy machine must not fail CI): the live latencies, and a baseline
+round trip through the same widget comm measured in the same run, are written to
+``_build/browser_screens/live_update_seconds.json``; ``benchmarks/live_latency.py`` runs this
+test and holds them against the targets.
 
 Skips with a message where Chromium or chromedriver is missing, or the book is not
 built; fails instead when the environment variable ``CI`` is set.
@@ -26,7 +31,6 @@ import sys
 import tempfile
 import threading
 import time
-import warnings
 from pathlib import Path
 
 import pytest
@@ -35,11 +39,6 @@ ROOT = Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--no-first-run", "--window-size=1300,1100"]
-#: Release-to-new-figure targets of the live explorers, s (the issue's: model 0.3, study 0.5).
-LIVE_TARGET = {"model": 0.3, "study": 0.5}
-#: Load average per core above which a latency is measured and reported but not asserted (other
-#: processes, not the explorer, then set the time).
-OVERLOAD = 1.5
 #: Where the screenshots go (each static explorer after its slider moves; each live explorer after its
 #: moves and after the notebook is reopened), and the live timings as JSON.
 SCREENS = ROOT / "_build" / "browser_screens"
@@ -244,6 +243,14 @@ if os.environ.get("ROTORLAB_LIVE_ONLY"):        # a comma-separated list of chap
     LIVE_EXPLORERS = [e for e in LIVE_EXPLORERS if e[1] in os.environ["ROTORLAB_LIVE_ONLY"].split(",")]
 #: Timed slider moves per explorer (after one untimed), cycling through its sliders.
 MOVES = 6
+#: The baseline, last in the live notebook: a slider whose move sets a label through the same widget comm
+#: and kernel, with no computation, so that each explorer's latency can be read as a ratio to the round
+#: trip of this run (``benchmarks/live_latency.py``).
+BASELINE = ("baseline", "baseline", "import ipywidgets as widgets",
+            "_slider = widgets.IntSlider(value=0, min=0, max=100, description='baseline')\n"
+            "_label = widgets.HTML('0')\n"
+            "_slider.observe(lambda change: setattr(_label, 'value', str(change['new'])), 'value')\n"
+            "widgets.VBox([_slider, _label])")
 
 
 def test_the_live_notebook_builds_the_explorers_as_the_chapters_do():
@@ -260,7 +267,7 @@ def _live_notebook(path):
     nb = nbformat.v4.new_notebook()
     nb.cells.append(nbformat.v4.new_code_cell("import numpy as np\nfrom rotorlab.figures import booktables as bt\n"
                                               "from rotorlab.figures.explorers_web import web_explorer"))
-    for family, chapter, setup, call in LIVE_EXPLORERS:
+    for family, chapter, setup, call in LIVE_EXPLORERS + [BASELINE]:
         nb.cells.append(nbformat.v4.new_markdown_cell(f"{chapter} ({family})"))
         nb.cells.append(nbformat.v4.new_code_cell(f"{setup}\n{call}".strip()))
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
@@ -379,7 +386,8 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
     import requests
     from selenium.webdriver.common.by import By
 
-    n = len(LIVE_EXPLORERS)
+    n = len(LIVE_EXPLORERS)                 # the explorers; the baseline's area is the last, number n
+    timed = LIVE_EXPLORERS + [BASELINE]
     SCREENS.mkdir(parents=True, exist_ok=True)
     lab, token = jupyterlab["url"], jupyterlab["token"]
     browser.get(f"{lab}/lab/tree/live_explorers.ipynb?token={token}")
@@ -393,13 +401,14 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
                                    "[.//div[contains(@class,'lm-Menu-itemLabel') and text()='Run All Cells']]").click()
     browser.execute_script(_DEEP)
     tic = time.time()
-    found = _wait(browser, "return window.__areas().length === arguments[0] && "
-                           "window.__areas().every((a, i) => window.__canvases(window.__figure(i)) > 0)", 400, n)
+    found = _wait(browser, "return window.__areas().length === arguments[0] + 1 && window.__areas()"
+                           ".slice(0, arguments[0]).every((a, i) => window.__canvases(window.__figure(i)) > 0)",
+                  400, n)
     assert found, "the live explorers did not appear: " + browser.find_element(By.TAG_NAME, "body").text[-1500:]
     print(f"live notebook: {n} explorers drawn {time.time() - tic:.1f} s after Run All")
     time.sleep(2)
-    results, load_seen = {}, []
-    for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
+    results = {}
+    for i, (family, chapter, setup, call) in enumerate(timed):
         _show(browser, i)
         time.sleep(0.5)
         browser.execute_async_script(_MOVE, i, 0, False)         # a first move, not timed
@@ -409,23 +418,19 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
             assert s > 0, f"{chapter}: moving slider {k} did not change the figure"
             seconds.append(round(s, 3))
             time.sleep(0.3)
-        load_seen.append(os.getloadavg()[0] / (os.cpu_count() or 1))
+        load = os.getloadavg()[0] / (os.cpu_count() or 1)
         results[chapter] = {"family": family, "median_s": statistics.median(seconds), "seconds": seconds,
-                            "load_per_core": round(load_seen[-1], 2)}
+                            "load_per_core": round(load, 2)}
         print(f"live update, {chapter} ({family}): median {results[chapter]['median_s']:.3f} s of {seconds}, "
-              f"load {load_seen[-1]:.2f} per core")
+              f"load {load:.2f} per core")
         browser.save_screenshot(str(SCREENS / f"live-{chapter}.png"))
+    base = results["baseline"]["median_s"]
+    for r in results.values():
+        r["ratio_to_baseline"] = round(r["median_s"] / base, 2)
+    # the timings are data for benchmarks/live_latency.py; nothing here asserts a time
     (SCREENS / f"live_update_seconds{'_before' if BEFORE else ''}.json").write_text(json.dumps(results, indent=1))
     if BEFORE:
         return
-    slow = [f"{c}: {r['median_s']:.3f} s > {LIVE_TARGET[r['family']]} s" for c, r in results.items()
-            if r["median_s"] > LIVE_TARGET[r["family"]]]
-    if max(load_seen) > OVERLOAD:
-        if slow:
-            warnings.warn(f"latency not asserted: the machine is overloaded (load up to {max(load_seen):.1f} per "
-                          f"core); over target: {slow}")
-    else:
-        assert not slow, f"median updates over target: {slow}"
 
     # the last figures, as drawn; let the explorers bring their saved documents up to date, then save
     time.sleep(5)
@@ -446,8 +451,9 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
     browser.refresh()
     assert _wait(browser, "return document.querySelector('.jp-Notebook .jp-Cell') !== null", 90)
     browser.execute_script(_DEEP)
-    drawn = _wait(browser, "return window.__areas().length === arguments[0] && "
-                           "window.__areas().every((a, i) => window.__canvases(window.__figure(i)) > 0)", 60, n)
+    drawn = _wait(browser, "return window.__areas().length === arguments[0] + 1 && window.__areas()"
+                           ".slice(0, arguments[0]).every((a, i) => window.__canvases(window.__figure(i)) > 0)",
+                  60, n)
     text = browser.execute_script("return document.body.innerText")
     for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
         if browser.execute_script("return window.__areas().length") > i:

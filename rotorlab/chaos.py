@@ -39,6 +39,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks
+from .equilibrium import check_displacement
+from .loads import equations_at
+from .newmark_fast import lyapunov_growth
+from .operating_point import resolve
+from .response import State
+from .simulate import simulate_at
 
 
 @dataclass(frozen=True)
@@ -364,15 +370,22 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
     return LyapunovEstimate(float(running[-1]), running, interval)
 
 
+#: How :func:`rotor_lyapunov` advances its trajectories: ``"compiled"`` runs the reference and every
+#: companion in one compiled loop (:func:`rotorlab.newmark_fast.lyapunov_growth`); ``"reference"`` is the
+#: readable estimator, :func:`largest_lyapunov` over one :func:`rotorlab.simulate` call per revolution.
+#: The two give the same estimate (``tests/test_chaos.py`` compares them).
+ESTIMATORS = ("compiled", "reference")
+
+
 def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int = 200, discard: int = 200,
                    steps_per_rev: int = 256, separation: float = 1e-9, initial_state=None,
-                   align: int = 20, direction=None, **simulate_kw) -> LyapunovEstimate:
+                   align: int = 20, direction=None, estimator: str = "compiled", **simulate_kw):
     """Largest Lyapunov exponent of the rotor's response, per second (two-trajectory method).
 
     The state is ``(q, v / speed)``, so that both halves are lengths; the cage angle
     is a forcing phase, shared by both trajectories. Renormalisation is once per
-    revolution (each :func:`rotorlab.simulate` call is one revolution and starts at
-    ``t = 0``, which keeps the unbalance phase).
+    revolution; each revolution's run starts at its own ``t = 0``, which keeps the
+    unbalance phase.
 
     Parameters
     ----------
@@ -393,32 +406,66 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
     initial_state : State, optional
         Start (default static equilibrium).
     direction : array_like, optional
-        Initial separation of ``(q, v / speed)``, shape ``(2 n_dof,)``; default all ones.
+        Initial separation of ``(q, v / speed)``, shape ``(2 n_dof,)``; default all ones. A
+        2-D array ``(k, 2 n_dof)`` gives ``k`` estimates that share one reference trajectory.
+    estimator : {"compiled", "reference"}
+        ``"compiled"`` (default) advances the reference and every companion together in one
+        compiled loop (:func:`rotorlab.newmark_fast.lyapunov_growth`, Newmark only);
+        ``"reference"`` is the readable estimator: :func:`largest_lyapunov` with one
+        :func:`rotorlab.simulate` call per revolution. Both restart each revolution's run
+        the same way, so they agree to round-off growing at the exponent's rate.
     **simulate_kw
         The rest of the operating point, as :func:`rotorlab.simulate` takes it (``solver``,
         ``yaw_rate``, ``maneuver``, ``beta``, ``gamma``, ``maneuver_on_shaft``).
 
     Returns
     -------
-    LyapunovEstimate
-        ``exponent`` in 1/s; multiply by ``2 pi / speed`` for the exponent per revolution.
-    """
-    import importlib
+    LyapunovEstimate or list of LyapunovEstimate
+        ``exponent`` in 1/s; multiply by ``2 pi / speed`` for the exponent per revolution. A
+        list, one per row, when ``direction`` is 2-D.
 
-    simulate_at = importlib.import_module("rotorlab.simulate").simulate_at
-    State = importlib.import_module("rotorlab.response").State
-    resolve = importlib.import_module("rotorlab.operating_point").resolve
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> est = rl.rotor_lyapunov(rl.paper_rotor("table1"), 800.0, revolutions=30, discard=5, align=10)
+    >>> bool(est.exponent < 0)                       # a linear damped rotor: every exponent is negative
+    True
+    """
     point = resolve(rotor, speed, H=H, steps_per_rev=steps_per_rev, **simulate_kw)   # the point, built once
     if not point.maneuver.is_steady:
         raise ValueError("the Lyapunov estimate needs a steady maneuver (point.at(t) freezes a ramp)")
+    if estimator not in ESTIMATORS:
+        raise ValueError(f"estimator must be one of {ESTIMATORS}, got {estimator!r}")
     rotor, speed = point.rotor, point.speed
     if speed == 0.0:
         raise ValueError("speed must be > 0 rad/s to integrate in time (in (0, 2e4])")
+    revolutions = _checks.integer("revolutions", revolutions, minimum=1)
+    align = _checks.integer("align", align, minimum=0)
     record = [rotor.dofs.parts[0]]
     n = rotor.n_dof
-    e = np.ones(2 * n) if direction is None else _checks.finite_array("direction", direction, ndim=1)
-    if e.shape != (2 * n,) or not np.any(e):
-        raise ValueError(f"direction must be a non-zero vector of 2 n_dof = {2 * n} entries, got shape {e.shape}")
+    E = np.ones((1, 2 * n)) if direction is None else _checks.finite_array("direction", direction)
+    single = E.ndim == 1
+    E = E[None, :] if single else E
+    if E.ndim != 2 or E.shape[1] != 2 * n or not np.all(np.any(E, axis=1)):
+        raise ValueError(f"direction must be a non-zero vector of 2 n_dof = {2 * n} entries (or a 2-D array of "
+                         f"such rows), got shape {np.shape(direction)}")
+    single = single or direction is None
+    start = simulate_at(point, revolutions=max(discard, 1), discard=0, initial_state=initial_state,
+                        record=record).final_state
+    interval = 2 * math.pi / speed
+    if estimator == "compiled" and point.solver == "fast":
+        eom = equations_at(point)
+        nb = len(eom.contacts)
+        growth, (q, v, _, Y) = lyapunov_growth(
+            eom, start.q, start.v, start.cage_angles(nb), interval / point.steps_per_rev, point.steps_per_rev,
+            E, separation, align + revolutions, beta=point.beta, gamma=point.gamma)
+        for where, state in [("the reference", q)] + [(f"companion {i}", y[:n]) for i, y in enumerate(Y)]:
+            check_displacement(eom, state, f"in the Lyapunov run ({where})")
+        estimates = []
+        for g in growth[:, align:]:
+            running = np.cumsum(g) / (np.arange(1, g.size + 1) * interval)
+            estimates.append(LyapunovEstimate(float(running[-1]), running, interval))
+        return estimates[0] if single else estimates
 
     def run(st, revs):
         return simulate_at(point, revolutions=revs, discard=0, initial_state=st, record=record).final_state
@@ -426,13 +473,14 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
     def pack(st):    # the cage angle rides along as the last entry; the norm ignores it
         return np.concatenate([st.q, st.v / speed, np.atleast_1d(st.cage_angle)])
 
-    z0 = pack(run(initial_state, max(discard, 1)))
+    z0 = pack(start)
     n_cage = z0.size - 2 * n
 
     def advance(z, t_start, t_end):
         cage = z[2 * n:] if n_cage > 1 else float(z[2 * n])
         return pack(run(State(z[:n], z[n:2 * n] * speed, cage), 1))
 
-    direction = np.concatenate([e, np.zeros(n_cage)])
-    return largest_lyapunov(advance, z0, 2 * math.pi / speed, revolutions, separation=separation,
-                            transient_intervals=_checks.integer("align", align, minimum=0), norm=lambda d: float(np.linalg.norm(d[:2 * n])), direction=direction)
+    estimates = [largest_lyapunov(advance, z0, interval, revolutions, separation=separation,
+                                  transient_intervals=align, norm=lambda d: float(np.linalg.norm(d[:2 * n])),
+                                  direction=np.concatenate([e, np.zeros(n_cage)])) for e in E]
+    return estimates[0] if single else estimates

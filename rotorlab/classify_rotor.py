@@ -432,17 +432,18 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     else:
         align = _checks.integer("lyapunov_align", lyapunov_align, minimum=0)
         n2 = 2 * resp.rotor.n_dof
-        directions_ = (np.ones(n2), np.where(np.arange(n2) % 2 == 0, 1.0, -1.0))
+        # two starting directions, advanced with one shared reference trajectory
+        directions_ = np.stack([np.ones(n2), np.where(np.arange(n2) % 2 == 0, 1.0, -1.0)])
         point = getattr(resp, "operating_point", None)     # the run's every setting, nothing dropped
         if point is not None:
             point = point.at(float("inf"))                  # a ramp's final, steady maneuver
-            estimates = [rotor_lyapunov(point, revolutions=n_rev, discard=1, initial_state=resp.final_state,
-                                        align=align, direction=e) for e in directions_]
+            estimates = rotor_lyapunov(point, revolutions=n_rev, discard=1, initial_state=resp.final_state,
+                                       align=align, direction=directions_)
         else:                                               # a response-like object without a point
-            estimates = [rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, yaw_rate=resp.yaw_rate,
-                                        revolutions=n_rev, discard=1, steps_per_rev=resp.steps_per_rev,
-                                        initial_state=resp.final_state, solver=resp.solver, align=align,
-                                        direction=e) for e in directions_]
+            estimates = rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, yaw_rate=resp.yaw_rate,
+                                       revolutions=n_rev, discard=1, steps_per_rev=resp.steps_per_rev,
+                                       initial_state=resp.final_state, solver=resp.solver, align=align,
+                                       direction=directions_)
     estimates = [estimates] if isinstance(estimates, LyapunovEstimate) else list(estimates)
     per_rev = 2.0 * np.pi / resp.speed
     lam, err = (v * per_rev for v in combined_exponent(estimates))

@@ -419,3 +419,215 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
         if monitor is not None:
             monitor(q, step0)
     return NewmarkOutput(q, v, q_rec, v_rec, q_rev, v_rev, int(n_max), n_total / max(plan.n_steps, 1))
+
+
+# ------------------------------------------------------------------ the largest Lyapunov exponent, compiled
+@njit(cache=True)
+def _restart_acceleration(q, v, a, M_inv, K, C, f_start, shaft, ring, n_balls, stiffness, clearance, cos_b,
+                          sin_b):
+    """``a = M^-1 (f(0) + P F(D q) - C v - K q)``: the acceleration of a run started at ``(q, v)``
+    at the start of a revolution (unbalance phase 0, balls at ``cos_b, sin_b``), as
+    :func:`rotorlab.newmark.initial_acceleration` gives it."""
+    n = q.shape[0]
+    rhs = f_start.copy()
+    for k in range(n_balls.shape[0]):
+        fx, fy, kxx, kxy, kyy = contact_kernel_row(q[shaft[k, 0]] - q[ring[k, 0]], q[shaft[k, 1]] - q[ring[k, 1]],
+                                                   cos_b, sin_b, k, n_balls[k], stiffness[k], clearance[k])
+        rhs[shaft[k, 0]] += fx
+        rhs[shaft[k, 1]] += fy
+        rhs[ring[k, 0]] -= fx
+        rhs[ring[k, 1]] -= fy
+    for i in range(n):
+        acc = rhs[i]
+        for j in range(n):
+            acc -= K[i, j] * q[j] + C[i, j] * v[j]
+        rhs[i] = acc
+    for i in range(n):
+        acc = 0.0
+        for j in range(n):
+            acc += M_inv[i, j] * rhs[j]
+        a[i] = acc
+
+
+@njit(cache=True)
+def lyapunov_kernel(q, v, Y, growth, rev0, cage, separation, speed, M_inv, K, C, f_start, A, g, uc, us, W, Wuu,
+                    shaft, ring, n_balls, stiffness, clearance, cage_speed, cos_tab, sin_tab, dt, beta, gamma,
+                    steps_per_rev, newton_rtol, max_iter):
+    """Advance a reference state and its companions revolution by revolution, renormalising each
+    companion once per revolution (Benettin's two-trajectory method), in one compiled call.
+
+    Revolutions ``rev0 ... growth.shape[1] - 1`` are run. Over each, the reference ``(q, v)``
+    and every companion ``Y[i] = (q_i, v_i / speed)`` run one revolution of
+    :func:`newmark_kernel`, each restarted at the revolution's start as
+    :func:`rotorlab.simulate` would start it (acceleration from the equation of motion,
+    contact forces of the state as Newton's first guess, balls at the cage angle ``cage``);
+    then ``growth[i, r] = ln(d_i / separation)`` with ``d_i`` the Euclidean distance in
+    ``(q, v / speed)``, and ``Y[i]`` is pulled back to ``separation`` along the difference.
+    ``q, v, Y, cage`` are updated in place. This is the loop of
+    :func:`rotorlab.chaos.largest_lyapunov` over the advance of
+    :func:`rotorlab.chaos.rotor_lyapunov`'s reference estimator, with no Python work per
+    revolution.
+
+    Returns ``(status, revolution, trajectory, value)``: status 0 on success; 1 or 2 as
+    :func:`newmark_kernel` (Newton failed, state not finite; ``value`` is the residual) in
+    revolution ``revolution`` of trajectory ``trajectory`` (-1 the reference, ``i`` companion
+    ``i``); 3 if the distance of companion ``trajectory`` became zero or non-finite (``value``).
+    """
+    n = q.shape[0]
+    nb = n_balls.shape[0]
+    m = 2 * nb
+    n_dir = Y.shape[0]
+    n_revs = growth.shape[1]
+    max_balls = 1
+    for k in range(nb):
+        max_balls = max(max_balls, n_balls[k])
+    cos_b = np.empty((max(nb, 1), max_balls))
+    sin_b = np.empty((max(nb, 1), max_balls))
+    a = np.empty(n)
+    yq = np.empty(n)
+    yv = np.empty(n)
+    ya = np.empty(n)
+    F = np.zeros(m)
+    F_old = np.zeros(m)
+    F_old2 = np.zeros(m)
+    counters = np.zeros(2, dtype=np.int64)
+    no_dofs = np.zeros(0, dtype=np.int64)
+    no_rec = np.empty((0, 0))
+    revolution_time = steps_per_rev * dt
+    two_pi = 2.0 * math.pi
+    for r in range(rev0, n_revs):
+        _reset_balls(cos_b, sin_b, n_balls, cage, cage_speed, 0.0)
+        for t_ in range(n_dir + 1):
+            if t_ == 0:                      # the reference
+                for j in range(n):
+                    yq[j] = q[j]
+                    yv[j] = v[j]
+            else:                            # companion t_ - 1, unpacked
+                for j in range(n):
+                    yq[j] = Y[t_ - 1, j]
+                    yv[j] = Y[t_ - 1, n + j] * speed
+            _restart_acceleration(yq, yv, ya, M_inv, K, C, f_start, shaft, ring, n_balls, stiffness, clearance,
+                                  cos_b, sin_b)
+            counters[0] = steps_per_rev      # no continuous record: the first sample would fall after the run
+            counters[1] = 0
+            status, step, resid, nmax, ntot = newmark_kernel(
+                yq, yv, ya, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance, cage, cage_speed,
+                cos_tab, sin_tab, dt, beta, gamma, 0, steps_per_rev, steps_per_rev, no_dofs, steps_per_rev, 1,
+                1, no_rec, no_rec, no_rec, no_rec, newton_rtol, max_iter, F, F_old, F_old2, counters)
+            if status != 0:
+                return status, r, t_ - 1, resid
+            if t_ == 0:
+                for j in range(n):
+                    q[j] = yq[j]
+                    v[j] = yv[j]
+                    a[j] = ya[j]
+                continue
+            d2 = 0.0
+            for j in range(n):
+                dq = yq[j] - q[j]
+                dv = yv[j] / speed - v[j] / speed
+                d2 += dq * dq + dv * dv
+            d = math.sqrt(d2)
+            if not (d > 0.0 and d <= 1e300):
+                return 3, r, t_ - 1, d
+            growth[t_ - 1, r] = math.log(d / separation)
+            s = separation / d
+            for j in range(n):
+                Y[t_ - 1, j] = q[j] + (yq[j] - q[j]) * s
+                Y[t_ - 1, n + j] = v[j] / speed + (yv[j] / speed - v[j] / speed) * s
+        for k in range(nb):
+            cage[k] = np.fmod(cage[k] + cage_speed[k] * revolution_time, two_pi)
+    return 0, n_revs, -1, 0.0
+
+
+def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, directions, separation: float,
+                    n_revolutions: int, beta: float = 0.25, gamma: float = 0.5, chunk_revolutions: int = None):
+    """Log growth ``ln(d_r / separation)`` of each revolution ``r`` for companions started along
+    ``directions``, all advanced with one reference in :func:`lyapunov_kernel`.
+
+    Parameters
+    ----------
+    eom : EquationsOfMotion
+        At a speed ``> 0`` with ``eom.speed * dt * steps_per_rev = 2 pi``.
+    q0, v0, cage_angles
+        The reference state at the start of a revolution (``t = 0``: the unbalance at its phase).
+    directions : ndarray, shape (k, 2 n)
+        Initial separations in ``(q, v / speed)``; each companion starts ``separation`` away along one.
+    separation : float
+        Distance after each renormalisation, in ``(q, v / speed)``, m.
+    n_revolutions : int
+        Revolutions run (renormalised once each).
+    chunk_revolutions : int, optional
+        Revolutions per kernel call (default: about :data:`CHUNK_STEPS` steps of all trajectories), so
+        that Ctrl-C acts between calls; the result does not depend on it (bitwise).
+
+    Returns
+    -------
+    growth : ndarray, shape (k, n_revolutions)
+    final : tuple
+        ``(q, v, cage)`` of the reference after the last revolution, and the companions' packed states.
+
+    Raises
+    ------
+    ConvergenceError
+        When Newton fails or a state stops being finite (which trajectory, revolution and time).
+    ValueError
+        When a companion's distance becomes zero or non-finite (change ``separation``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotorlab.newmark import oscillator_equations
+    >>> eom = oscillator_equations(mass=1.0, damping=0.2, stiffness=1.0, frequency=1.0)  # zeta 0.1
+    >>> g, _ = lyapunov_growth(eom, np.array([1.0]), np.array([0.0]), 0.0, 2 * np.pi / 64, 64,
+    ...                        np.array([[1.0, 0.0]]), 1e-6, 40)
+    >>> bool(abs(g[0, 20:].mean() / (2 * np.pi) + 0.1) < 2e-3)          # the exponent -zeta omega_n
+    True
+    """
+    beta, gamma = check_newmark_parameters(beta, gamma)
+    spr = int(steps_per_rev)
+    p = prepare(eom, dt, beta, gamma, spr)
+    n, nb = eom.n_dof, len(eom.contacts)
+    E = np.array(directions, dtype=float, ndmin=2)
+    if E.ndim != 2 or E.shape[1] != 2 * n:
+        raise ValueError(f"directions must have shape (k, 2 n_dof = {2 * n}), got {E.shape}")
+    norms = np.linalg.norm(E, axis=1)
+    if not np.all(np.isfinite(norms)) or np.any(norms == 0.0):
+        raise ValueError("directions must be finite and non-zero")
+    n_revolutions = _checks.integer("n_revolutions", n_revolutions, minimum=1)
+    separation = _checks.positive("separation", separation)
+    speed = float(eom.speed)
+    q = np.array(q0, dtype=float)
+    v = np.array(v0, dtype=float)
+    Y = np.concatenate([q, v / speed])[None, :] + E * (separation / norms)[:, None]
+    cage = np.broadcast_to(np.asarray(cage_angles, dtype=float), (nb,)).copy()
+    growth = np.zeros((E.shape[0], n_revolutions))
+    if chunk_revolutions is None:
+        chunk_revolutions = max(1, CHUNK_STEPS // (spr * (E.shape[0] + 1)))
+    chunk = _checks.integer("chunk_revolutions", chunk_revolutions, minimum=1)
+    extra = dict(M_inv=np.linalg.inv(eom.M), K=np.ascontiguousarray(eom.K), C=np.ascontiguousarray(eom.C),
+                 f_start=np.asarray(eom.external_force(0.0), dtype=float))
+    kernel_p = {k: p[k] for k in ("A", "g", "uc", "us", "W", "Wuu", "shaft", "ring", "n_balls", "stiffness",
+                                  "clearance", "cage_speed", "cos_tab", "sin_tab")}
+    r0 = 0
+    while r0 < n_revolutions:
+        r1 = min(r0 + chunk, n_revolutions)
+        part = np.zeros((E.shape[0], r1 - r0))
+        status, rev, which, value = lyapunov_kernel(
+            q=q, v=v, Y=Y, growth=part, rev0=0, cage=cage, separation=separation, speed=speed, **extra, **kernel_p,
+            dt=float(dt), beta=float(beta), gamma=float(gamma), steps_per_rev=spr, newton_rtol=NEWTON_RTOL,
+            max_iter=NEWTON_MAX_ITER)
+        rev += r0
+        who = "the reference trajectory" if which < 0 else f"companion {which}"
+        if status == 1:
+            raise ConvergenceError(f"Lyapunov run, {who}, revolution {rev + 1} (t = {rev * spr * dt:.9g} s from "
+                                   f"its start): Newton did not converge in {NEWTON_MAX_ITER} iterations, "
+                                   f"residual {value:.3g} m")
+        if status == 2:
+            raise ConvergenceError(f"Lyapunov run, {who}, revolution {rev + 1}: the state is no longer finite")
+        if status == 3:
+            raise ValueError(f"the trajectories became {'identical' if value == 0.0 else 'non-finite'} after "
+                             f"{rev + 1} intervals; change separation (now {separation:g})")
+        growth[:, r0:r1] = part
+        r0 = r1
+    return growth, (q, v, cage, Y)

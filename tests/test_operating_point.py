@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import rotorlab as rl
+import rotorlab.chaos as chaos
 import rotorlab.classify_rotor as classify_rotor
 from rotorlab import _checks
 from rotorlab.cache import Cache
@@ -43,13 +44,23 @@ def test_a_reclassified_response_reruns_its_lyapunov_estimate_at_exactly_its_poi
 
     monkeypatch.setattr(classify_rotor, "rotor_lyapunov", spy)
     monkeypatch.setattr(simulate_module, "simulate_at", spy_run)
+    monkeypatch.setattr(chaos, "simulate_at", spy_run)          # the run to the start of the estimate
+    assembled = []
+
+    def spy_equations(p):
+        assembled.append(p)
+        return original_equations(p)
+
+    original_equations = chaos.equations_at
+    monkeypatch.setattr(chaos, "equations_at", spy_equations)  # the compiled loop's equations
     m = rl.classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=10)
     assert received, f"the verdict ({m.kind}) did not ask for the exponent"
     for args, kw in received:
         assert args == (resp.operating_point,)          # the point itself, nothing loose beside it
         assert not set(kw) & {"speed", "H", "yaw_rate", "maneuver", "steps_per_rev", "solver", "beta",
                               "gamma", "maneuver_on_shaft"}
-    assert ran and all(p is resp.operating_point for p in ran)   # every one-revolution run at that point
+    assert ran and all(p is resp.operating_point for p in ran)   # every run at that point
+    assert assembled and all(p is resp.operating_point for p in assembled)
     assert m.lyapunov is not None
 
 
