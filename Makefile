@@ -29,7 +29,7 @@ setup: $(STAMP)
 
 ## make test: the unit tests and nbval on every notebook of the book
 test: $(STAMP)
-	MPLBACKEND=Agg $(PY) -m pytest tests book --nbval-lax -p no:cacheprovider
+	MPLBACKEND=Agg $(PY) -m pytest tests book --nbval-lax -p no:cacheprovider --durations=40
 
 ## make book: build the HTML book into _build/html, failing on any warning
 book: $(STAMP)

@@ -318,7 +318,8 @@ def lyapunov_verdict(exponent: float, error: float, sigmas=LYAPUNOV_SIGMAS) -> s
 def classify_response(resp, part: str, directions=("x", "y"), scale: float = None, rtol: float = 1e-3,
                       velocities: bool = True, vc: bool = True, max_vc_period: int = 2,
                       vc_tolerance: float = 0.05, lyapunov: bool = False, lyapunov_revolutions: int = 100,
-                      lyapunov_align: int = LYAPUNOV_ALIGN, lyapunov_sigmas=LYAPUNOV_SIGMAS, **kw) -> MotionClass:
+                      lyapunov_align: int = LYAPUNOV_ALIGN, lyapunov_sigmas=LYAPUNOV_SIGMAS, *,
+                      settling_only: bool = False, **kw) -> MotionClass:
     """Classify the motion of one part of a rotor response, VC quasi-periodicity included.
 
     The samples decide first (:func:`classify_strobe`): periodic motion and a VC torus
@@ -389,6 +390,11 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
     lyapunov_sigmas : (float, float)
         ``(z, c)`` of :func:`lyapunov_verdict`: the band of zero and the margin, in
         standard errors (default :data:`LYAPUNOV_SIGMAS`).
+    settling_only : bool
+        Only the question "is it still settling?" is asked (a sweep that will run a transient
+        value on): when the samples and the spectrum already mark the motion ``transient``,
+        return that verdict without the Lyapunov exponent, which cannot clear the mark (every
+        reading below keeps it). Default False: the full verdict.
     **kw
         Passed to :func:`rotorlab.classify.classify_motion`.
 
@@ -427,6 +433,8 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
                            reason=f"{line}: a damped free mode, still dying out ({motion.kind} by the samples)")
         return motion
     n_rev = _checks.integer("lyapunov_revolutions", lyapunov_revolutions, minimum=10)
+    if _checks.flag("settling_only", settling_only) and motion.transient:
+        return replace(motion, reason=f"{motion.reason}; {line}; still settling (exponent not computed)")
     if callable(lyapunov):
         estimates = lyapunov(resp)
     else:

@@ -211,13 +211,16 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
     return equilibrium_at(point, cage_angle)
 
 
-def equilibrium_at(point, cage_angle: float = 0.0) -> Equilibrium:
-    """:func:`static_equilibrium` of an :class:`rotorlab.OperatingPoint` (steady maneuver), cage at ``cage_angle``."""
+def equilibrium_at(point, cage_angle: float = 0.0, *, equations=None) -> Equilibrium:
+    """:func:`static_equilibrium` of an :class:`rotorlab.OperatingPoint` (steady maneuver), cage at ``cage_angle``.
+
+    ``equations``, if given, is ``equations_at(point)`` already assembled by the caller (a run
+    assembles its equations once)."""
     cage_angle = _checks.finite("cage_angle", cage_angle)
     if not point.maneuver.is_steady:
         raise ValueError("maneuver must be steady for a static equilibrium (ramp_time == 0); "
                          "use maneuver.frozen(t)")
-    eom = equations_at(point)
+    eom = equations_at(point) if equations is None else equations
     K, f = eom.K, eom.f_static
     force_scale = max(np.max(np.abs(f)), 1.0)
     if not eom.contacts:

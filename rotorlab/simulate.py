@@ -157,7 +157,7 @@ def simulate_at(point, revolutions: int = 300, discard: int = 200, initial_state
     eom = equations_at(point)
     nb = len(eom.contacts)
     if initial_state is None:
-        initial_state = equilibrium_at(point).state
+        initial_state = equilibrium_at(point, equations=eom).state      # the equations assembled once
     if not isinstance(initial_state, State):
         raise ValueError("initial_state must be a rotorlab State or None, "
                          f"got {type(initial_state).__name__}")

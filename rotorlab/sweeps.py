@@ -107,7 +107,8 @@ def run_chunk(simulate, points, parameter, values, settings) -> tuple:
     within ``settings["max_extension"]``; the kept record and verdict are the last
     ones, with ``extension`` set to the extra revolutions run.
 
-    Returns ``(arrays, motions)``: the arrays to cache, and per part a list of
+    Returns ``(arrays, motions)``: the arrays to cache (with ``compute_seconds``, the wall time of
+    each value's runs and verdicts, extensions included), and per part a list of
     :meth:`MotionClass.to_dict` results.
     """
     parts, directions = settings["parts"], settings["directions"]
@@ -117,16 +118,24 @@ def run_chunk(simulate, points, parameter, values, settings) -> tuple:
     lists, motions, state = {}, {p: [] for p in parts}, None
     cap = settings.get("max_extension", 0)
     run = dict(revolutions=settings["revolutions"], discard=settings["discard"], record=list(parts))
+    seconds = []
     for v, point in zip(values, points):
+        tic = time.perf_counter()
         try:
             resp = simulate(point, initial_state=state, **run)
-            verdicts = {p: classify_response(resp, p, directions, lyapunov=settings["lyapunov"]) for p in parts}
             extension = 0
+
+            def verdicts_of(resp):
+                # while another extension may follow, a verdict already marked transient skips the exponent
+                more = extension + settings["revolutions"] <= cap
+                return {p: replace(classify_response(resp, p, directions, lyapunov=settings["lyapunov"],
+                                                     settling_only=more), extension=extension) for p in parts}
+
+            verdicts = verdicts_of(resp)
             while any(m.transient for m in verdicts.values()) and extension + settings["revolutions"] <= cap:
                 resp = simulate(point, initial_state=resp.final_state, **run)
                 extension += settings["revolutions"]
-                verdicts = {p: replace(classify_response(resp, p, directions, lyapunov=settings["lyapunov"]),
-                                       extension=extension) for p in parts}
+                verdicts = verdicts_of(resp)
         except (ConvergenceError, ValueError) as exc:     # say which value of the sweep failed
             raise type(exc)(f"at {parameter} = {v!r} of the sweep: {exc}") from None
         state = resp.final_state
@@ -137,7 +146,9 @@ def run_chunk(simulate, points, parameter, values, settings) -> tuple:
                 lists.setdefault(_key(part, d, "spectrum"), []).append(np.interp(orders, s.order, s.amplitude))
             lists.setdefault(_key(part, what="radius"), []).append(orbit_radius(resp, part, directions))
             motions[part].append(verdicts[part].to_dict())
+        seconds.append(time.perf_counter() - tic)
     arrays.update({k: np.array(v) for k, v in lists.items()})
+    arrays["compute_seconds"] = np.array(seconds)
     arrays["orders"] = orders
     return arrays, motions
 
@@ -222,6 +233,8 @@ def _valid_hit(hit, job, settings) -> bool:
     n = len(job["values"])
     try:
         if not np.array_equal(arrays["values"], np.asarray(job["values"], dtype=float)) or "orders" not in arrays:
+            return False
+        if np.shape(arrays["compute_seconds"]) != (n,):
             return False
         for part in settings["parts"]:
             if len(motions[part]) != n or len(arrays[_key(part, what="radius")]) != n:
@@ -423,6 +436,9 @@ class Bifurcation:
         Every setting of the sweep.
     wall_time : float
         Seconds for the whole call (cached chunks included).
+    compute_seconds : ndarray, shape (n,)
+        Wall time of each value's runs and verdicts when it was computed (on one core, read
+        back from the cache on a later call): the cold cost of the sweep, whatever the cache held.
     n_computed, n_chunks : int
         Chunks computed in this call, and in all.
     down : Bifurcation or None
@@ -441,6 +457,7 @@ class Bifurcation:
     sweep: str
     settings: dict
     wall_time: float = 0.0
+    compute_seconds: np.ndarray = None
     n_computed: int = 0
     n_chunks: int = 0
     down: "Bifurcation" = field(default=None, repr=False)
@@ -461,7 +478,7 @@ class Bifurcation:
                    {p: [motions[p][i] for i in order] for p in parts}, chunks[0][0]["orders"],
                    {p: {d: stack(_key(p, d, "spectrum")) for d in directions} for p in parts},
                    {p: stack(_key(p, what="radius")) for p in parts}, way, dict(settings), wall,
-                   n_computed, n_chunks)
+                   stack("compute_seconds"), n_computed, n_chunks)
 
     @property
     def parts(self) -> list:

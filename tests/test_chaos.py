@@ -157,3 +157,68 @@ def test_rotor_lyapunov_direction_is_checked_before_any_run():
         rl.rotor_lyapunov(rotor, 800.0, revolutions=10, direction=[1.0, 2.0])
     with pytest.raises(ValueError, match="direction"):
         rl.rotor_lyapunov(rotor, 800.0, revolutions=10, direction=np.zeros(2 * rotor.n_dof))
+
+
+# ------------------------------------------------ the compiled estimate against the readable reference
+#: (rotor clearance m, speed rad/s): the chaotic point of the issue (Table 3's 0.05 mm, 1500 rad/s) and the
+#: three speeds of the classifier issue that lock (5 um, H = 0).
+LYAPUNOV_POINTS = [(5e-5, 1500.0), (5e-6, 2200.0), (5e-6, 2350.0), (5e-6, 2450.0)]
+
+
+@functools.lru_cache(maxsize=None)
+def _settled(clearance, speed):
+    return rl.simulate(rl.paper_rotor("table3", clearance=clearance), speed, revolutions=300, discard=200)
+
+
+@pytest.mark.parametrize("clearance, speed", LYAPUNOV_POINTS)
+def test_compiled_lyapunov_agrees_with_the_reference_estimator(clearance, speed):
+    """The compiled loop (one kernel call, no Python per revolution) and the readable estimator
+    (largest_lyapunov over one simulate call per revolution) restart each revolution alike: their
+    exponents agree far inside the stated uncertainty, for both starting directions."""
+    resp = _settled(clearance, speed)
+    n2 = 2 * resp.rotor.n_dof
+    directions = np.stack([np.ones(n2), np.where(np.arange(n2) % 2 == 0, 1.0, -1.0)])
+    kw = dict(revolutions=100, discard=1, initial_state=resp.final_state, align=20, direction=directions)
+    fast = rl.rotor_lyapunov(resp.operating_point, estimator="compiled", **kw)
+    slow = rl.rotor_lyapunov(resp.operating_point, estimator="reference", **kw)
+    for f, s in zip(fast, slow):
+        assert abs(f.exponent - s.exponent) <= 0.01 * s.uncertainty()
+        assert f.uncertainty() == pytest.approx(s.uncertainty(), rel=0.02)
+    per_rev = TWO_PI / speed
+    lam = np.mean([f.exponent for f in fast]) * per_rev
+    if speed == 1500.0:
+        assert lam > 0.05                       # chaotic: clearly positive per revolution
+    else:
+        assert lam < 0.0                        # locked: the largest exponent is negative
+
+
+def test_compiled_lyapunov_of_a_damped_oscillator_is_minus_zeta_omega():
+    """Closed form: every perturbation of m x'' + c x' + k x = 0 decays as exp(-zeta omega_n t)."""
+    from rotorlab.newmark import oscillator_equations
+    from rotorlab.newmark_fast import lyapunov_growth
+
+    zeta, omega_n = 0.05, 1.0
+    eom = oscillator_equations(mass=1.0, damping=2 * zeta * omega_n, stiffness=omega_n ** 2, frequency=1.0)
+    growth, _ = lyapunov_growth(eom, np.array([1.0]), np.array([0.0]), 0.0, TWO_PI / 128, 128,
+                                np.array([[1.0, 0.0], [0.0, 1.0]]), 1e-7, 200)
+    for g in growth:
+        assert np.mean(g[20:]) / TWO_PI == pytest.approx(-zeta * omega_n, rel=2e-3)
+
+
+def test_compiled_lyapunov_does_not_depend_on_its_chunks():
+    """Ctrl-C acts between kernel calls; where the run is cut changes nothing (bitwise)."""
+    from rotorlab.loads import equations_at
+    from rotorlab.newmark_fast import lyapunov_growth
+
+    resp = _settled(5e-6, 2200.0)
+    eom, st = equations_at(resp.operating_point), resp.final_state
+    args = (eom, st.q, st.v, st.cage_angles(len(eom.contacts)), TWO_PI / 2200.0 / 256, 256,
+            np.ones((1, 2 * eom.n_dof)), 1e-9, 12)
+    whole, _ = lyapunov_growth(*args)
+    cut, _ = lyapunov_growth(*args, chunk_revolutions=5)
+    assert np.array_equal(whole, cut)
+
+
+def test_rotor_lyapunov_names_an_unknown_estimator():
+    with pytest.raises(ValueError, match="estimator"):
+        rl.rotor_lyapunov(rl.paper_rotor("table1"), 800.0, revolutions=10, estimator="magic")

@@ -297,6 +297,9 @@ def test_monitor_sees_every_chunk_and_can_stop_the_run():
 
 
 def test_ctrl_c_stops_a_long_run_between_chunks(monkeypatch):
+    """A SIGINT that arrives while the compiled kernel runs a chunk takes effect when the chunk
+    returns, long before the end. The signal is sent during the third chunk (not after a delay:
+    how long a chunk takes depends on the machine, and no test may depend on a time)."""
     from rotorlab import newmark_fast as nf
 
     chunks = []
@@ -304,18 +307,17 @@ def test_ctrl_c_stops_a_long_run_between_chunks(monkeypatch):
 
     def counted(**kw):                                # newmark_fast calls the kernel by name only
         chunks.append(kw["step0"])                    # step0 of each chunk
+        if armed and len(chunks) == 3:
+            os.kill(os.getpid(), signal.SIGINT)       # Ctrl-C while the kernel is about to run
         return real(**kw)
+    armed = False
     monkeypatch.setattr(nf, "newmark_kernel", counted)
     sim(revolutions=3, discard=0)                     # compiled and warm
     chunks.clear()
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            sim(revolutions=40000, discard=39990)     # 157 chunks of 256 revolutions
-    finally:
-        timer.cancel()
-    assert 1 <= len(chunks) < 157                     # stopped between chunks, long before the end
+    armed = True
+    with pytest.raises(KeyboardInterrupt):
+        sim(revolutions=40000, discard=39990)         # 157 chunks of 256 revolutions
+    assert 3 <= len(chunks) <= 4                      # stopped at the first return to Python after the signal
 
 
 def test_n_jobs_is_capped_at_chunks_and_cores():
