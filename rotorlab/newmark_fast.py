@@ -46,6 +46,14 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
    call than by position, measured on 2026-12-16). A cut costs about 11 us
    (0.013 % of a chunk) and Ctrl-C then acts within 0.05-0.07 s instead of at the
    end of the run (``benchmarks/newmark.py``).
+7. **The Lyapunov exponent in the same loop.** :func:`lyapunov_kernel` advances a reference
+   state and its companions one revolution at a time with :func:`newmark_kernel`, restarting
+   each revolution as a new run would start (:func:`_restart_acceleration`), and renormalises
+   the companions in place: the two-trajectory estimate of :func:`rotorlab.chaos.largest_lyapunov`
+   with no Python work per revolution. Before, each revolution was one :func:`rotorlab.simulate`
+   call (equations, step matrix and record set up again: 10-15 times the revolution's own steps);
+   that readable estimator stays as ``rotor_lyapunov(..., estimator="reference")``, and the tests
+   check that both give the same exponent (``benchmarks/book_build.py`` times them).
 
 Examples
 --------

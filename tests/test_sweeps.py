@@ -325,3 +325,26 @@ def test_max_extension_is_checked_and_counts_are_reported():
     table = bif.regions()
     assert (table.values, table.extended, table.unsettled) == (2, 0, 0)
     assert "0 of 2 values had not settled" in table.to_markdown()
+
+
+def test_skipping_the_exponent_of_a_value_that_runs_on_changes_no_verdict(monkeypatch):
+    """While another extension may follow, a value already marked transient is run on without its
+    Lyapunov exponent (classify_response(settling_only=True)); the sweep's verdicts, extensions and
+    records must be those of the sweep that computes every exponent. 1325 rad/s at 5 um runs on to
+    the cap (Study 1's table)."""
+    import rotorlab.classify_rotor as classify_rotor
+    import rotorlab.sweeps as sweeps_module
+
+    rotor = rl.paper_rotor("table3", clearance=5e-6)
+    args = dict(revolutions=300, discard=200, lyapunov=True, cache=False, n_jobs=1, progress=False)
+    fast = rl.bifurcation(rotor, "speed", [1300.0, 1325.0], **args)
+    real = classify_rotor.classify_response
+
+    def always_full(*a, settling_only=False, **kw):
+        return real(*a, **kw)
+
+    monkeypatch.setattr(sweeps_module, "classify_response", always_full)
+    full = rl.bifurcation(rotor, "speed", [1300.0, 1325.0], **args)
+    assert [m.to_dict() for m in fast.motions["disc1"]] == [m.to_dict() for m in full.motions["disc1"]]
+    assert np.array_equal(fast.points["disc1"]["x"], full.points["disc1"]["x"])
+    assert max(m.extension for m in fast.motions["disc1"]) > 0          # a value did run on
