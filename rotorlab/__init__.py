@@ -32,7 +32,8 @@ from .loads import (EquationsOfMotion, equations_of_motion, flight_speed, maneuv
 from .maneuvers import (DEFAULT_YAW_RATE, Maneuver, ManeuverTerms, entering_turn, level_turn, load_case,
                         maneuver_terms, pull_up, roll)
 from .response import State, TimeResponse
-from .equilibrium import ConvergenceError, Equilibrium, static_equilibrium
+from ._errors import ConvergenceError
+from .equilibrium import Equilibrium, static_equilibrium
 from .simulate import min_steps_per_rev, simulate
 from .operating_point import OperatingPoint
 

@@ -196,3 +196,18 @@ def rotor(name: str, value, needs=("dofs", "n_dof")):
         raise ValueError(f"{name} must be a rotorlab Rotor (e.g. rotorlab.paper_rotor('table3')), "
                          f"got {type(value).__name__}")
     return value
+
+
+def check_newmark_parameters(beta, gamma):
+    """Validate the Newmark parameters: ``beta`` in (0, 1/2], ``gamma`` in [1/2, 1].
+
+    Returns ``(beta, gamma)`` as floats.
+
+    Examples
+    --------
+    >>> check_newmark_parameters(0.25, 0.5)
+    (0.25, 0.5)
+    """
+    beta = in_range("beta", beta, 0.0, 0.5, low_open=True)
+    gamma = in_range("gamma", gamma, 0.5, 1.0)
+    return beta, gamma

@@ -37,6 +37,7 @@ from scipy import linalg
 from . import _checks
 from .bearing import BallBearing
 from .elements import BearingRing, Disc, LinearBearing, ShaftElement
+from . import loads
 
 NODE_DIRECTIONS = ("x", "y", "theta_x", "theta_y")
 RING_DIRECTIONS = ("x", "y")
@@ -463,6 +464,21 @@ class Rotor:
     def damping_matrix(self, speed: float) -> np.ndarray:
         """``C - Omega G``: the velocity matrix of the linear rotor at spin speed ``speed`` (rad/s)."""
         return self.C - speed * self.G
+
+    # ---------------------------------------------------------- the model contract
+    def equations_at(self, point):
+        """The equations of motion at an :class:`rotorlab.OperatingPoint` (:func:`rotorlab.loads.equations_at`);
+        part of the solvers' contract, :class:`rotorlab.model.Model`."""
+        return loads.equations_at(point)
+
+    def check_displacement(self, eom, q, when: str = "") -> None:
+        """The race-gap check (:func:`rotorlab.loads.check_displacement`); part of :class:`rotorlab.model.Model`."""
+        loads.check_displacement(eom, q, when)
+
+    def rest_state(self, point, cage_angle: float = 0.0):
+        """``None``: a run starts from the solvers' static equilibrium (:func:`rotorlab.equilibrium.equilibrium_at`,
+        a homotopy on the ball bearings); part of :class:`rotorlab.model.Model`."""
+        return None
 
     def gravity_vector(self) -> np.ndarray:
         """Gravity load: ``-m g`` on the ``y`` DOFs of the discs and rings (and shaft, if enabled)."""

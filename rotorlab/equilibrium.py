@@ -29,12 +29,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks
-from .loads import equations_at
+from ._errors import ConvergenceError
+from .loads import check_displacement, displacement_limit, driving_load  # noqa: F401 (re-exported)
+from .operating_point import resolve
 from .response import State
-
-
-class ConvergenceError(RuntimeError):
-    """A Newton iteration (static or in a time step) did not converge; the message says where."""
 
 
 @dataclass(frozen=True)
@@ -110,58 +108,6 @@ def _newton(residual, tangent, q, force_scale, length_scale, max_iter=100):
     return q, max_iter, norm
 
 
-def driving_load(eom) -> str:
-    """Which input drives the largest load of ``eom``, in words that name it.
-
-    Compares the gravity load, the maneuver load (``H``) and the unbalance
-    (``m e Omega^2``: ``eccentricity`` and ``speed``) by their largest force.
-    """
-    gravity = eom.rotor.gravity_vector()
-    loads = {
-        f"gravity = {eom.rotor.gravity:g} m/s^2": np.max(np.abs(gravity), initial=0.0),
-        f"the maneuver load (H = {eom.H:g}, yaw_rate = {eom.yaw_rate:g} rad/s)":
-            np.max(np.abs(eom.f_static - gravity), initial=0.0),
-        "the unbalance m e Omega^2 (eccentricity = "
-        + ", ".join(f"{d.eccentricity:g}" for d in eom.rotor.discs) + f" m, speed = {eom.speed:g} rad/s)":
-            np.max(np.hypot(eom.unbalance_cos, eom.unbalance_sin), initial=0.0),
-    }
-    return max(loads, key=loads.get)
-
-
-def displacement_limit(rotor) -> float:
-    """Largest displacement the model describes, m: the widest race gap of the ball bearings
-    (``outer_race_radius - inner_race_radius``), or the shaft's largest outer radius if there are none."""
-    gaps = [b.outer_race_radius - b.inner_race_radius for b in rotor.ball_bearings]
-    return max(gaps) if gaps else max(e.outer_radius for e in rotor.elements)
-
-
-def check_displacement(eom, q, when: str = ""):
-    """Raise if a translation in ``q`` exceeds :func:`displacement_limit`, naming the driving load.
-
-    Beyond the race gap the shaft would pass through the balls (and a shaft bent by more
-    than its radius is outside the beam model): a result there is not a result. Checked
-    for the translations of every shaft node and ring, and for each ball bearing's
-    shaft-minus-ring displacement.
-    """
-    rotor = eom.rotor
-    limit = displacement_limit(rotor)
-    moves = {}
-    for part in [f"node{i}" for i in range(1, rotor.n_nodes + 1)] + [r.name for r in rotor.rings]:
-        ix, iy = rotor.dofs.index(part, "x"), rotor.dofs.index(part, "y")
-        moves[part] = float(np.hypot(q[ix], q[iy]))
-    for b in rotor.ball_bearings:
-        d = rotor.dofs
-        moves[f"{b.name} (shaft minus ring)"] = float(np.hypot(
-            q[d.index(b.name, "x")] - q[d.index(b.ring, "x")], q[d.index(b.name, "y")] - q[d.index(b.ring, "y")]))
-    part = max(moves, key=moves.get)
-    if not moves[part] <= limit:
-        what = "the race gap (outer_race_radius - inner_race_radius)" if rotor.ball_bearings else \
-            "the shaft's outer radius"
-        raise ValueError(
-            f"{part} moved {moves[part]:.3g} m{(' ' + when) if when else ''}, beyond {what} of {limit:.3g} m: "
-            f"the model does not hold there. The largest load is {driving_load(eom)}: reduce it.")
-
-
 def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: float = None,
                        cage_angle: float = 0.0, maneuver_on_shaft: bool = False, maneuver=None) -> Equilibrium:
     """Static equilibrium of the rotor under gravity and the maneuver load.
@@ -205,7 +151,6 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
     >>> bool(np.array_equal(rl.static_equilibrium(op).q, rl.static_equilibrium(op.rotor, 1.0, 1000.0).q))
     True
     """
-    from .operating_point import resolve
     point = resolve(rotor, speed, speed_default=0.0, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
                     maneuver_on_shaft=maneuver_on_shaft)
     return equilibrium_at(point, cage_angle)
@@ -217,7 +162,7 @@ def equilibrium_at(point, cage_angle: float = 0.0) -> Equilibrium:
     if not point.maneuver.is_steady:
         raise ValueError("maneuver must be steady for a static equilibrium (ramp_time == 0); "
                          "use maneuver.frozen(t)")
-    eom = equations_at(point)
+    eom = point.rotor.equations_at(point)
     K, f = eom.K, eom.f_static
     force_scale = max(np.max(np.abs(f)), 1.0)
     if not eom.contacts:
@@ -249,12 +194,29 @@ def equilibrium_at(point, cage_angle: float = 0.0) -> Equilibrium:
         q, it, norm = _newton(residual, tangent, q, force_scale, length_scale)
         total += it
     if np.all(np.isfinite(q)):
-        check_displacement(eom, q, "in static equilibrium")
+        point.rotor.check_displacement(eom, q, "in static equilibrium")
     if not (np.all(np.isfinite(q)) and norm <= 1e-7 * force_scale):
         raise ConvergenceError(
             f"static equilibrium not found (H={eom.H:g}, speed={eom.speed:g} rad/s): largest "
             f"residual force {norm:.3g} N after {total} Newton iterations")
     return _result(eom, q, cage_angle, total, float(norm))
+
+
+def start_state(point, cage_angle: float = 0.0) -> State:
+    """Where a run at ``point`` starts when no state is given: the model's own rest state
+    (:meth:`rotorlab.model.Model.rest_state`), else :func:`equilibrium_at` the point (its maneuver at
+    ``t = 0``) as a state at rest.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> from rotorlab.jeffcott import paper_jeffcott
+    >>> j = paper_jeffcott()
+    >>> bool(np.array_equal(start_state(rl.OperatingPoint(j, 800.0)).q, j.static_state().q))
+    True
+    """
+    own = point.rotor.rest_state(point, cage_angle)
+    return own if own is not None else equilibrium_at(point.at(0.0), cage_angle).state
 
 
 def _result(eom, q, cage_angle, iterations, residual):

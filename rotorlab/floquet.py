@@ -60,9 +60,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from . import _checks
-from .equilibrium import ConvergenceError
+from ._errors import ConvergenceError
 from .loads import EquationsOfMotion
-from .newmark import RecordPlan, check_newmark_parameters, newmark_reference
+from ._checks import check_newmark_parameters
+from .newmark import RecordPlan, newmark_reference
 from .newmark_fast import newmark_fast
 
 #: A multiplier counts as on the unit circle within this distance (for naming only).

@@ -17,11 +17,13 @@ mass ``e`` off the shaft axis. Three steps, all as :class:`JeffcottRotor`:
 3. **varying compliance** (``cage="running"``, the default): the balls roll at the
    cage speed and the stiffness of the bearing pulses at ``N_b omega_cage``.
 
-Each step gives a :class:`rotorlab.loads.EquationsOfMotion` (:meth:`JeffcottRotor.equations`),
-which the same Newmark solvers integrate as the paper's rotor (:mod:`rotorlab.newmark`,
-:mod:`rotorlab.newmark_fast`); :meth:`JeffcottRotor.simulate` wraps the result in a
-:class:`rotorlab.TimeResponse`, so that the same instruments (spectrum, orbit,
-Poincare section, classification) read it. :func:`paper_jeffcott` builds the
+Each step gives a :class:`rotorlab.loads.EquationsOfMotion` (:meth:`JeffcottRotor.equations`).
+A :class:`JeffcottRotor` fills the solvers' contract (:class:`rotorlab.model.Model`: its DOF
+map, :meth:`JeffcottRotor.equations_at` an operating point, :meth:`JeffcottRotor.check_displacement`),
+so the same runner integrates it as the paper's rotor: ``rl.simulate(rotor, speed, ...)``
+returns a :class:`rotorlab.TimeResponse`, which the same instruments (spectrum, orbit,
+Poincare section, classification) read. Its points default to
+:attr:`JeffcottRotor.default_steps_per_rev` (128) steps per revolution. :func:`paper_jeffcott` builds the
 Jeffcott rotor that stands in for the paper's 28-DOF rotor (the bridge).
 
 Examples
@@ -42,16 +44,15 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from . import _checks
+from ._errors import ConvergenceError
 from .bearing import BallBearing
-from .equilibrium import ConvergenceError
 from .loads import BearingContact, EquationsOfMotion
-from .newmark import RecordPlan, check_newmark_parameters, newmark_reference
-from .newmark_fast import newmark_fast
-from .response import State, TimeResponse
-from .operating_point import OperatingPoint
+from .operating_point import CAGES, DEFAULT_CAGE
+from .response import State
 
 DIRECTIONS = ("x", "y")
-CAGES = ("running", "frozen")
+#: Steps per revolution of a Jeffcott rotor's operating point that does not say.
+JEFFCOTT_STEPS_PER_REV = 128
 
 
 class JeffcottDofs:
@@ -151,6 +152,9 @@ class JeffcottRotor:
     support_damping: float = 1050.0
     name: str = "jeffcott"
     dofs: JeffcottDofs = field(init=False, repr=False, compare=False)
+
+    #: Steps per revolution of an operating point of this model that does not say.
+    default_steps_per_rev = JEFFCOTT_STEPS_PER_REV
 
     def __post_init__(self):
         _checks.positive("mass", self.mass, "kg")
@@ -256,7 +260,7 @@ class JeffcottRotor:
         return "forward" if forward >= backward else "backward"
 
     # ------------------------------------------------------------ equations
-    def equations(self, speed: float, cage: str = "running") -> EquationsOfMotion:
+    def equations(self, speed: float, cage: str = DEFAULT_CAGE) -> EquationsOfMotion:
         """The equations of motion at spin speed ``speed`` (rad/s), for the shared Newmark solvers.
 
         ``cage="frozen"`` holds the balls at their angles at ``t = 0`` (no varying
@@ -338,52 +342,69 @@ class JeffcottRotor:
                 return State(q, np.zeros(n), cage_angle)
         raise ConvergenceError("the static equilibrium of the Jeffcott rotor did not converge in 100 Newton steps")
 
-    # ------------------------------------------------------------ time response
-    def simulate(self, speed: float, revolutions: int = 200, discard: int = 150, steps_per_rev: int = 128,
-                 cage: str = "running", solver: str = "fast", initial_state: State = None,
-                 beta: float = 0.25, gamma: float = 0.5) -> TimeResponse:
-        """Time response at a constant spin speed, by the shared Newmark solvers.
+    # ------------------------------------------------------------ the model contract
+    def equations_at(self, point) -> EquationsOfMotion:
+        """The equations of motion at an :class:`rotorlab.OperatingPoint` (:class:`rotorlab.model.Model`).
 
-        Parameters as :func:`rotorlab.simulate` (all parts are recorded); ``cage`` as
-        :meth:`equations`. The default start is :meth:`static_state`.
+        :meth:`equations` at the point's speed and cage setting. The Jeffcott rotor has no
+        maneuver terms: the point's maneuver must be straight flight (no angular velocity or
+        acceleration, no ramp), else a ``ValueError``.
 
         Examples
         --------
-        >>> r = JeffcottRotor(mass=10.0, stiffness=1e6, damping_ratio=0.05, eccentricity=1e-5)
-        >>> resp = r.simulate(150.0, revolutions=200, discard=190)
-        >>> X, _ = r.unbalance_response(150.0)
-        >>> round(float(np.max(resp.displacement("disc", "x")) / abs(X)), 3)
-        1.0
+        >>> import rotorlab as rl
+        >>> point = rl.OperatingPoint(paper_jeffcott(), 800.0, cage="frozen")
+        >>> eom = paper_jeffcott().equations_at(point)
+        >>> eom.contacts[0].cage_speed, eom.operating_point is point
+        (0.0, True)
         """
-        speed = _checks.positive("speed", speed, "rad/s")
-        revolutions = _checks.integer("revolutions", revolutions, minimum=1)
-        discard = _checks.integer("discard", discard, minimum=0, maximum=revolutions - 1)
-        vc = max([b.vc_ratio() for b in self.ball_bearings], default=0.0)
-        steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=max(16, math.ceil(8 * vc)))
-        _checks.choice("solver", solver, {"fast", "reference"})
-        beta, gamma = check_newmark_parameters(beta, gamma)
-        eom = self.equations(speed, cage)
-        if initial_state is None:
-            initial_state = self.static_state()
-        if not isinstance(initial_state, State) or initial_state.q.shape != (self.n_dof,):
-            raise ValueError(f"initial_state must be a rotorlab State with {self.n_dof} DOFs or None")
-        cage0 = initial_state.cage_angles(len(eom.contacts))
-        dt = 2.0 * math.pi / speed / steps_per_rev
-        n_steps = revolutions * steps_per_rev
-        plan = RecordPlan(n_steps=n_steps, start=discard * steps_per_rev, decimate=1,
-                          steps_per_rev=steps_per_rev, first_rev=discard)
-        integrate = newmark_fast if solver == "fast" else newmark_reference
-        out = integrate(eom, initial_state.q, initial_state.v, cage0, dt, plan, beta, gamma)
-        cage_end = float(np.fmod(cage0[0] + eom.contacts[0].cage_speed * n_steps * dt, 2 * math.pi)) \
-            if eom.contacts else float(np.atleast_1d(initial_state.cage_angle)[0])
-        return TimeResponse(
-            t=dt * (plan.start + np.arange(plan.n_record)),
-            operating_point=OperatingPoint(self, speed, steps_per_rev=steps_per_rev, solver=solver, beta=beta,
-                                           gamma=gamma),
-            revolutions=revolutions, discard=discard, decimate=1, parts=self.dofs.parts, dof_indices=np.arange(self.n_dof), q_record=out.q_record,
-            v_record=out.v_record, q_per_rev=out.q_per_rev, v_per_rev=out.v_per_rev,
-            final_state=State(out.q, out.v, cage_end), n_newton_max=out.newton_max,
-            n_newton_mean=out.newton_mean)
+        m = point.maneuver
+        if any(m.angular_velocity) or any(m.angular_acceleration) or not m.is_steady or point.maneuver_on_shaft:
+            raise ValueError("maneuver must be straight flight for a Jeffcott rotor (it has no maneuver terms): "
+                             f"got a {m.kind} with angular_velocity {m.angular_velocity}"
+                             + (" and maneuver_on_shaft=True" if point.maneuver_on_shaft else ""))
+        return replace(self.equations(point.speed, point.cage), maneuver=m, operating_point=point)
+
+    def rest_state(self, point, cage_angle: float = 0.0) -> State:
+        """Where a run at ``point`` starts by default (:class:`rotorlab.model.Model`): :meth:`static_state`
+        (the static equilibrium under gravity does not depend on the speed or the cage setting)."""
+        return self.static_state(cage_angle)
+
+    def displacement_limit(self) -> float:
+        """Largest displacement the model describes, m: the race gap
+        ``outer_race_radius - inner_race_radius`` of the bearing, or ``inf`` without one (the
+        linear rotor has no gap)."""
+        if self.bearing is None:
+            return math.inf
+        return self.bearing.outer_race_radius - self.bearing.inner_race_radius
+
+    def check_displacement(self, eom, q, when: str = "") -> None:
+        """The race-gap check (:class:`rotorlab.model.Model`): raise ``ValueError`` if the disc, the
+        journal, the ring or the journal relative to the ring moves beyond :meth:`displacement_limit`.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> r = paper_jeffcott()
+        >>> r.check_displacement(None, np.zeros(6))            # centred: nothing to say
+        >>> try:
+        ...     r.check_displacement(None, np.array([0, 0, 0.1, 0, 0, 0.0]), "at t = 0")
+        ... except ValueError as exc:
+        ...     print(str(exc)[:40])
+        journal moved 0.1 m at t = 0, beyond the
+        """
+        limit = self.displacement_limit()
+        if math.isinf(limit):
+            return
+        q = np.asarray(q, dtype=float)
+        moves = {p: float(np.hypot(*q[self.dofs.indices(p)])) for p in self.dofs.parts}
+        rel = q[self.dofs.indices("journal")] - q[self.dofs.indices("ring")]
+        moves["journal (shaft minus ring)"] = float(np.hypot(*rel))
+        part = max(moves, key=moves.get)
+        if not moves[part] <= limit:
+            raise ValueError(f"{part} moved {moves[part]:.3g} m{(' ' + when) if when else ''}, beyond the race gap "
+                             f"(outer_race_radius - inner_race_radius) of {limit:.3g} m: the model does not hold "
+                             "there; lower the eccentricity or the speed")
 
 
 def pinned_shaft_frequency(rotor) -> float:

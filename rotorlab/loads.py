@@ -48,6 +48,8 @@ import numpy as np
 from . import _checks
 from .bearing import hertz_contact
 from .elements import XZ, YZ, _FLIP, _planar
+from .maneuvers import DEFAULT_YAW_RATE, maneuver_terms
+from .operating_point import resolve
 
 
 def flight_speed(H: float, yaw_rate: float, gravity: float) -> float:
@@ -72,7 +74,6 @@ def flight_speed(H: float, yaw_rate: float, gravity: float) -> float:
 def _yaw(yaw_rate, H=None):
     """The yaw rate in use: explicit, else :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`, except in
     straight flight (``H == 0``)."""
-    from .maneuvers import DEFAULT_YAW_RATE
     if yaw_rate is not None:
         return _checks.finite("yaw_rate", yaw_rate)
     return 0.0 if H is not None and H == 0 else DEFAULT_YAW_RATE
@@ -290,6 +291,59 @@ class EquationsOfMotion:
         return f, Kt
 
 
+def driving_load(eom) -> str:
+    """Which input drives the largest load of ``eom``, in words that name it.
+
+    Compares the gravity load, the maneuver load (``H``) and the unbalance
+    (``m e Omega^2``: ``eccentricity`` and ``speed``) by their largest force.
+    """
+    gravity = eom.rotor.gravity_vector()
+    loads = {
+        f"gravity = {eom.rotor.gravity:g} m/s^2": np.max(np.abs(gravity), initial=0.0),
+        f"the maneuver load (H = {eom.H:g}, yaw_rate = {eom.yaw_rate:g} rad/s)":
+            np.max(np.abs(eom.f_static - gravity), initial=0.0),
+        "the unbalance m e Omega^2 (eccentricity = "
+        + ", ".join(f"{d.eccentricity:g}" for d in eom.rotor.discs) + f" m, speed = {eom.speed:g} rad/s)":
+            np.max(np.hypot(eom.unbalance_cos, eom.unbalance_sin), initial=0.0),
+    }
+    return max(loads, key=loads.get)
+
+
+def displacement_limit(rotor) -> float:
+    """Largest displacement the model describes, m: the widest race gap of the ball bearings
+    (``outer_race_radius - inner_race_radius``), or the shaft's largest outer radius if there are none."""
+    gaps = [b.outer_race_radius - b.inner_race_radius for b in rotor.ball_bearings]
+    return max(gaps) if gaps else max(e.outer_radius for e in rotor.elements)
+
+
+def check_displacement(eom, q, when: str = ""):
+    """The race-gap check of a :class:`rotorlab.Rotor` (:meth:`rotorlab.model.Model.check_displacement`):
+    raise if a translation in ``q`` exceeds :func:`displacement_limit`, naming the driving load.
+
+    Beyond the race gap the shaft would pass through the balls (and a shaft bent by more
+    than its radius is outside the beam model): a result there is not a result. Checked
+    for the translations of every shaft node and ring, and for each ball bearing's
+    shaft-minus-ring displacement.
+    """
+    rotor = eom.rotor
+    limit = displacement_limit(rotor)
+    moves = {}
+    for part in [f"node{i}" for i in range(1, rotor.n_nodes + 1)] + [r.name for r in rotor.rings]:
+        ix, iy = rotor.dofs.index(part, "x"), rotor.dofs.index(part, "y")
+        moves[part] = float(np.hypot(q[ix], q[iy]))
+    for b in rotor.ball_bearings:
+        d = rotor.dofs
+        moves[f"{b.name} (shaft minus ring)"] = float(np.hypot(
+            q[d.index(b.name, "x")] - q[d.index(b.ring, "x")], q[d.index(b.name, "y")] - q[d.index(b.ring, "y")]))
+    part = max(moves, key=moves.get)
+    if not moves[part] <= limit:
+        what = "the race gap (outer_race_radius - inner_race_radius)" if rotor.ball_bearings else \
+            "the shaft's outer radius"
+        raise ValueError(
+            f"{part} moved {moves[part]:.3g} m{(' ' + when) if when else ''}, beyond {what} of {limit:.3g} m: "
+            f"the model does not hold there. The largest load is {driving_load(eom)}: reduce it.")
+
+
 def equations_of_motion(rotor, speed: float = None, H: float = 0.0, yaw_rate: float = None,
                         maneuver_on_shaft: bool = False, maneuver=None) -> EquationsOfMotion:
     """Assemble the matrices and loads of the rotor at spin speed ``speed`` and load factor ``H``.
@@ -318,7 +372,6 @@ def equations_of_motion(rotor, speed: float = None, H: float = 0.0, yaw_rate: fl
     >>> eom.n_dof, len(eom.contacts), round(eom.flight_speed, 3)
     (28, 2, 78.4)
     """
-    from .operating_point import resolve
     return equations_at(resolve(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
                                 maneuver_on_shaft=maneuver_on_shaft))
 
@@ -328,7 +381,8 @@ def equations_at(point) -> EquationsOfMotion:
 
     The maneuver's load, ``C_b`` and ``K_b`` come from :func:`rotorlab.maneuver_terms`; with
     ``point.maneuver_on_shaft`` the level turn's consistent shaft terms
-    (:func:`maneuver_load`, :func:`maneuver_matrices` with ``on_shaft``) are added.
+    (:func:`maneuver_load`, :func:`maneuver_matrices` with ``on_shaft``) are added. With
+    ``point.cage == "frozen"`` the balls stay at their angles of ``t = 0`` (cage speed 0).
 
     Examples
     --------
@@ -337,7 +391,6 @@ def equations_at(point) -> EquationsOfMotion:
     >>> round(eom.H, 12), eom.yaw_rate
     (0.4, 0.05)
     """
-    from .maneuvers import maneuver_terms
     rotor, speed, m = point.rotor, point.speed, point.maneuver
     terms = maneuver_terms(rotor, m, speed)
     C_b, K_b, F_h = terms.damping, terms.stiffness, terms.force
@@ -349,7 +402,8 @@ def equations_at(point) -> EquationsOfMotion:
     contacts = tuple(
         BearingContact(b.name, (rotor.dofs.index(b.name, "x"), rotor.dofs.index(b.name, "y")),
                        (rotor.dofs.index(b.ring, "x"), rotor.dofs.index(b.ring, "y")),
-                       b.n_balls, float(b.contact_stiffness), float(b.clearance), b.cage_speed(speed))
+                       b.n_balls, float(b.contact_stiffness), float(b.clearance),
+                       b.cage_speed(speed) if point.cage == "running" else 0.0)
         for b in rotor.ball_bearings)
     return EquationsOfMotion(
         rotor=rotor, speed=speed, H=m.load_factor, yaw_rate=w, flight_speed=V,

@@ -45,8 +45,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _checks
-from .equilibrium import ConvergenceError
+from ._checks import check_newmark_parameters
+from ._errors import ConvergenceError
 from .loads import EquationsOfMotion
 
 #: Newton stops when the largest correction is below this fraction of the length scale.
@@ -93,13 +93,6 @@ class NewmarkOutput:
     v_per_rev: np.ndarray
     newton_max: int
     newton_mean: float
-
-
-def check_newmark_parameters(beta, gamma):
-    """Validate the Newmark parameters: ``beta`` in (0, 1/2], ``gamma`` in [1/2, 1]."""
-    beta = _checks.in_range("beta", beta, 0.0, 0.5, low_open=True)
-    gamma = _checks.in_range("gamma", gamma, 0.5, 1.0)
-    return beta, gamma
 
 
 def length_scale(eom, q) -> float:

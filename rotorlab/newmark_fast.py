@@ -66,9 +66,9 @@ from numba import njit
 
 from . import _checks
 from .bearing import contact_kernel_row
-from .equilibrium import ConvergenceError
-from .newmark import (NEWTON_MAX_ITER, NEWTON_RTOL, NewmarkOutput, RecordPlan, check_newmark_parameters,
-                      initial_acceleration)
+from ._checks import check_newmark_parameters
+from ._errors import ConvergenceError
+from .newmark import NEWTON_MAX_ITER, NEWTON_RTOL, NewmarkOutput, RecordPlan, initial_acceleration
 
 
 @njit(cache=True)

@@ -68,8 +68,10 @@ import numpy as np
 from . import _checks
 from .cache import Cache, CacheWarning
 from .classify import MIN_SAMPLES, Motion, MotionClass
-from .equilibrium import ConvergenceError
-from .operating_point import sweep_points
+from ._errors import ConvergenceError
+from .maneuvers import DEFAULT_YAW_RATE, Maneuver, level_turn, pull_up, roll
+from .operating_point import (DEFAULT_BETA, DEFAULT_GAMMA, DEFAULT_SOLVER, DEFAULT_STEPS_PER_REV,
+                              OperatingPoint)
 from .classify_rotor import classify_response, orbit_radius
 from .regions import Region, RegionTable
 from .spectrum import Cascade, Spectrum, spectrum
@@ -80,6 +82,143 @@ from .spectrum import Cascade, Spectrum, spectrum
 #: the free mode near 0.08 f_r decays at about 0.006 per revolution, and at 2350 and 2450 rad/s
 #: the response passes the VC-torus test 1200-1500 revolutions after the default record.
 MAX_EXTENSION = 1800
+
+
+# ------------------------------------------------------------------ the points of a sweep
+#: Sweep parameters that are rates of a maneuver, and the maneuver each belongs to.
+RATE_PARAMETERS = {"yaw_rate": "level_turn", "pitch_rate": "pull_up", "roll_rate": "roll"}
+#: Sweep parameters that change the load case, not the rotor.
+LOAD_CASE_PARAMETERS = ("speed", "H") + tuple(RATE_PARAMETERS)
+#: Maneuvers a sweep can run (``maneuver=`` of :func:`rotorlab.bifurcation`).
+SWEEP_MANEUVERS = ("level_turn", "pull_up", "roll")
+_SWEEP_DEFAULTS = dict(H=0.0, speed=None, steps_per_rev=DEFAULT_STEPS_PER_REV, solver=DEFAULT_SOLVER,
+                       maneuver="level_turn", rate=None, beta=DEFAULT_BETA, gamma=DEFAULT_GAMMA,
+                       maneuver_on_shaft=False)
+
+
+def sweep_maneuver(kind: str, H: float, rate: float, gravity: float) -> Maneuver:
+    """The :class:`rotorlab.Maneuver` of a sweep value: a level turn or pull-up of load factor ``H``
+    at ``rate`` (default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`), or a roll at ``rate``.
+
+    Examples
+    --------
+    >>> sweep_maneuver("pull_up", 1.0, None, 9.8).angular_velocity
+    (-0.05, 0.0, 0.0)
+    """
+    if kind == "roll":
+        if H != 0.0:
+            raise ValueError(f"H must be 0 with maneuver='roll' (a roll about the shaft carries no load "
+                             f"factor), got {H!r}")
+        if rate is None:
+            raise ValueError("rate (the roll rate, rad/s) is required with maneuver='roll'")
+        return roll(rate)
+    return (pull_up if kind == "pull_up" else level_turn)(H, DEFAULT_YAW_RATE if rate is None else rate,
+                                                         gravity=gravity)
+
+
+def sweep_point(base: OperatingPoint, parameter: str, value, maneuver="level_turn", H=0.0, rate=None):
+    """The :class:`OperatingPoint` of one value of a sweep.
+
+    ``base`` holds the rotor, the fixed speed (any, for a speed sweep) and the integration
+    settings; the swept ``parameter`` takes ``value``; the load case is ``maneuver`` at
+    ``H`` and ``rate`` unless one of them is swept, or ``base.maneuver`` with ``maneuver=None``
+    (then ``parameter`` must be ``"speed"`` or a rotor parameter).
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> base = OperatingPoint(rl.paper_rotor("table3"), 1000.0)
+    >>> sweep_point(base, "roll_rate", 2.0, maneuver="roll").maneuver.angular_velocity
+    (0.0, 0.0, 2.0)
+    >>> sweep_point(base, "clearance", 1e-5, H=1.0).rotor.ball_bearings[0].clearance
+    1e-05
+    """
+    load_case = parameter in LOAD_CASE_PARAMETERS
+    rotor = base.rotor if load_case else base.rotor.with_parameter(parameter, value)
+    if maneuver is None:
+        if load_case and parameter != "speed":
+            raise ValueError(f"sweeping {parameter!r} needs the maneuver's kind (maneuver=...), not a fixed maneuver")
+        m = base.maneuver
+    else:
+        m = sweep_maneuver(maneuver, value if parameter == "H" else H,
+                           value if parameter in RATE_PARAMETERS else rate, rotor.gravity)
+    return replace(base, rotor=rotor, speed=value if parameter == "speed" else base.speed, maneuver=m)
+
+
+def sweep_points(rotor, parameter: str, values, H: float = 0.0, speed: float = None,
+                 steps_per_rev: int = DEFAULT_STEPS_PER_REV, solver: str = DEFAULT_SOLVER,
+                 beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA, maneuver: str = "level_turn",
+                 rate: float = None, maneuver_on_shaft: bool = False):
+    """Check a sweep's parameter, values and load case, and make its points (arguments as
+    :func:`rotorlab.bifurcation`'s).
+
+    Every value is checked as the point it will run before any is computed.
+
+    Returns
+    -------
+    rotor, values, points, load
+        The rotor, the values (float array), ``points[value]`` (:class:`OperatingPoint`), and the
+        load case and integration settings in words (``H``, ``speed``, ``maneuver``, ``rate``,
+        ``steps_per_rev``, ``solver``, ``beta``, ``gamma``, ``maneuver_on_shaft``) for the sweep's record.
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> _, _, points, load = sweep_points(rl.paper_rotor("table3"), "roll_rate", [1.0, 2.0], speed=1000.0,
+    ...                                   maneuver="roll")
+    >>> [p.maneuver.angular_velocity[2] for p in points.values()], load["maneuver"]
+    ([1.0, 2.0], 'roll')
+    """
+    given = None
+    if isinstance(rotor, OperatingPoint):      # a whole point: its maneuver and settings, over speed or the rotor
+        loose = [k for k, v in dict(H=H, speed=speed, steps_per_rev=steps_per_rev, solver=solver, maneuver=maneuver,
+                                    rate=rate, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft).items()
+                 if v != _SWEEP_DEFAULTS[k]]
+        if loose:
+            raise ValueError(f"give either an OperatingPoint or {', '.join(loose)}, not both")
+        if parameter in LOAD_CASE_PARAMETERS and parameter != "speed":
+            raise ValueError(f"sweeping {parameter!r} needs a rotor and maneuver=... (a point fixes its maneuver)")
+        given, rotor = rotor, rotor.rotor
+        speed = None if parameter == "speed" else given.speed
+    _checks.rotor("rotor", rotor, needs=("with_parameter",))
+    names = set(LOAD_CASE_PARAMETERS) | set(getattr(rotor, "PARAMETERS", {}))
+    _checks.choice("parameter", parameter, names)
+    _checks.choice("maneuver", maneuver, set(SWEEP_MANEUVERS))
+    if parameter in RATE_PARAMETERS and RATE_PARAMETERS[parameter] != maneuver:
+        raise ValueError(f"parameter {parameter!r} needs maneuver={RATE_PARAMETERS[parameter]!r}, got {maneuver!r}")
+    if parameter == "H" and maneuver == "roll":
+        raise ValueError("parameter 'H' needs maneuver='level_turn' or 'pull_up' (a roll has no load factor)")
+    vals = _checks.finite_array("values", values, ndim=1)
+    if vals.size == 0 or np.unique(vals).size != vals.size:
+        raise ValueError("values must be a non-empty sequence of distinct numbers")
+    if parameter == "speed":
+        if speed is not None:
+            raise ValueError("speed must be None when the swept parameter is 'speed'")
+        if np.any(vals <= 0):
+            raise ValueError("values of 'speed' must be > 0 rad/s")
+    elif speed is None:
+        raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
+    else:
+        _checks.positive("speed", speed, "rad/s")
+    if given is not None:
+        base, maneuver, H, rate = given, None, given.H, None
+    else:
+        base = OperatingPoint(rotor, float(vals[0]) if parameter == "speed" else speed,
+                              steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma)
+        H = 0.0 if parameter == "H" else _checks.plausible("H", H)
+        rate = None if rate is None or parameter in RATE_PARAMETERS else _checks.finite("rate", rate)
+    points = {}
+    for v in vals.tolist():
+        try:
+            p = sweep_point(base, parameter, v, maneuver, H, rate)
+            points[v] = p if given is not None else replace(p, maneuver_on_shaft=maneuver_on_shaft)
+        except ValueError as exc:
+            raise ValueError(f"values: {parameter} = {v!r} is not allowed: {exc}") from None
+    load = dict(H=None if parameter == "H" else H, speed=None if parameter == "speed" else base.speed,
+                steps_per_rev=base.steps_per_rev, solver=base.solver, beta=base.beta, gamma=base.gamma,
+                maneuver_on_shaft=base.maneuver_on_shaft if given is not None else maneuver_on_shaft,
+                maneuver=base.maneuver.kind if given is not None else maneuver, rate=rate)
+    return rotor, vals, points, load
 
 
 def default_chunk_size(n_values: int) -> int:
@@ -252,12 +391,13 @@ def _results(jobs, args, n_jobs):
     me = os.getpid()
     yield from parallel(joblib.delayed(_run_job)(*args, dict(job, parent_pid=me)) for job in jobs)
 
+
 def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int = 300, discard: int = 200,
-                steps_per_rev: int = 256, speed: float = None, parts=("disc1",), directions=("x", "y"),
+                steps_per_rev: int = DEFAULT_STEPS_PER_REV, speed: float = None, parts=("disc1",), directions=("x", "y"),
                 sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
-                solver: str = "fast", max_order: float = 5.0, lyapunov: bool = False,
+                solver: str = DEFAULT_SOLVER, max_order: float = 5.0, lyapunov: bool = False,
                 max_extension: int = MAX_EXTENSION, maneuver: str = "level_turn",
-                rate: float = None, beta: float = 0.25, gamma: float = 0.5,
+                rate: float = None, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA,
                 maneuver_on_shaft: bool = False) -> "Bifurcation":
     """Bifurcation sweep over one parameter, with continuation, parallel chunks and a cache.
 
@@ -270,7 +410,7 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         ``beta``, ``gamma``, ``maneuver``, ``rate``, ``maneuver_on_shaft``).
     parameter : str
         ``"speed"`` (rad/s), ``"H"``, a rate of the maneuver
-        (:data:`rotorlab.operating_point.RATE_PARAMETERS`:
+        (:data:`rotorlab.sweeps.RATE_PARAMETERS`:
         ``"yaw_rate"`` with ``maneuver="level_turn"``, ``"pitch_rate"`` with ``"pull_up"``,
         ``"roll_rate"`` with ``"roll"``; rad/s), or a name of
         :attr:`rotorlab.Rotor.PARAMETERS` (``"contact_stiffness"``, ``"clearance"``, ``"n_balls"``, ...).

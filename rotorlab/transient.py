@@ -28,14 +28,14 @@ from dataclasses import replace
 import numpy as np
 
 from . import _checks
-from .equilibrium import equilibrium_at
-from .operating_point import OperatingPoint, resolve
-from .simulate import simulate_at
+from .equilibrium import start_state
+from .operating_point import DEFAULT_BETA, DEFAULT_GAMMA, DEFAULT_SOLVER, OperatingPoint, resolve
+from .runner import simulate_at
 
 
 def simulate_transient(rotor, speed: float = None, maneuver=None, revolutions: int = 300, discard: int = 0,
-                       steps_per_rev: int = 256, solver: str = "fast", initial_state=None, record=None,
-                       decimate: int = 1, beta: float = 0.25, gamma: float = 0.5,
+                       steps_per_rev: int = None, solver: str = DEFAULT_SOLVER, initial_state=None, record=None,
+                       decimate: int = 1, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA,
                        chunk_revolutions: int = 1):
     """Integrate through a time-varying maneuver, holding its rates piecewise constant.
 
@@ -70,7 +70,7 @@ def simulate_transient(rotor, speed: float = None, maneuver=None, revolutions: i
     chunk = _checks.integer("chunk_revolutions", chunk_revolutions, minimum=1)
     period = 2.0 * np.pi / speed
     if initial_state is None:
-        initial_state = equilibrium_at(point.at(0.0)).state
+        initial_state = start_state(point)
     state, pieces, newton = initial_state, [], []
     start = 0
     while start < revolutions:

@@ -15,7 +15,7 @@ def explorer():
 def test_panels_show_the_simulated_response(explorer):
     ex = explorer
     ex.update(speed=500.0, clearance=5e-6, damping_ratio=0.02, cage="frozen")
-    resp = paper_jeffcott(clearance=5e-6).simulate(500.0, revolutions=200, discard=150, cage="frozen")
+    resp = rl.simulate(paper_jeffcott(clearance=5e-6), 500.0, revolutions=200, discard=150, cage="frozen")
     np.testing.assert_allclose(ex.section_points.get_xdata(), resp.poincare("disc")[:, 0] * UM, rtol=1e-12)
     x, y = ex.orbit_line.get_data()
     assert np.max(np.abs(x - resp.displacement("disc", "x")[-len(x):] * UM)) < 1e-9

@@ -161,7 +161,7 @@ def test_lyapunov_exponents_of_a_linear_rotor_are_the_log_multipliers():
 
 def test_frozen_cage_jeffcott_has_periodic_orbits():
     rotor = paper_jeffcott(clearance=5e-6)
-    resp = rotor.simulate(500.0, revolutions=200, discard=199, cage="frozen")
+    resp = rl.simulate(rotor, 500.0, revolutions=200, discard=199, cage="frozen")
     z = np.concatenate([resp.final_state.q, resp.final_state.v])
     orbit = shoot(rotor.equations(500.0, cage="frozen"), z, steps_per_rev=128)
     assert orbit.converged and orbit.stable and orbit.residual < 1e-15

@@ -36,7 +36,7 @@ def test_newmark_unbalance_response_converges_to_closed_form(ratio):
     X, _ = LINEAR.unbalance_response(ratio * wn)
     errors = []
     for n in (64, 128, 256):
-        resp = LINEAR.simulate(ratio * wn, revolutions=200, discard=190, steps_per_rev=n)
+        resp = rl.simulate(LINEAR, ratio * wn, revolutions=200, discard=190, steps_per_rev=n)
         errors.append(abs(fitted_amplitude(resp) - X) / abs(X))
     assert errors[-1] < 1.5e-3          # at resonance: the 0.06 degree phase error of a 1e-4 period error
     # second order in the step: halving dt divides the error by about 4
@@ -49,7 +49,7 @@ def test_critical_speed_from_simulated_phase():
     wn = LINEAR.critical_speeds()[0]
 
     def lag_minus_90(speed):
-        resp = LINEAR.simulate(speed, revolutions=200, discard=190, steps_per_rev=256)
+        resp = rl.simulate(LINEAR, speed, revolutions=200, discard=190, steps_per_rev=256)
         return -np.angle(fitted_amplitude(resp)) - math.pi / 2
 
     found = brentq(lag_minus_90, 0.9 * wn, 1.1 * wn, xtol=1e-6)
@@ -62,7 +62,7 @@ def test_backward_whirl_between_the_critical_speeds():
     wx, wy = r.critical_speeds()
     for speed, expected in ((0.8 * wx, "forward"), (0.5 * (wx + wy), "backward"), (1.5 * wy, "forward")):
         assert r.whirl(speed) == expected
-        resp = r.simulate(speed, revolutions=300, discard=280)
+        resp = rl.simulate(r, speed, revolutions=300, discard=280)
         x, y = resp.orbit("disc")
         vx, vy = resp.velocity("disc", "x"), resp.velocity("disc", "y")
         swept = np.mean(x * vy - y * vx)          # > 0: counter-clockwise, with the spin
@@ -85,23 +85,23 @@ def test_static_equilibrium_on_the_bearing_balances_the_weight():
 def test_varying_compliance_line_at_nb_times_cage_ratio():
     """Without unbalance the only excitation is the rolling balls: lines at multiples of N_b R_i/(R_i+R_o)."""
     rotor = paper_jeffcott(eccentricity=0.0).with_changes(clearance=0.0)
-    resp = rotor.simulate(800.0, revolutions=120, discard=60, steps_per_rev=128)
+    resp = rl.simulate(rotor, 800.0, revolutions=120, discard=60, steps_per_rev=128)
     peak = rl.spectrum(resp, "disc", "y").peaks(threshold=0.5)[0]
     assert peak.order == pytest.approx(rotor.bearing.vc_ratio(), abs=1.0 / 60)
-    frozen = rotor.simulate(800.0, revolutions=20, discard=10, cage="frozen")
+    frozen = rl.simulate(rotor, 800.0, revolutions=20, discard=10, cage="frozen")
     assert np.ptp(frozen.displacement("disc", "y")) < 1e-12      # frozen cage, no unbalance: at rest
 
 
 def test_fast_and_reference_solvers_agree_on_the_bearing_model():
     rotor = paper_jeffcott(clearance=5e-6)
-    a = rotor.simulate(900.0, revolutions=6, discard=0, solver="fast")
-    b = rotor.simulate(900.0, revolutions=6, discard=0, solver="reference")
+    a = rl.simulate(rotor, 900.0, revolutions=6, discard=0, solver="fast")
+    b = rl.simulate(rotor, 900.0, revolutions=6, discard=0, solver="reference")
     assert np.max(np.abs(a.q_record - b.q_record)) < 1e-9 * np.max(np.abs(b.q_record))
 
 
 def test_instruments_read_the_jeffcott_response():
     rotor = paper_jeffcott(clearance=5e-6)
-    resp = rotor.simulate(500.0, revolutions=200, discard=150, cage="frozen")
+    resp = rl.simulate(rotor, 500.0, revolutions=200, discard=150, cage="frozen")
     assert rl.classify_response(resp, "disc").label == "period-1"
     assert resp.poincare("disc").shape == (50, 2)
 
@@ -133,7 +133,7 @@ def test_bad_cage_and_speed():
     with pytest.raises(ValueError, match="cage"):
         paper_jeffcott().equations(100.0, cage="spinning")
     with pytest.raises(ValueError, match="speed"):
-        LINEAR.simulate(-1.0)
+        rl.simulate(LINEAR, -1.0)
     with pytest.raises(ValueError, match="clearance"):
         LINEAR.with_changes(clearance=1e-6)
     with pytest.raises(ValueError, match="clearance"):

@@ -222,7 +222,7 @@ def test_operating_point_round_trips_through_a_run_and_validates_once():
     for op in (rl.OperatingPoint(rotor, 1000.0, rl.roll(1.0), steps_per_rev=128, beta=0.3, gamma=0.55),
                rl.OperatingPoint(rotor, 900.0, rl.entering_turn(1.0, 0.05, ramp_time=0.01)),
                rl.OperatingPoint.level_turn(rotor, 1000.0, H=0.4)):
-        resp = op.simulate(revolutions=3, discard=1)
+        resp = rl.simulate(op, revolutions=3, discard=1)
         assert rl.OperatingPoint.from_response(resp) == op
     # an H run of today reads back as the level turn it is
     resp = rl.simulate(rotor, 1000.0, H=0.4, revolutions=3, discard=1)
@@ -231,8 +231,8 @@ def test_operating_point_round_trips_through_a_run_and_validates_once():
         rl.OperatingPoint(rotor, 1000.0, steps_per_rev=4)
     with pytest.raises(ValueError, match="speed"):
         rl.OperatingPoint(rotor, -1.0)
-    with pytest.raises(ValueError, match="operating point"):
-        rl.OperatingPoint(rotor, 1000.0).simulate(revolutions=2, discard=0, H=1.0)
+    with pytest.raises(ValueError, match="OperatingPoint or H, not both"):
+        rl.simulate(rl.OperatingPoint(rotor, 1000.0), revolutions=2, discard=0, H=1.0)
 
 
 def test_revolution_by_revolution_run_converges_to_a_continuous_ramp():

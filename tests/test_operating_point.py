@@ -59,7 +59,7 @@ def test_a_ramped_maneuver_reruns_its_final_steady_point():
     final = point.at(float("inf"))
     assert final.maneuver.is_steady and final.maneuver.angular_velocity == entry.angular_velocity
     assert (final.steps_per_rev, final.beta, final.gamma, final.speed) == (128, 0.3, 0.6, 1000.0)
-    resp = point.simulate(revolutions=4, discard=1)
+    resp = rl.simulate(point, revolutions=4, discard=1)
     assert resp.operating_point is point and resp.H == pytest.approx(1.0)
 
 
@@ -73,6 +73,7 @@ CHANGES = {      # one change of every field of an OperatingPoint, from Operatin
     "beta": dict(beta=0.3),
     "gamma": dict(gamma=0.6),
     "maneuver_on_shaft": dict(maneuver=rl.level_turn(0.5), maneuver_on_shaft=True),
+    "cage": dict(cage="frozen"),
 }
 MANEUVER_CHANGES = dict(angular_velocity=(0.0, 0.05, 0.01), flight_speed=10.0, rotation_centre_z=0.1,
                         ramp_time=0.5, kind="level_turn", gravity=9.81, angular_acceleration=(0.0, 0.0, 1e-3))
@@ -170,7 +171,7 @@ def test_old_calls_and_the_point_give_bitwise_the_same_results():
     assert point == rl.OperatingPoint(ROTOR, 1000.0, rl.level_turn(1.0, rl.DEFAULT_YAW_RATE, gravity=9.8))
     old = rl.static_equilibrium(ROTOR, 1.0, 1000.0)            # the old argument order (rotor, H, speed)
     for eq in (rl.static_equilibrium(point), rl.static_equilibrium(ROTOR, H=1.0, speed=1000.0),
-               point.static_equilibrium()):
+               rl.static_equilibrium(point, cage_angle=0.0)):
         assert np.array_equal(eq.q, old.q) and eq.operating_point == point
     a = rl.simulate(ROTOR, 1000.0, 1.0, revolutions=3, discard=1)
     b = rl.simulate(point, revolutions=3, discard=1)

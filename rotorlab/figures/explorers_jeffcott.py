@@ -25,6 +25,7 @@ from .. import _checks
 from ..classify import MIN_SAMPLES
 from ..classify_rotor import classify_response
 from ..jeffcott import CAGES, paper_jeffcott
+from ..simulate import simulate
 from ..spectrum import orbit, spectrum
 from .widgets import CONTROL_LAYOUT, CONTROL_STYLE, Explorer
 from .widgets import slider as _slider
@@ -85,7 +86,7 @@ class JeffcottExplorer(Explorer):
     def draw(self, speed, clearance, damping_ratio, cage):
         """Integrate at these settings and redraw the three panels."""
         self.rotor = paper_jeffcott(clearance=clearance, damping_ratio=damping_ratio)
-        self.response = self.rotor.simulate(speed, revolutions=self.revolutions, discard=self.discard,
+        self.response = simulate(self.rotor, speed, revolutions=self.revolutions, discard=self.discard,
                                             cage=cage)
         self.motion = classify_response(self.response, "disc")
         ax = self.ax_orbit

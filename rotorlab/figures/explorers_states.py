@@ -282,7 +282,7 @@ def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300
                 orbit_revolutions=10, points_per_rev=64, part="disc1", max_order=5.0):
     """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.figures.explorers_study.StudyExplorer`)."""
     from ..classify_rotor import classify_response, vc_ratios
-    from ..equilibrium import ConvergenceError
+    from .._errors import ConvergenceError
     from ..presets import paper_rotor
     from ..simulate import min_steps_per_rev, simulate
     from ..spectrum import combination_orders, orbit, spectrum
@@ -323,10 +323,11 @@ def jeffcott_state(speed, clearance, damping_ratio, cage, revolutions=300, disca
     """Orbit, spectrum and Poincare section (as :class:`rotorlab.figures.explorers_jeffcott.JeffcottExplorer`)."""
     from ..classify_rotor import classify_response
     from ..jeffcott import paper_jeffcott
+    from ..simulate import simulate
     from ..spectrum import orbit, spectrum
 
     rotor = paper_jeffcott(clearance=clearance, damping_ratio=damping_ratio)
-    resp = rotor.simulate(speed, revolutions=revolutions, discard=discard, cage=cage)
+    resp = simulate(rotor, speed, revolutions=revolutions, discard=discard, cage=cage)
     motion = classify_response(resp, "disc")
     o = orbit(resp, "disc", revolutions=min(orbit_revolutions, revolutions - discard))
     step = max(1, len(o.x) // (min(orbit_revolutions, revolutions - discard) * points_per_rev))

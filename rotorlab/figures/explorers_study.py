@@ -46,7 +46,7 @@ from matplotlib.ticker import MaxNLocator
 from .. import _checks
 from ..classify import MIN_SAMPLES
 from ..classify_rotor import classify_response, vc_ratios
-from ..equilibrium import ConvergenceError
+from .._errors import ConvergenceError
 from .plotting_nonlinear import KIND_COLORS, plot_orbit, plot_poincare, plot_spectrum
 from ..presets import paper_rotor
 from ..simulate import min_steps_per_rev, simulate
