@@ -21,7 +21,7 @@ The package follows the book's table of contents:
   below imports it at module level (result objects import their ``.plot()`` lazily), and ``import rotorlab``
   loads only its matplotlib figures
 """
-__version__ = "0.1.0"
+from ._version import __version__
 
 from .assembly import DofMap, Rotor, rayleigh_coefficients
 from .bearing import BallBearing

@@ -53,6 +53,8 @@ from pathlib import Path
 
 import numpy as np
 
+from . import _version
+
 #: Version of the on-disk layout (2: one file per entry, one checksum).
 FORMAT = 2
 #: Name of the record inside an entry's ``.npz``.
@@ -188,9 +190,7 @@ class Cache:
 
     def payload(self, inputs: dict) -> dict:
         """What the key hashes: the inputs, the versions of rotorlab, numpy and numba, the code fingerprint."""
-        import rotorlab
-
-        return {"format": FORMAT, "namespace": self.namespace, "version": rotorlab.__version__,
+        return {"format": FORMAT, "namespace": self.namespace, "version": _version.__version__,
                 "code": code_fingerprint(), **_versions(), "inputs": canonical(inputs)}
 
     def key(self, inputs: dict) -> str:

@@ -33,6 +33,8 @@ import numpy as np
 from scipy import linalg, optimize
 
 from . import _checks
+from .equilibrium import static_equilibrium
+from .loads import equations_of_motion
 
 
 def contact_linearization(rotor, H: float = 0.0, speed: float = 0.0, n_angles: int = 8) -> np.ndarray:
@@ -65,9 +67,6 @@ def contact_linearization(rotor, H: float = 0.0, speed: float = 0.0, n_angles: i
     >>> bool(K_c[1, 1] > K_c[0, 0] > 0)   # gravity loads the lower balls: stiffer vertically
     True
     """
-    from .equilibrium import static_equilibrium
-    from .loads import equations_of_motion
-
     _checks.rotor("rotor", rotor)
     n = rotor.n_dof
     if not rotor.ball_bearings:

@@ -35,7 +35,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _checks
-from .assembly import Rotor
+from .assembly import YAW_RATE_MOVED, Rotor
 from .bearing import BallBearing
 from .elements import BearingRing, Disc, LinearBearing, ShaftElement
 
@@ -165,7 +165,6 @@ def paper_rotor(name: str = "table3", **overrides) -> Rotor:
     """
     p = preset_parameters(name)
     if "yaw_rate" in overrides:
-        from .assembly import YAW_RATE_MOVED
         raise ValueError(YAW_RATE_MOVED)
     unknown = set(overrides) - set(p)
     if unknown:

@@ -54,7 +54,7 @@ def test_key_sees_every_input_and_nothing_else(tmp_path):
 def test_key_includes_version_and_code(tmp_path, monkeypatch):
     c = Cache(tmp_path)
     key = c.key({"a": 1})
-    monkeypatch.setattr(rl, "__version__", "99.0")
+    monkeypatch.setattr(rl._version, "__version__", "99.0")
     assert c.key({"a": 1}) != key
     monkeypatch.undo()
     fingerprint = cache_module.code_fingerprint()
