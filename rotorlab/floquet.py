@@ -65,6 +65,7 @@ from .loads import EquationsOfMotion
 from ._checks import check_newmark_parameters
 from .newmark import RecordPlan, newmark_reference
 from .newmark_fast import newmark_fast
+from .operating_point import DEFAULT_BETA, DEFAULT_GAMMA, DEFAULT_SOLVER, DEFAULT_STEPS_PER_REV, SOLVER_NAMES
 
 #: A multiplier counts as on the unit circle within this distance (for naming only).
 UNIT_CIRCLE_TOL = 1e-6
@@ -121,8 +122,8 @@ def frozen_cage(eom: EquationsOfMotion) -> EquationsOfMotion:
 
 
 # ------------------------------------------------------------------ the map and its Jacobian
-def newmark_tangent(eom, q_path, dt: float, vectors, cage_angles=0.0, beta: float = 0.25,
-                    gamma: float = 0.5) -> np.ndarray:
+def newmark_tangent(eom, q_path, dt: float, vectors, cage_angles=0.0, beta: float = DEFAULT_BETA,
+                    gamma: float = DEFAULT_GAMMA) -> np.ndarray:
     """Carry tangent vectors ``(dq, dv)`` along a Newmark trajectory: the linearised scheme (reference).
 
     Parameters
@@ -175,8 +176,9 @@ def _integrate(eom, z, n_steps, dt, steps_per_rev, cage_angles, beta, gamma, sol
     return z_end, np.vstack([out.q_record, out.q[None, :]])
 
 
-def period_map(eom, z, periods: int = 1, steps_per_rev: int = 256, cage_angles=0.0, jacobian: bool = True,
-               beta: float = 0.25, gamma: float = 0.5, solver: str = "fast"):
+def period_map(eom, z, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV, cage_angles=0.0,
+               jacobian: bool = True, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA,
+               solver: str = DEFAULT_SOLVER):
     """The p-revolution Newmark map ``z -> P(z)`` and, if asked, its Jacobian ``Phi`` (the monodromy matrix).
 
     Parameters
@@ -214,7 +216,7 @@ def period_map(eom, z, periods: int = 1, steps_per_rev: int = 256, cage_angles=0
         raise ValueError(f"eom.speed must be > 0 rad/s (the forcing period is 2 pi / speed), got {eom.speed!r}")
     periods = _checks.integer("periods", periods, minimum=1)
     steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=8)
-    _checks.choice("solver", solver, {"fast", "reference"})
+    _checks.choice("solver", solver, SOLVER_NAMES)
     beta, gamma = check_newmark_parameters(beta, gamma)
     z = _checks.finite_array("z", z, ndim=1)
     if z.shape != (2 * eom.n_dof,):
@@ -272,8 +274,9 @@ def _scaled(z, n, speed):
     return np.concatenate([z[:n], z[n:] / speed])
 
 
-def shoot(eom, z0, periods: int = 1, steps_per_rev: int = 256, cage_angles=0.0, tol: float = 1e-10,
-          max_iter: int = 30, beta: float = 0.25, gamma: float = 0.5, solver: str = "fast") -> PeriodicOrbit:
+def shoot(eom, z0, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV, cage_angles=0.0,
+          tol: float = 1e-10, max_iter: int = 30, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA,
+          solver: str = DEFAULT_SOLVER) -> PeriodicOrbit:
     """Newton's method on ``P(z) - z = 0`` (the p-revolution Newmark map): a periodic orbit and its multipliers.
 
     Parameters
@@ -372,7 +375,7 @@ class Continuation:
         return None
 
 
-def follow(make_equations, values, z0, periods: int = 1, steps_per_rev: int = 256, cage_angles=0.0,
+def follow(make_equations, values, z0, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV, cage_angles=0.0,
            **shoot_kw) -> Continuation:
     """Natural-parameter continuation: shoot at each value, starting from the orbit at the previous one.
 
@@ -430,8 +433,8 @@ class LyapunovSpectrum:
 
 
 def lyapunov_exponents(eom, q0, v0, cage_angles=0.0, revolutions: int = 100, n_exponents: int = 2,
-                       steps_per_rev: int = 256, discard: int = 0, beta: float = 0.25, gamma: float = 0.5,
-                       solver: str = "fast") -> LyapunovSpectrum:
+                       steps_per_rev: int = DEFAULT_STEPS_PER_REV, discard: int = 0, beta: float = DEFAULT_BETA,
+                       gamma: float = DEFAULT_GAMMA, solver: str = DEFAULT_SOLVER) -> LyapunovSpectrum:
     """The ``n_exponents`` largest Lyapunov exponents of the Newmark scheme, by QR re-orthonormalisation.
 
     Each revolution is one run of the solver (which starts at ``t = 0``, keeping

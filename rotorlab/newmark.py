@@ -47,6 +47,7 @@ import numpy as np
 
 from ._checks import check_newmark_parameters
 from ._errors import ConvergenceError
+from .operating_point import DEFAULT_BETA, DEFAULT_GAMMA
 from .loads import EquationsOfMotion
 
 #: Newton stops when the largest correction is below this fraction of the length scale.
@@ -109,7 +110,7 @@ def initial_acceleration(eom: EquationsOfMotion, q, v, cage_angles) -> np.ndarra
 
 @np.errstate(invalid="ignore", over="ignore")      # a non-finite state raises ConvergenceError instead
 def newmark_reference(eom: EquationsOfMotion, q0, v0, cage_angles, dt: float, plan: RecordPlan,
-                      beta: float = 0.25, gamma: float = 0.5) -> NewmarkOutput:
+                      beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA) -> NewmarkOutput:
     """Integrate ``eom`` from ``(q0, v0)`` at ``t = 0`` for ``plan.n_steps`` steps of ``dt``.
 
     Parameters

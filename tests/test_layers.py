@@ -10,6 +10,7 @@ Self-tests on a synthetic package show that each check can fail.
 Today's graph can be printed with ``python tests/test_layers.py``.
 """
 import ast
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -185,6 +186,26 @@ def test_the_allowed_upward_imports_are_still_made():
 
 def test_the_import_graph_has_no_cycle():
     assert cycles(GRAPH) == []
+
+
+#: Inline defaults that should be a name of rotorlab.operating_point (DEFAULT_BETA, DEFAULT_GAMMA,
+#: DEFAULT_STEPS_PER_REV), and the files allowed to keep them for now (rewritten elsewhere).
+INLINE_DEFAULTS = re.compile(r"\b(beta(: float)? ?= ?0\.25|gamma(: float)? ?= ?0\.5|steps_per_rev(: int)? ?= ?256)\b")
+INLINE_DEFAULTS_ALLOWED = {"operating_point.py", "newmark_fast.py", "chaos.py"}
+
+
+def inline_defaults(text):
+    """Line numbers of code lines (not doctests, not comments) that write a default inline."""
+    return [k for k, line in enumerate(text.splitlines(), 1)
+            if INLINE_DEFAULTS.search(line) and not line.lstrip().startswith((">>>", "...", "#"))]
+
+
+def test_the_newmark_defaults_are_named_once():
+    bad = {p.relative_to(PACKAGE).as_posix(): inline_defaults(p.read_text()) for p in sorted(PACKAGE.rglob("*.py"))
+           if p.name not in INLINE_DEFAULTS_ALLOWED}
+    bad = {k: v for k, v in bad.items() if v}
+    assert not bad, f"inline beta=0.25 / gamma=0.5 / steps_per_rev=256 (use operating_point.DEFAULT_*): {bad}"
+    assert inline_defaults("def f(beta: float = 0.25):\n    >>> f(beta=0.25)\n") == [1]      # the check itself
 
 
 def test_the_checks_fail_on_a_bad_package(tmp_path):

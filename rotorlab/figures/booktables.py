@@ -24,6 +24,7 @@ from collections import Counter
 import numpy as np
 
 from .. import paper
+from ..operating_point import DEFAULT_STEPS_PER_REV
 from ..classify import Motion
 from ..paper import paper_word
 
@@ -38,13 +39,13 @@ SCALES = {"speed": (1.0, "rad/s"), "contact_stiffness": (1e-9, "10⁹ N/m$^{1.5}
 
 STATED, SMALL = 5e-5, 5e-6          # Table 3's clearance, and the calibrated one (m)
 #: Study 1: per speed 300 revolutions of 256 steps, the first 200 discarded, Lyapunov exponents.
-STUDY1_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=256, parts=("disc1",), n_jobs=-1, cache=True,
-                    progress=False, lyapunov=True)
+STUDY1_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=DEFAULT_STEPS_PER_REV, parts=("disc1",), n_jobs=-1,
+                    cache=True, progress=False, lyapunov=True)
 STUDY1_SPEEDS = np.arange(500.0, 2501.0, 25.0)
 STUDY1_LOADS = (0.0, 0.4)
 #: Study 2: as Study 1, two chunks per sweep; Lyapunov exponents at the small clearance only.
-STUDY2_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=256, parts=("disc1",), n_jobs=-1, chunk_size=21,
-                    cache=True, progress=False)
+STUDY2_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=DEFAULT_STEPS_PER_REV, parts=("disc1",), n_jobs=-1,
+                    chunk_size=21, cache=True, progress=False)
 STUDY2_SPEEDS = np.arange(1000.0, 2001.0, 25.0)
 STUDY2_LOADS = (0.0, 0.4, 1.0, 1.5)
 STUDY2_LYAPUNOV = {STATED: False, SMALL: True}

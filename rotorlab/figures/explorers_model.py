@@ -24,6 +24,7 @@ import numpy as np
 import ipywidgets as widgets
 
 from .. import _checks
+from ..operating_point import DEFAULT_BETA, DEFAULT_GAMMA
 from ..bearing import BallBearing
 from ..equilibrium import static_equilibrium
 from ..loads import flight_speed
@@ -331,7 +332,8 @@ class NewmarkExplorer(Explorer):
 
     OMEGA = 2.0 * np.pi
 
-    def __init__(self, beta: float = 0.25, gamma: float = 0.5, steps_per_period: int = 20, n_periods: int = 20):
+    def __init__(self, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA, steps_per_period: int = 20,
+                 n_periods: int = 20):
         _checks.in_range("beta", beta, 0.01, 0.5)
         _checks.in_range("gamma", gamma, 0.5, 1.0)
         _checks.integer("steps_per_period", steps_per_period, minimum=2, maximum=200)

@@ -33,6 +33,7 @@ import numpy as np
 from matplotlib.colors import to_hex
 
 from .plotting_nonlinear import KIND_COLORS as _MATPLOTLIB_KIND_COLORS
+from ..operating_point import DEFAULT_BETA, DEFAULT_GAMMA, DEFAULT_STEPS_PER_REV
 
 UM = 1e6
 FW_COLOR, BW_COLOR = "#d62728", "#1f77b4"
@@ -278,8 +279,9 @@ def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
     return {"series": series, "texts": texts}
 
 
-def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300, discard=200, steps_per_rev=256,
-                orbit_revolutions=10, points_per_rev=64, part="disc1", max_order=5.0):
+def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300, discard=200,
+                steps_per_rev=DEFAULT_STEPS_PER_REV, orbit_revolutions=10, points_per_rev=64, part="disc1",
+                max_order=5.0):
     """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.figures.explorers_study.StudyExplorer`)."""
     from ..classify_rotor import classify_response, vc_ratios
     from .._errors import ConvergenceError
@@ -460,7 +462,7 @@ def maneuver_spec(H=0.4, yaw_rate=0.05, grid=None):
     return Spec("maneuver", maneuver_state, axes, panels, glyphs, [[("x", "y"), "orbit"]])
 
 
-def newmark_spec(beta=0.25, gamma=0.5, steps_per_period=20, grid=None):
+def newmark_spec(beta=DEFAULT_BETA, gamma=DEFAULT_GAMMA, steps_per_period=20, grid=None):
     grid = grid or {}
     axes = [Axis("beta", "β", grid.get("beta", _with([0.01, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
                                                        + [1 / 6], beta)), beta, "{:.3f}"),

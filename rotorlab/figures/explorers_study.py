@@ -44,6 +44,7 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from .. import _checks
+from ..operating_point import DEFAULT_STEPS_PER_REV
 from ..classify import MIN_SAMPLES
 from ..classify_rotor import classify_response, vc_ratios
 from .._errors import ConvergenceError
@@ -126,7 +127,7 @@ class StudyExplorer(Explorer):
 
     def __init__(self, speed: float = 1000.0, H: float = 0.0, clearance: float = 5e-6,
                  contact_stiffness: float = 5e9, n_balls: int = 9, revolutions: int = 300, discard: int = 200,
-                 steps_per_rev: int = 256, orbit_revolutions: int = 10, part: str = "disc1",
+                 steps_per_rev: int = DEFAULT_STEPS_PER_REV, orbit_revolutions: int = 10, part: str = "disc1",
                  continuation: bool = False):
         for name, value in (("speed", speed), ("H", H), ("clearance", clearance),
                             ("contact_stiffness", contact_stiffness)):
