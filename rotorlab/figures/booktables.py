@@ -24,9 +24,16 @@ from collections import Counter
 import numpy as np
 
 from .. import paper
-from ..operating_point import DEFAULT_STEPS_PER_REV
+from ..bearing import BallBearing
 from ..classify import Motion
+from ..classify_rotor import classify_response
+from ..operating_point import DEFAULT_STEPS_PER_REV
 from ..paper import paper_word
+from ..presets import paper_rotor
+from ..simulate import simulate
+from ..spectrum import orbit
+from ..sweeps import bifurcation
+from .plotting_nonlinear import KIND_COLORS
 
 #: Columns of the kind-count tables, in the paper's words; other kinds get their own column.
 COLUMNS = ("period-1", "period-2", "other periodic", Motion.QUASI_PERIODIC.value, Motion.CHAOTIC.value,
@@ -70,8 +77,6 @@ def _timed(seconds, key, call):
 
 def study1_sweeps():
     """Study 1's four speed sweeps ``{(clearance, H): Bifurcation}`` and their wall times (s)."""
-    from ..presets import paper_rotor
-    from ..sweeps import bifurcation
 
     sweeps, seconds = {}, {}
     for c in (STATED, SMALL):
@@ -84,8 +89,6 @@ def study1_sweeps():
 
 def study2_sweeps():
     """Study 2's eight speed sweeps ``{(clearance, H): Bifurcation}`` and their wall times (s)."""
-    from ..presets import paper_rotor
-    from ..sweeps import bifurcation
 
     sweeps, seconds = {}, {}
     for c in (STATED, SMALL):
@@ -98,8 +101,6 @@ def study2_sweeps():
 
 def study3_sweeps():
     """The sweeps of Studies 3-5 ``{(name, H): Bifurcation}`` at 1325 rad/s and 5 µm, and wall times (s)."""
-    from ..presets import paper_rotor
-    from ..sweeps import bifurcation
 
     rotor = paper_rotor("table3", clearance=SMALL)
     sweeps, seconds = {}, {}
@@ -112,8 +113,6 @@ def study3_sweeps():
 
 def study5_extra_sweeps():
     """The ball study at 1000 rad/s (``{H: Bifurcation}``) and at 1325 rad/s with 50 µm, H = 0 (no exponents)."""
-    from ..presets import paper_rotor
-    from ..sweeps import bifurcation
 
     values = STUDIES["n_balls"]["values"]
     rotor = paper_rotor("table3", clearance=SMALL)
@@ -486,7 +485,6 @@ PAPER_COLORS = {"period-1": "tab:blue", "period-2": "tab:purple", "quasi-periodi
 
 def kind_color(kind: str) -> str:
     """The colour of a rotorlab kind in the book's figures (grey for a kind without one)."""
-    from .plotting_nonlinear import KIND_COLORS
 
     return KIND_COLORS.get(kind, "0.3")
 
@@ -504,7 +502,6 @@ def legend_figure(fig):
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    from .plotting_nonlinear import KIND_COLORS
 
     handles = [Line2D([], [], ls="", marker="o", ms=5, color=c, label=k) for k, c in KIND_COLORS.items()]
     handles += [Patch(color=c, label=f"paper: {k}") for k, c in PAPER_COLORS.items()]
@@ -518,9 +515,6 @@ def orbit_runs(name: str, chosen, speed: float = STUDY3_SPEED, clearance: float 
     Each starts from the static equilibrium. Returns ``{(value, H): dict(response, motion, x, y)}``,
     ``x`` and ``y`` the half-ranges (m) of disc 1 over the kept revolutions.
     """
-    from ..classify_rotor import classify_response
-    from ..presets import paper_rotor
-    from ..simulate import simulate
 
     found = {}
     for v in chosen:
@@ -564,7 +558,6 @@ def orbit_figure(name: str, found: dict, chosen):
     """Orbits of :func:`orbit_runs` (columns: values; rows: without and with the maneuver), with strobe points."""
     import matplotlib.pyplot as plt
 
-    from ..spectrum import orbit
 
     loads = STUDIES[name]["loads"]
     fig, axes = plt.subplots(2, len(chosen), figsize=(9, 6), layout="constrained")
@@ -610,7 +603,6 @@ def vc_ripple(load: float, contact_stiffness: float = 5e9, clearance: float = SM
     """
     from scipy.optimize import brentq
 
-    from ..bearing import BallBearing
 
     b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, 0.0201, 0.0439)
     ecc = []

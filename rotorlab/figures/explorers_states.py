@@ -32,8 +32,22 @@ from dataclasses import dataclass, field
 import numpy as np
 from matplotlib.colors import to_hex
 
-from .plotting_nonlinear import KIND_COLORS as _MATPLOTLIB_KIND_COLORS
+from .._errors import ConvergenceError
+from ..bearing import BallBearing
+from ..classify_rotor import classify_response, vc_ratios
+from ..equilibrium import static_equilibrium
+from ..jeffcott import CAGES, paper_jeffcott
+from ..loads import flight_speed
+from ..maneuvers import level_turn, pull_up, roll
+from ..modal import campbell, modal
+from ..newmark import RecordPlan, oscillator_equations
+from ..newmark_fast import newmark_fast
 from ..operating_point import DEFAULT_BETA, DEFAULT_GAMMA, DEFAULT_STEPS_PER_REV
+from ..presets import paper_rotor, preset_parameters
+from ..simulate import min_steps_per_rev, simulate
+from ..spectrum import combination_orders, orbit, spectrum
+from .plotting import _interpolated_shape
+from .plotting_nonlinear import KIND_COLORS as _MATPLOTLIB_KIND_COLORS
 
 UM = 1e6
 FW_COLOR, BW_COLOR = "#d62728", "#1f77b4"
@@ -133,22 +147,18 @@ def _nan_join(pieces):
 @functools.lru_cache(maxsize=64)
 def _table1_rotor(support_stiffness):
     """The modal rotor on these supports, built once (its speed-independent matrices are reused)."""
-    from ..presets import paper_rotor
 
     return paper_rotor("table1", support_stiffness=support_stiffness)
 
 
 @functools.lru_cache(maxsize=64)
 def _campbell(support_stiffness, max_speed, n_speeds, n_modes):
-    from ..modal import campbell
 
     return campbell(_table1_rotor(support_stiffness), np.linspace(0.0, max_speed, n_speeds), n_modes=n_modes)
 
 
 def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes=6):
     """Campbell diagram and the first four mode shapes (as :class:`rotorlab.figures.widgets.ModalExplorer`)."""
-    from ..modal import modal
-    from .plotting import _interpolated_shape
 
     rotor = _table1_rotor(float(support_stiffness))
     speeds = np.linspace(0.0, max_speed, n_speeds)
@@ -177,8 +187,6 @@ def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes
 
 def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_deg=0.0, n_points=61, n_cage=16):
     """Ball loads, force and stiffness curves (as :class:`rotorlab.figures.explorers_model.BearingExplorer`)."""
-    from ..bearing import BallBearing
-    from ..presets import preset_parameters
 
     p = preset_parameters("table3")
     b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, p["inner_race_radius"],
@@ -212,10 +220,6 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
 
 def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, points_per_rev=32):
     """Static deflection and the orbit of disc 1 (as :class:`rotorlab.figures.explorers_model.ManeuverExplorer`)."""
-    from ..equilibrium import static_equilibrium
-    from ..loads import flight_speed
-    from ..presets import paper_rotor
-    from ..simulate import simulate
 
     rotor = paper_rotor("table3")
     eq = static_equilibrium(rotor, H=H, speed=speed, yaw_rate=yaw_rate)
@@ -247,8 +251,6 @@ def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
     The error curve is reduced to at most ``max_points`` points by keeping the
     largest error of each block of steps (the envelope the eye reads).
     """
-    from ..newmark import RecordPlan, oscillator_equations
-    from ..newmark_fast import newmark_fast
 
     omega = 2.0 * np.pi
     n = int(steps_per_period)
@@ -283,11 +285,6 @@ def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300
                 steps_per_rev=DEFAULT_STEPS_PER_REV, orbit_revolutions=10, points_per_rev=64, part="disc1",
                 max_order=5.0):
     """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.figures.explorers_study.StudyExplorer`)."""
-    from ..classify_rotor import classify_response, vc_ratios
-    from .._errors import ConvergenceError
-    from ..presets import paper_rotor
-    from ..simulate import min_steps_per_rev, simulate
-    from ..spectrum import combination_orders, orbit, spectrum
 
     rotor = paper_rotor("table3", clearance=clearance, contact_stiffness=contact_stiffness, n_balls=int(n_balls))
     vc = vc_ratios(rotor)[0]
@@ -323,10 +320,6 @@ def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300
 def jeffcott_state(speed, clearance, damping_ratio, cage, revolutions=300, discard=200, orbit_revolutions=16,
                    points_per_rev=32, max_order=5.0):
     """Orbit, spectrum and Poincare section (as :class:`rotorlab.figures.explorers_jeffcott.JeffcottExplorer`)."""
-    from ..classify_rotor import classify_response
-    from ..jeffcott import paper_jeffcott
-    from ..simulate import simulate
-    from ..spectrum import orbit, spectrum
 
     rotor = paper_jeffcott(clearance=clearance, damping_ratio=damping_ratio)
     resp = simulate(rotor, speed, revolutions=revolutions, discard=discard, cage=cage)
@@ -346,7 +339,6 @@ def jeffcott_state(speed, clearance, damping_ratio, cage, revolutions=300, disca
 
 @functools.lru_cache(maxsize=1)
 def _table3_rotor():
-    from ..presets import paper_rotor
 
     return paper_rotor("table3")
 
@@ -354,8 +346,6 @@ def _table3_rotor():
 def maneuvers_state(kind, H, rate, speed):
     """Static deflection and bearing loads under a maneuver (as
     :class:`rotorlab.figures.explorers_maneuver.ManeuverExplorer`)."""
-    from ..equilibrium import static_equilibrium
-    from ..maneuvers import level_turn, pull_up, roll
 
     rotor = _table3_rotor()
     g = rotor.gravity
@@ -508,7 +498,6 @@ def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_bal
 
 
 def jeffcott_spec(speed=1000.0, clearance=5e-6, damping_ratio=0.02, cage="running", grid=None):
-    from ..jeffcott import CAGES
 
     grid = grid or {}
     axes = [Axis("speed", "speed Ω (rad/s)", grid.get("speed", _with(np.arange(100.0, 2501.0, 100.0), speed)),
