@@ -7,8 +7,12 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.assembly` - the global matrices and the DOF map
 - :mod:`rotorlab.presets` - the paper's rotors
 - :mod:`rotorlab.maneuver_derivation`, :mod:`rotorlab.maneuvers`, :mod:`rotorlab.loads` - maneuvers, unbalance, gravity and maneuver loads
+- :mod:`rotorlab.operating_point` - the operating point (a plain frozen value) and the settings' defaults
+- :mod:`rotorlab.model` - the contract a solver needs from a model (the Rotor and the Jeffcott rotor fill it)
 - :mod:`rotorlab.equilibrium` - static equilibrium on the ball bearings
-- :mod:`rotorlab.newmark`, :mod:`rotorlab.newmark_fast`, :mod:`rotorlab.simulate` - Newmark-beta time integration
+- :mod:`rotorlab.newmark`, :mod:`rotorlab.newmark_fast` - Newmark-beta time integration
+- :mod:`rotorlab.runner`, :mod:`rotorlab.transient`, :mod:`rotorlab.simulate` - the shared runner (and its
+  solver registry), runs through a time-varying maneuver, and ``simulate``, which dispatches between them
 - :mod:`rotorlab.response` - the time response and the state to continue from
 - :mod:`rotorlab.modal` - modal analysis, Campbell diagram, critical speeds, unbalance response
 - :mod:`rotorlab.classify`, :mod:`rotorlab.classify_rotor`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
@@ -16,6 +20,7 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.floquet` - periodic orbits by shooting, Floquet multipliers, Lyapunov spectrum
 - :mod:`rotorlab.sweeps`, :mod:`rotorlab.regions`, :mod:`rotorlab.cache` - bifurcation sweeps, region tables, the cache
 - :mod:`rotorlab.paper` - the paper's reported results as data, and the rule that compares a sweep with them
+- the layers run model -> solvers -> instruments -> figures, without a cycle (``tests/test_layers.py``)
 - :mod:`rotorlab.figures` - the top layer: matplotlib figures (``plotting``, ``plotting_nonlinear``), the
   book's explorers (``widgets``, ``explorers_*``, ``explorers_web``) and tables (``booktables``); nothing
   below imports it at module level (result objects import their ``.plot()`` lazily), and ``import rotorlab``
