@@ -41,6 +41,8 @@ from ._errors import ConvergenceError
 from .equilibrium import Equilibrium, static_equilibrium
 from .simulate import min_steps_per_rev, simulate
 from .operating_point import OperatingPoint
+from .model import Model
+from .jeffcott import JeffcottRotor, jeffcott_bearing, paper_jeffcott
 
 from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, critical_speeds, modal,
                     unbalance_response)

@@ -32,6 +32,10 @@ def test_both_models_fill_the_contract(model):
     model.check_displacement(eom, np.zeros(model.n_dof))          # centred: within every gap
 
 
+def test_the_jeffcott_rotor_and_the_contract_are_public():
+    assert rl.paper_jeffcott is paper_jeffcott and rl.JeffcottRotor is JeffcottRotor and rl.Model is Model
+
+
 def test_an_object_without_the_contract_is_told_what_it_lacks():
     assert missing(object()) == list(MEMBERS)
     assert not isinstance(object(), Model)
@@ -49,7 +53,7 @@ def _by_hand(rotor, speed, revolutions, discard, steps, cage="running", solver="
 
 
 @pytest.mark.parametrize("rotor, speed, kw", [
-    (paper_jeffcott(), 800.0, {}),                                            # the defaults: 300/200 at 128
+    (rl.paper_jeffcott(), 800.0, {}),                                          # the defaults: 300/200 at 128
     (paper_jeffcott(clearance=5e-6), 500.0, dict(revolutions=60, discard=50, cage="frozen")),
     (paper_jeffcott(), 900.0, dict(revolutions=4, discard=0, solver="reference")),
     (JeffcottRotor(mass=10.0, stiffness=1e6, damping_ratio=0.05, eccentricity=1e-5), 150.0,
