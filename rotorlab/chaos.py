@@ -39,12 +39,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks
-from .equilibrium import check_displacement
-from .loads import equations_at
 from .newmark_fast import lyapunov_growth
 from .operating_point import resolve
 from .response import State
-from .simulate import simulate_at
+from .runner import simulate_at
 
 
 @dataclass(frozen=True)
@@ -378,7 +376,7 @@ ESTIMATORS = ("compiled", "reference")
 
 
 def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int = 200, discard: int = 200,
-                   steps_per_rev: int = 256, separation: float = 1e-9, initial_state=None,
+                   steps_per_rev: int = None, separation: float = 1e-9, initial_state=None,
                    align: int = 20, direction=None, estimator: str = "compiled", **simulate_kw):
     """Largest Lyapunov exponent of the rotor's response, per second (two-trajectory method).
 
@@ -454,13 +452,13 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
                         record=record).final_state
     interval = 2 * math.pi / speed
     if estimator == "compiled" and point.solver == "fast":
-        eom = equations_at(point)
+        eom = rotor.equations_at(point)                 # the model contract (rotorlab.model.Model)
         nb = len(eom.contacts)
         growth, (q, v, _, Y) = lyapunov_growth(
             eom, start.q, start.v, start.cage_angles(nb), interval / point.steps_per_rev, point.steps_per_rev,
             E, separation, align + revolutions, beta=point.beta, gamma=point.gamma)
         for where, state in [("the reference", q)] + [(f"companion {i}", y[:n]) for i, y in enumerate(Y)]:
-            check_displacement(eom, state, f"in the Lyapunov run ({where})")
+            rotor.check_displacement(eom, state, f"in the Lyapunov run ({where})")
         estimates = []
         for g in growth[:, align:]:
             running = np.cumsum(g) / (np.arange(1, g.size + 1) * interval)

@@ -45,8 +45,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _checks
-from .equilibrium import ConvergenceError
+from ._checks import check_newmark_parameters
+from ._errors import ConvergenceError
+from .operating_point import DEFAULT_BETA, DEFAULT_GAMMA
 from .loads import EquationsOfMotion
 
 #: Newton stops when the largest correction is below this fraction of the length scale.
@@ -95,13 +96,6 @@ class NewmarkOutput:
     newton_mean: float
 
 
-def check_newmark_parameters(beta, gamma):
-    """Validate the Newmark parameters: ``beta`` in (0, 1/2], ``gamma`` in [1/2, 1]."""
-    beta = _checks.in_range("beta", beta, 0.0, 0.5, low_open=True)
-    gamma = _checks.in_range("gamma", gamma, 0.5, 1.0)
-    return beta, gamma
-
-
 def length_scale(eom, q) -> float:
     """Length against which Newton's corrections are judged, m."""
     clearance = max([b.clearance for b in eom.contacts], default=0.0)
@@ -116,7 +110,7 @@ def initial_acceleration(eom: EquationsOfMotion, q, v, cage_angles) -> np.ndarra
 
 @np.errstate(invalid="ignore", over="ignore")      # a non-finite state raises ConvergenceError instead
 def newmark_reference(eom: EquationsOfMotion, q0, v0, cage_angles, dt: float, plan: RecordPlan,
-                      beta: float = 0.25, gamma: float = 0.5) -> NewmarkOutput:
+                      beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA) -> NewmarkOutput:
     """Integrate ``eom`` from ``(q0, v0)`` at ``t = 0`` for ``plan.n_steps`` steps of ``dt``.
 
     Parameters

@@ -74,9 +74,10 @@ from numba import njit
 
 from . import _checks
 from .bearing import contact_kernel_row
-from .equilibrium import ConvergenceError
-from .newmark import (NEWTON_MAX_ITER, NEWTON_RTOL, NewmarkOutput, RecordPlan, check_newmark_parameters,
-                      initial_acceleration)
+from ._checks import check_newmark_parameters
+from ._errors import ConvergenceError
+from .operating_point import DEFAULT_BETA, DEFAULT_GAMMA
+from .newmark import NEWTON_MAX_ITER, NEWTON_RTOL, NewmarkOutput, RecordPlan, initial_acceleration
 
 
 @njit(cache=True)
@@ -374,8 +375,8 @@ def prepare(eom, dt: float, beta: float, gamma: float, steps_per_rev: int):
 CHUNK_STEPS = 1 << 16
 
 
-def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: float = 0.25,
-                 gamma: float = 0.5, chunk_revolutions: int = None, monitor=None) -> NewmarkOutput:
+def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: float = DEFAULT_BETA,
+                 gamma: float = DEFAULT_GAMMA, chunk_revolutions: int = None, monitor=None) -> NewmarkOutput:
     """Same interface and result as :func:`rotorlab.newmark.newmark_reference`, compiled.
 
     The unbalance is taken as periodic with ``plan.steps_per_rev`` steps per
@@ -549,7 +550,8 @@ def lyapunov_kernel(q, v, Y, growth, rev0, cage, separation, speed, M_inv, K, C,
 
 
 def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, directions, separation: float,
-                    n_revolutions: int, beta: float = 0.25, gamma: float = 0.5, chunk_revolutions: int = None):
+                    n_revolutions: int, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA,
+                    chunk_revolutions: int = None):
     """Log growth ``ln(d_r / separation)`` of each revolution ``r`` for companions started along
     ``directions``, all advanced with one reference in :func:`lyapunov_kernel`.
 

@@ -45,14 +45,14 @@ def test_a_reclassified_response_reruns_its_lyapunov_estimate_at_exactly_its_poi
     monkeypatch.setattr(classify_rotor, "rotor_lyapunov", spy)
     monkeypatch.setattr(simulate_module, "simulate_at", spy_run)
     monkeypatch.setattr(chaos, "simulate_at", spy_run)          # the run to the start of the estimate
-    assembled = []
+    looped = []
 
-    def spy_equations(p):
-        assembled.append(p)
-        return original_equations(p)
+    def spy_loop(eom, *args, **kw):
+        looped.append((eom, kw))
+        return original_loop(eom, *args, **kw)
 
-    original_equations = chaos.equations_at
-    monkeypatch.setattr(chaos, "equations_at", spy_equations)  # the compiled loop's equations
+    original_loop = chaos.lyapunov_growth
+    monkeypatch.setattr(chaos, "lyapunov_growth", spy_loop)   # the compiled loop gets the point's equations
     m = rl.classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=10)
     assert received, f"the verdict ({m.kind}) did not ask for the exponent"
     for args, kw in received:
@@ -60,7 +60,10 @@ def test_a_reclassified_response_reruns_its_lyapunov_estimate_at_exactly_its_poi
         assert not set(kw) & {"speed", "H", "yaw_rate", "maneuver", "steps_per_rev", "solver", "beta",
                               "gamma", "maneuver_on_shaft"}
     assert ran and all(p is resp.operating_point for p in ran)   # every run at that point
-    assert assembled and all(p is resp.operating_point for p in assembled)
+    own = resp.rotor.equations_at(resp.operating_point)
+    assert looped and all(np.array_equal(e.K, own.K) and np.array_equal(e.C, own.C) and
+                          np.array_equal(e.f_static, own.f_static) and kw == dict(beta=0.3, gamma=0.6)
+                          for e, kw in looped)
     assert m.lyapunov is not None
 
 
@@ -70,7 +73,7 @@ def test_a_ramped_maneuver_reruns_its_final_steady_point():
     final = point.at(float("inf"))
     assert final.maneuver.is_steady and final.maneuver.angular_velocity == entry.angular_velocity
     assert (final.steps_per_rev, final.beta, final.gamma, final.speed) == (128, 0.3, 0.6, 1000.0)
-    resp = point.simulate(revolutions=4, discard=1)
+    resp = rl.simulate(point, revolutions=4, discard=1)
     assert resp.operating_point is point and resp.H == pytest.approx(1.0)
 
 
@@ -84,6 +87,7 @@ CHANGES = {      # one change of every field of an OperatingPoint, from Operatin
     "beta": dict(beta=0.3),
     "gamma": dict(gamma=0.6),
     "maneuver_on_shaft": dict(maneuver=rl.level_turn(0.5), maneuver_on_shaft=True),
+    "cage": dict(cage="frozen"),
 }
 MANEUVER_CHANGES = dict(angular_velocity=(0.0, 0.05, 0.01), flight_speed=10.0, rotation_centre_z=0.1,
                         ramp_time=0.5, kind="level_turn", gravity=9.81, angular_acceleration=(0.0, 0.0, 1e-3))
@@ -181,7 +185,7 @@ def test_old_calls_and_the_point_give_bitwise_the_same_results():
     assert point == rl.OperatingPoint(ROTOR, 1000.0, rl.level_turn(1.0, rl.DEFAULT_YAW_RATE, gravity=9.8))
     old = rl.static_equilibrium(ROTOR, 1.0, 1000.0)            # the old argument order (rotor, H, speed)
     for eq in (rl.static_equilibrium(point), rl.static_equilibrium(ROTOR, H=1.0, speed=1000.0),
-               point.static_equilibrium()):
+               rl.static_equilibrium(point, cage_angle=0.0)):
         assert np.array_equal(eq.q, old.q) and eq.operating_point == point
     a = rl.simulate(ROTOR, 1000.0, 1.0, revolutions=3, discard=1)
     b = rl.simulate(point, revolutions=3, discard=1)
