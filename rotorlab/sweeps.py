@@ -380,8 +380,10 @@ def _valid_hit(hit, job, settings) -> bool:
                 return False
             for m in motions[part]:
                 MotionClass.from_dict(m)
+            n_points = settings["revolutions"] - settings["discard"]
             for d in settings["directions"]:
-                if len(arrays[_key(part, d)]) != n or len(arrays[_key(part, d, "spectrum")]) != n:
+                if np.shape(arrays[_key(part, d)]) != (n, n_points) or \
+                        np.shape(arrays[_key(part, d, "spectrum")]) != (n, len(arrays["orders"])):
                     return False
     except (KeyError, TypeError, ValueError):
         return False

@@ -202,3 +202,40 @@ def test_live_move_sends_all_its_changes_as_one_patch(cache_dir):
     assert changed == {live.sources["computed"].id, live.sources["error"].id, live.heading.id}
     live.update(steps_per_period=37)                     # nothing changes: nothing is sent
     assert len(sent) == 1
+
+
+@pytest.mark.parametrize("fault", ["no texts", "half a column", "texts of fewer states"])
+def test_a_grid_entry_that_does_not_hold_the_grid_is_recomputed(tmp_path, fault):
+    """A cache entry with a valid checksum but the wrong layout (no texts, a short column, too few
+    states) is reported and recomputed, not read into a KeyError or a misaligned figure."""
+    import warnings
+
+    from rotorlab.cache import Cache, CacheWarning
+    from rotorlab.figures import explorers_web as ew
+
+    grid = {"beta": [0.25, 1 / 6], "gamma": [0.5], "steps_per_period": [8]}
+    kw = dict(grid=grid, cache=tmp_path, beta=0.25, gamma=0.5, steps_per_period=8)
+    good = web_explorer("newmark", **kw)
+    store = Cache(tmp_path, namespace="web_explorer")
+    spec = good.spec
+    values = [ew._values_at(spec, p) for p in good.points]
+    key = store.key(ew._grid_inputs(spec, values))
+    arrays, meta = store.load(key)
+    if fault == "no texts":
+        meta = {k: v for k, v in meta.items() if k != "texts"}
+    elif fault == "half a column":
+        name = next(iter(meta["columns"]))
+        c = meta["columns"][name][0]
+        arrays = dict(arrays, **{f"{name}/{c}": arrays[f"{name}/{c}"][: arrays[f"{name}/{c}"].size // 2]})
+    else:
+        meta = dict(meta, texts=meta["texts"][:1])
+    store.save(key, arrays, meta, inputs=ew._grid_inputs(spec, values))     # a valid checksum, a wrong layout
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        again = web_explorer("newmark", **kw)
+    assert any(issubclass(w.category, CacheWarning) for w in caught)
+    for i in range(good.n_states):
+        assert again.states[i]["texts"] == good.states[i]["texts"]
+        for name, cols in good.states[i]["series"].items():
+            for c, v in cols.items():
+                np.testing.assert_array_equal(again.states[i]["series"][name][c], v)

@@ -217,6 +217,30 @@ def test_corrupt_entry_is_detected_and_recomputed(fake, tmp_path):
     assert third.n_computed == 0
 
 
+@pytest.mark.parametrize("fault", ["half a spectrum", "short points", "no compute_seconds"])
+def test_an_entry_with_a_valid_checksum_but_the_wrong_shapes_is_recomputed(fake, tmp_path, fault):
+    """The checksum proves the bytes, not what they hold: an entry whose arrays have the wrong
+    shapes for this sweep is reported and recomputed, and the sweep is the one computed afresh."""
+    first = rl.bifurcation(FakeRotor(), "speed", SPEEDS, chunk_size=5, n_jobs=1, cache=tmp_path, **FAST)
+    store = Cache(tmp_path)
+    path = sorted((tmp_path / "bifurcation").glob("*.npz"))[0]
+    key = path.stem
+    arrays, meta = store.load(key)
+    name = {"half a spectrum": "spectrum__disc1__x", "short points": "points__disc1__y"}.get(fault)
+    if name is None:
+        arrays = {k: v for k, v in arrays.items() if k != "compute_seconds"}
+    else:
+        arrays = dict(arrays, **{name: arrays[name][:, : arrays[name].shape[1] // 2]})
+    store.save(key, arrays, meta)                                   # a valid checksum over the wrong shapes
+    fake.calls.clear()
+    with pytest.warns(CacheWarning, match="does not hold"):
+        again = rl.bifurcation(FakeRotor(), "speed", SPEEDS, chunk_size=5, n_jobs=1, cache=tmp_path, **FAST)
+    assert again.n_computed == 1 and len(fake.calls) == 5
+    for d in ("x", "y"):
+        assert np.array_equal(first.points["disc1"][d], again.points["disc1"][d])
+        assert np.array_equal(first.spectra["disc1"][d], again.spectra["disc1"][d])
+
+
 def test_cache_true_uses_rotorlab_cache_dir(fake, monkeypatch, tmp_path):
     monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path / "env"))
     rl.bifurcation(FakeRotor(), "speed", SPEEDS[:2], n_jobs=1, cache=True, **FAST)

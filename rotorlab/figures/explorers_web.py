@@ -88,10 +88,12 @@ def _compute(spec, values, store):
         hit = store.load(key)
         if hit is not None:
             arrays, meta = hit
-            series = {}
-            for name, cols in meta["columns"].items():
-                series[name] = {c: arrays[f"{name}/{c}"] for c in cols}
-            return {"series": series, "texts": meta["texts"]}
+            columns, texts = meta.get("columns"), meta.get("texts")
+            if isinstance(columns, dict) and isinstance(texts, dict) and all(
+                    f"{name}/{c}" in arrays for name, cols in columns.items() for c in cols):
+                return {"series": {name: {c: arrays[f"{name}/{c}"] for c in cols} for name, cols in columns.items()},
+                        "texts": texts}
+            _stale(store, key, "does not hold a state's columns and texts")
     state = spec.state(**values)
     if store is not None:
         arrays = {f"{s}/{c}": np.asarray(v, dtype=float) for s, cols in state["series"].items() for c, v in cols.items()}
@@ -556,17 +558,37 @@ def _grid_inputs(spec, values):
     return {"explorer": spec.name, "state_code": _state_source_hash(spec), "grid": values}
 
 
-def _load_grid(store, key):
-    """The states of a whole grid from one cache entry (None if missing)."""
+def _stale(store, key, what):
+    """Report a cache entry that does not hold what the explorer reads; it is recomputed."""
+    import warnings
+
+    from ..cache import CacheWarning
+
+    warnings.warn(f"cache entry {key[:12]} in {store.directory} {what}; recomputing", CacheWarning)
+    return None
+
+
+def _load_grid(store, key, n_states):
+    """The ``n_states`` states of a whole grid from one cache entry (None if missing, or if the entry
+    does not hold that many states' texts and series: a checksum proves the bytes, not the layout)."""
     hit = store.load(key)
     if hit is None:
         return None
     arrays, meta = hit
-    states = [{"series": {}, "texts": t} for t in meta["texts"]]
-    for name, cols in meta["columns"].items():
-        bounds = np.concatenate([[0], np.cumsum(arrays[f"{name}/#lengths"])])
+    texts, columns = meta.get("texts"), meta.get("columns")
+    if not isinstance(texts, list) or len(texts) != n_states or not all(isinstance(t, dict) for t in texts) \
+            or not isinstance(columns, dict) or not columns:
+        return _stale(store, key, f"does not hold the texts and columns of {n_states} states")
+    states = [{"series": {}, "texts": t} for t in texts]
+    for name, cols in columns.items():
+        lengths = arrays.get(f"{name}/#lengths")
+        if lengths is None or lengths.shape != (n_states,) or np.any(lengths < 0):
+            return _stale(store, key, f"has no per-state lengths of series {name!r}")
+        bounds = np.concatenate([[0], np.cumsum(lengths)])
         for c in cols:
-            whole = arrays[f"{name}/{c}"]
+            whole = arrays.get(f"{name}/{c}")
+            if whole is None or whole.ndim != 1 or whole.size != bounds[-1]:
+                return _stale(store, key, f"has no column {name}/{c} of {bounds[-1]} values")
             for i, st in enumerate(states):
                 st["series"].setdefault(name, {})[c] = whole[bounds[i]:bounds[i + 1]]
     return states
@@ -620,7 +642,7 @@ def web_explorer(name: str, grid: dict = None, cache=True, n_jobs: int = 1, **ba
     store = Cache(cache_dir, namespace="web_explorer")
     inputs = _grid_inputs(spec, values)
     key = store.key(inputs)
-    states = _load_grid(store, key)
+    states = _load_grid(store, key, len(values))
     if states is None:
         if n_jobs != 1:
             import joblib
