@@ -561,8 +561,9 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
         At a speed ``> 0`` with ``eom.speed * dt * steps_per_rev = 2 pi``.
     q0, v0, cage_angles
         The reference state at the start of a revolution (``t = 0``: the unbalance at its phase).
-    directions : ndarray, shape (k, 2 n)
-        Initial separations in ``(q, v / speed)``; each companion starts ``separation`` away along one.
+    directions : ndarray
+        Initial separations in ``(q, v / speed)``, one row of ``2 * eom.n_dof`` entries per companion;
+        each companion starts ``separation`` away along its row.
     separation : float
         Distance after each renormalisation, in ``(q, v / speed)``, m.
     n_revolutions : int
@@ -573,7 +574,8 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
 
     Returns
     -------
-    growth : ndarray, shape (k, n_revolutions)
+    growth : ndarray
+        One row per companion, one column per revolution.
     final : tuple
         ``(q, v, cage)`` of the reference after the last revolution, and the companions' packed states.
 
