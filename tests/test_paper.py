@@ -109,30 +109,74 @@ def doubled(low, high):
     return sweep(SPEEDS, ["period-2" if low <= v <= high else "period-1" for v in SPEEDS])
 
 
+def claim_(low, high, kind="period-2", how="region", **kw):
+    """A claim over the speed written for a test (not one of the paper's)."""
+    return paper.Claim("test", "Fig. 7", 0.0, "speed", low, high, (kind,) if isinstance(kind, str) else kind,
+                       how, "a test claim", **kw)
+
+
+def at(values, kind, where, other="period-1", parameter="speed"):
+    """A sweep of ``other`` with ``kind`` at the values ``where`` holds."""
+    return sweep(values, [kind if where(v) else other for v in values], parameter)
+
+
+# --- inside and core -----------------------------------------------------------------------------
+
 def test_exact_match_agrees():
     v = paper.compare(doubled(1050, 1150), DOUBLING)
-    assert v.verdict == "agrees" and v.found["n_ok"] == v.found["n_ref"] == 3     # core 1075-1125
+    # inside 1050-1150 (5 values), core 1075-1125: one 25 rad/s step in from each edge
+    assert v.verdict == "agrees" and v.found["n_ok"] == v.found["n_values"] == 3 and v.found["share"] == 1.0
 
 
-def test_an_edge_shifted_by_one_grid_step_agrees():
+def test_an_edge_off_by_one_grid_step_agrees():
     assert paper.compare(doubled(1075, 1150), DOUBLING).verdict == "agrees"
     assert paper.compare(doubled(1050, 1125), DOUBLING).verdict == "agrees"
     assert paper.compare(doubled(1075, 1125), DOUBLING).verdict == "agrees"
 
 
-def test_an_edge_shifted_by_two_grid_steps_is_partly():
-    assert paper.compare(doubled(1100, 1150), DOUBLING).verdict == "partly"
-    # the region just outside the claimed interval, within the one-step widening
-    assert paper.compare(doubled(1175, 1300), DOUBLING).verdict == "partly"
+def test_outside_values_give_no_credit():
+    # the kind just outside the interval, on both sides: nothing inside matches
+    for low, high in ((1175, 1300), (900, 1025), (1000, 1025)):
+        v = paper.compare(doubled(low, high), DOUBLING)
+        assert v.verdict == "disagrees" and v.found["share"] == 0.0, (low, high)
+    # the edge values are inside but not in the core: a match there alone does not count
+    v = paper.compare(sweep(SPEEDS, ["period-2" if v in (1050, 1150) else "period-1" for v in SPEEDS]), DOUBLING)
+    assert v.verdict == "disagrees"
+
+
+def test_open_ends_are_respected():
+    # [1000, 1050) holds 1000 and 1025 of a 25 rad/s grid (too few); [1000, 1050] also 1050
+    closed = paper.compare(doubled(1000, 1050), claim_(1000.0, 1050.0))
+    opened = paper.compare(doubled(1000, 1050), claim_(1000.0, 1050.0, high_closed=False))
+    assert closed.verdict == "agrees" and opened.verdict == "under-resolved" and opened.found["n_values"] == 2
+
+
+# --- the share -------------------------------------------------------------------------------------
+
+def test_one_matching_value_in_five_disagrees():
+    claim = claim_(1050.0, 1200.0)                       # core 1075-1175: five values
+    for matching, expected in (((1100,), "disagrees"), ((1075, 1100), "disagrees"),
+                               ((1075, 1100, 1125), "partly"), ((1075, 1100, 1125, 1150), "partly"),
+                               ((1075, 1100, 1125, 1150, 1175), "agrees")):
+        v = paper.compare(at(SPEEDS, "period-2", lambda x: x in matching), claim)
+        assert v.found["n_values"] == 5 and v.found["share"] == pytest.approx(len(matching) / 5)
+        assert v.verdict == expected, matching
+
+
+def test_ninety_percent_of_a_core_of_ten_agrees():
+    claim = claim_(1000.0, 1275.0)                       # core 1025-1250: ten values
+    nine = paper.compare(at(SPEEDS, "period-2", lambda x: 1025 <= x <= 1225), claim)
+    assert nine.found["n_values"] == 10 and nine.found["share"] == pytest.approx(0.9) and nine.verdict == "agrees"
+    eight = paper.compare(at(SPEEDS, "period-2", lambda x: 1025 <= x <= 1200), claim)
+    assert eight.verdict == "partly"
+    # a core of nine: eight of nine (89 %) is not all of it
+    small = paper.compare(at(SPEEDS, "period-2", lambda x: 1025 <= x <= 1200), claim_(1000.0, 1250.0))
+    assert small.found["n_values"] == 9 and small.verdict == "partly"
 
 
 def test_a_wrong_kind_disagrees():
     v = paper.compare(sweep(SPEEDS, ["chaotic"] * SPEEDS.size), DOUBLING)
     assert v.verdict == "disagrees" and "chaotic" in v.reason
-
-
-def test_a_region_two_steps_away_disagrees():
-    assert paper.compare(doubled(1200, 1300), DOUBLING).verdict == "disagrees"
 
 
 def test_chaos_is_the_papers_quasi_periodic_band():
@@ -142,6 +186,90 @@ def test_chaos_is_the_papers_quasi_periodic_band():
     kinds = ["indeterminate" if 1450 <= v <= 1900 else "period-1" for v in SPEEDS]
     assert paper.compare(sweep(SPEEDS, kinds), qp).verdict == "disagrees"
 
+
+# --- mixed claims ----------------------------------------------------------------------------------
+
+MIXED = paper.claim("F7-mixed")                          # quasi-periodic and period-1 at 1225-1800 rad/s
+CORE_MIXED = [v for v in SPEEDS if 1250 <= v <= 1775]    # 22 values
+
+
+def mixed(kind_of):
+    return sweep(SPEEDS, [kind_of(v) if 1250 <= v <= 1775 else "chaotic" for v in SPEEDS])
+
+
+def test_mixed_needs_each_kind():
+    assert len(CORE_MIXED) == 22
+    alternating = paper.compare(mixed(lambda v: "quasi-periodic" if (v // 25) % 2 else "period-1"), MIXED)
+    assert alternating.verdict == "agrees" and alternating.found["n_values"] == 22
+    only_p1 = paper.compare(mixed(lambda v: "period-1"), MIXED)
+    assert only_p1.verdict == "disagrees" and only_p1.found["share"] == 0.0 and "not every kind" in only_p1.reason
+
+
+def test_mixed_kind_below_a_fifth_is_partly():
+    three = CORE_MIXED[:3]                               # 3 of 22 quasi-periodic: 14 %
+    v = paper.compare(mixed(lambda x: "quasi-periodic" if x in three else "period-1"), MIXED)
+    assert v.verdict == "partly" and v.found["each"]["quasi-periodic"] == pytest.approx(3 / 22)
+    five = CORE_MIXED[:5]                                # 5 of 22 (23 %), one speed undecided: 21 of 22 together
+    v = paper.compare(mixed(lambda x: "quasi-periodic" if x in five else "indeterminate" if x == 1775
+                            else "period-1"), MIXED)
+    assert v.verdict == "agrees"
+
+
+def test_mixed_together_below_ninety_or_fifty_percent():
+    undecided = CORE_MIXED[::2]                          # 11 of 22 undecided: together 50 %
+    kinds = {x: "indeterminate" if x in undecided else "quasi-periodic" if x in CORE_MIXED[1:6:2]
+             else "period-1" for x in CORE_MIXED}
+    assert paper.compare(mixed(kinds.get), MIXED).verdict == "partly"
+    kinds[CORE_MIXED[-1]] = "indeterminate"              # 10 of 22 left: 45 %
+    assert paper.compare(mixed(kinds.get), MIXED).verdict == "disagrees"
+
+
+# --- point, peak and change claims --------------------------------------------------------------
+
+def test_single_value_claims_use_the_neighbours_for_partly():
+    balls = np.arange(4.0, 31.0)
+    five = paper.claim("T7-H0-p1-1")                 # period-1 at 5 balls
+    at_ = ["period-1" if n == 5 else "quasi-periodic" for n in balls]
+    assert paper.compare(sweep(balls, at_, "n_balls"), five).verdict == "agrees"
+    beside = ["period-1" if n == 6 else "quasi-periodic" for n in balls]
+    assert paper.compare(sweep(balls, beside, "n_balls"), five).verdict == "partly"
+    far = ["period-1" if n == 8 else "quasi-periodic" for n in balls]
+    assert paper.compare(sweep(balls, far, "n_balls"), five).verdict == "disagrees"
+
+
+def test_point_between_grid_values():
+    claim = claim_(1460.0, 1460.0)                   # period-2 at 1460 rad/s: nearest 1450 (10 away)
+    assert paper.compare(at(SPEEDS, "period-2", lambda v: v == 1450), claim).verdict == "agrees"
+    assert paper.compare(at(SPEEDS, "period-2", lambda v: v == 1475), claim).verdict == "partly"    # 15 away
+    assert paper.compare(at(SPEEDS, "period-2", lambda v: v == 1425), claim).verdict == "disagrees"  # 35 away
+
+
+def test_peak_at_the_nearest_grid_value():
+    resonance = paper.claim("F7-resonance")          # 625 rad/s, on the grid
+    for peak, expected in ((625.0, "agrees"), (650.0, "partly"), (600.0, "partly"), (675.0, "disagrees")):
+        radius = 1.0 / (1.0 + ((SPEEDS - peak) / 30.0) ** 2)
+        v = paper.compare(sweep(SPEEDS, ["period-1"] * SPEEDS.size, radius=radius), resonance)
+        assert v.verdict == expected, peak
+
+
+def test_change_of_class_near_the_stated_value():
+    change = paper.claim("F8-bifurcation")           # at 1850 rad/s
+
+    def changed(first, second, at_):
+        return paper.compare(sweep(SPEEDS, [first if v < at_ else second for v in SPEEDS]), change).verdict
+
+    assert changed("period-1", "period-2", 1875) == "agrees"           # between 1850 and 1875
+    assert changed("period-1", "period-2", 1850) == "agrees"           # between 1825 and 1850
+    assert changed("period-1", "period-2", 1900) == "partly"           # next to 1875, one step away
+    assert changed("period-1", "period-2", 1925) == "disagrees"
+    assert changed("quasi-periodic", "period-3", 1875) == "agrees"     # a band to a period of three
+    assert changed("period-2", "period-3", 1875) == "disagrees"        # both periods of two or more
+    assert changed("quasi-periodic", "chaotic", 1875) == "disagrees"   # both bands
+    assert changed("period-1", "indeterminate", 1875) == "disagrees"
+    assert changed("unsettled", "period-2", 1875) == "disagrees"
+
+
+# --- absent claims ---------------------------------------------------------------------------------
 
 def test_missing_region_of_an_absent_claim():
     values = np.arange(0.0, 2.001e-5, 0.625e-6)
@@ -153,39 +281,39 @@ def test_missing_region_of_an_absent_claim():
     assert paper.compare(sweep(values, two, "clearance"), none).verdict == "disagrees"
 
 
-def test_single_value_claims_use_the_neighbours_for_partly():
+def test_one_value_is_a_region_where_the_table_reports_such_regions():
+    assert paper.ONE_VALUE_SOURCES == {"Table 7"}    # its "[4]" and "[5]"
     balls = np.arange(4.0, 31.0)
-    five = paper.claim("T7-H0-p1-1")                 # period-1 at 5 balls
-    at = ["period-1" if n == 5 else "quasi-periodic" for n in balls]
-    assert paper.compare(sweep(balls, at, "n_balls"), five).verdict == "agrees"
-    beside = ["period-1" if n == 6 else "quasi-periodic" for n in balls]
-    assert paper.compare(sweep(balls, beside, "n_balls"), five).verdict == "partly"
-    far = ["period-1" if n == 8 else "quasi-periodic" for n in balls]
-    assert paper.compare(sweep(balls, far, "n_balls"), five).verdict == "disagrees"
+    none = paper.claim("T7-H0-p2-none")
+    one = ["period-2" if n == 12 else "period-1" for n in balls]
+    assert paper.compare(sweep(balls, one, "n_balls"), none).verdict == "disagrees"
+    assert paper.compare(sweep(balls, ["period-1"] * balls.size, "n_balls"), none).verdict == "agrees"
 
 
-def test_mixed_needs_each_kind():
-    mixed = paper.claim("F7-mixed")
-    alternating = ["quasi-periodic" if (v // 25) % 2 else "period-1" for v in SPEEDS]
-    assert paper.compare(sweep(SPEEDS, alternating), mixed).verdict == "agrees"
-    only_p1 = paper.compare(sweep(SPEEDS, ["period-1"] * SPEEDS.size), mixed)
-    assert only_p1.verdict == "partly" and "not every kind" in only_p1.reason
+# --- under-resolved ----------------------------------------------------------------------------
+
+def test_a_sweep_that_misses_the_interval_is_under_resolved():
+    high = np.arange(1000.0, 2001.0, 25.0)
+    p1 = sweep(high, ["period-1"] * high.size)
+    for key in ("F7-p1", "F8-qp-above", "F7-resonance", "F7-p1-low"):
+        v = paper.compare(p1, paper.claim(key))
+        assert v.verdict == "under-resolved" and v.found["share"] is None, key
+    # within half a step of the sweep's end still covers
+    assert paper.compare(p1, claim_(990.0, 1100.0, "period-1")).verdict == "agrees"
 
 
-def test_peak_within_one_grid_step():
-    resonance = paper.claim("F7-resonance")
-    for peak, expected in ((650.0, "agrees"), (600.0, "agrees"), (675.0, "disagrees")):
-        radius = 1.0 / (1.0 + ((SPEEDS - peak) / 30.0) ** 2)
-        assert paper.compare(sweep(SPEEDS, ["period-1"] * SPEEDS.size, radius=radius), resonance).verdict == expected
+def test_fewer_than_three_values_inside_is_under_resolved():
+    band = paper.claim("T4-H0.4-6")                  # 1450-1475 rad/s, both ends closed: two values
+    assert (band.low, band.high) == (1450.0, 1475.0)
+    values = np.arange(1000.0, 2001.0, 25.0)
+    v = paper.compare(sweep(values, ["period-1"] * values.size), band)
+    assert v.verdict == "under-resolved" and v.found["n_values"] == 2
+    stiff = paper.claim("T5-H0-p2-1")                # [1e9, 1.1e9] on a 0.25e9 grid: one value
+    k = np.round(np.r_[0.1e9, np.arange(0.25e9, 8.01e9, 0.25e9)], 3)
+    assert paper.compare(sweep(k, ["period-2"] * k.size, "contact_stiffness"), stiff).verdict == "under-resolved"
 
 
-def test_change_of_kind_near_the_stated_value():
-    change = paper.claim("F8-bifurcation")           # at 1850 rad/s
-    at = ["period-1" if v < 1875 else "period-2" for v in SPEEDS]
-    assert paper.compare(sweep(SPEEDS, at), change).verdict == "agrees"
-    late = ["period-1" if v < 1925 else "period-2" for v in SPEEDS]
-    assert paper.compare(sweep(SPEEDS, late), change).verdict == "disagrees"
-
+# --- lines, input checks, the legacy rule ------------------------------------------------------
 
 def test_table_4_lines_within_one_bin_and_the_papers_rounding():
     band = paper.claim("T4-H1.5-4")                  # 0.37 and 0.63 f_r at 1400-1450 rad/s
@@ -215,20 +343,59 @@ def test_compare_refuses_trends_and_the_wrong_parameter():
         paper.compare(doubled(1050, 1150), paper.claim("T6-H0-p1-2"))
 
 
-def test_tally():
-    assert paper.tally(["agrees", "partly", "agrees"]) == {"agrees": 2, "partly": 1, "disagrees": 0}
+def test_compare_refuses_bad_input():
+    good = doubled(1050, 1150)
+    with pytest.raises(ValueError, match="bif.values must be a non-empty"):
+        paper.compare(sweep([], []), DOUBLING)
+    short = SimpleNamespace(**{**good.__dict__, "motion": good.motion[:-1]})
+    with pytest.raises(ValueError, match="bif.motion must hold one motion per value"):
+        paper.compare(short, DOUBLING)
+    nan = SimpleNamespace(**{**good.__dict__, "values": np.r_[good.values[:-1], np.nan]})
+    with pytest.raises(ValueError, match="bif.values must be finite"):
+        paper.compare(nan, DOUBLING)
+    with pytest.raises(ValueError, match=r"claim must be a Claim, not its key string; use paper.claim\('F7-doubling'\)"):
+        paper.compare(good, "F7-doubling")
+    for scale in (np.nan, np.inf):
+        with pytest.raises(ValueError, match="scale must be finite"):
+            paper.compare(good, DOUBLING, scale=scale)
+    with pytest.raises(ValueError, match="rule must be one of"):
+        paper.compare(good, DOUBLING, rule="lenient")
+    with pytest.raises(ValueError, match="bif.values|bif.motion|claim|scale"):   # every check before any work
+        paper.compare(sweep([], []), "F7-doubling", scale=np.nan)
+
+
+def test_the_legacy_rule_gave_partly_for_one_value_of_the_widened_interval():
+    # the rule before the share rule, kept for the audit's old totals
+    assert paper.compare(doubled(1175, 1300), DOUBLING, rule="legacy").verdict == "partly"
+    assert paper.compare(doubled(1200, 1300), DOUBLING, rule="legacy").verdict == "disagrees"
+    only_p1 = paper.compare(sweep(SPEEDS, ["period-1"] * SPEEDS.size), MIXED, rule="legacy")
+    assert only_p1.verdict == "partly"
+
+
+def test_tally_and_figure_verdict():
+    assert paper.tally(["agrees", "partly", "agrees", "under-resolved"]) == {
+        "agrees": 2, "partly": 1, "disagrees": 0, "under-resolved": 1}
+    # shares 1, 0.2 (one of five) and a trend's "partly" (0.5): mean 0.567
+    claim = claim_(1050.0, 1200.0)
+    one_in_five = paper.compare(at(SPEEDS, "period-2", lambda x: x == 1100), claim)
+    fig = paper.figure_verdict([paper.compare(doubled(1050, 1150), DOUBLING), one_in_five, "partly",
+                                "under-resolved"])
+    assert fig["mean"] == pytest.approx((1 + 0.2 + 0.5) / 3) and fig["verdict"] == "partly"
+    assert fig["counts"] == {"agrees": 1, "partly": 1, "disagrees": 1, "under-resolved": 1}
+    assert paper.figure_verdict(["under-resolved"])["verdict"] == "under-resolved"
+    assert paper.figure_verdict(["agrees"] * 9 + ["disagrees"])["verdict"] == "agrees"
 
 
 def test_mixed_reason_names_every_kind_it_counts():
     # F7-mixed allows multiple periods besides its two kinds: period-2 values count, so the reason names them
-    mixed = paper.claim("F7-mixed")
-    assert mixed.also == ("multi-period",)
+    assert MIXED.also == ("multi-period",)
     kinds = ["quasi-periodic", "period-1", "period-2", "chaotic", "period-1", "indeterminate"]
-    at = [kinds[i % len(kinds)] for i in range(SPEEDS.size)]
-    v = paper.compare(sweep(SPEEDS, at), mixed)
+    at_ = [kinds[i % len(kinds)] for i in range(SPEEDS.size)]
+    v = paper.compare(sweep(SPEEDS, at_), MIXED)
     assert "a period of two or more" in v.reason and "period-1" in v.reason
     n_ok, n_ref = v.found["n_ok"], v.found["n_ref"]
     assert v.reason.startswith(f"{n_ok} of {n_ref} ")
-    counts = [int(part.split("×")[1]) if "×" in part else int(part.split()[0])
-              for part in v.reason[v.reason.rindex("(") + 1:v.reason.rindex(")")].split(", ")]
+    head = v.reason.split("; ")[0]                     # "n of m core values ... show ... (counts)"
+    counts = head[head.rindex("(") + 1:head.rindex(")")].split(", ")
+    counts = [int(part.split("×")[1]) if "×" in part else int(part.split()[0]) for part in counts]
     assert sum(counts) == n_ref                       # the counts in brackets cover every value read
