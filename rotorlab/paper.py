@@ -628,7 +628,7 @@ def compare(bif, claim: Claim, scale: float = 1.0, rule: str = "share") -> Verdi
         where = ", ".join(f(v) for v in values[hit][:6])
         scale_words = ("one value is a region in this table" if shortest == 1 else
                        "none two grid values wide")
-        reason = (f"{n} of {n_core} {which} at {span} {claim.kinds[0]}"
+        reason = (f"{n} of {n_core} {which} at {span} are {claim.kinds[0]}"
                   + (f" ({where}{', ...' if n > 6 else ''})" if n else "")
                   + (f"; {scale_words}" if n and (shortest == 1 or not region) else ""))
         return Verdict(claim, verdict, reason, {"n": n, "n_values": n_core, "share": CREDIT[verdict]})
