@@ -67,3 +67,16 @@ def test_vc_ripple_falls_with_the_number_of_balls():
     assert few[1] > 10 * many[1]
     # the mean eccentricity exceeds the clearance (the balls are compressed) and falls with more balls
     assert few[0] > many[0] > bt.SMALL
+
+
+def test_claims_table_and_tallies_count_every_verdict():
+    from rotorlab import paper
+
+    speeds = np.arange(1000.0, 2001.0, 25.0)
+    sweep = SimpleNamespace(parameter="speed", values=speeds,
+                            motion=[MotionClass("periodic", period=1) for _ in speeds])
+    # F8-qp (quasi-periodic at 1450-1900 rad/s) is all period-1 here: disagrees; F8-p1-high (period-1 at
+    # 825-1025 rad/s) starts below the sweep, which begins at 1000: under-resolved
+    claims = [paper.claim(k) for k in ("F8-qp", "F8-p1-high")]
+    _, verdicts = bt.claims_table(claims, {"A": {0.4: sweep}})
+    assert bt.tallies(verdicts) == {"A": {"agrees": 0, "partly": 0, "disagrees": 1, "under-resolved": 1}}

@@ -257,7 +257,8 @@ def claims_table(claims, columns: dict) -> tuple:
 
 
 def tallies(verdicts: dict) -> dict:
-    """``{column title: {"agrees": n, "partly": n, "disagrees": n}}`` of :func:`claims_table`'s verdicts."""
+    """``{column title: {verdict: n}}`` of :func:`claims_table`'s verdicts, every one of
+    :data:`rotorlab.paper.VERDICTS` (``"under-resolved"`` included) counted, zeros too."""
     out = {}
     for (title, _), v in verdicts.items():
         out.setdefault(title, dict.fromkeys(paper.VERDICTS, 0))[v.verdict] += 1
