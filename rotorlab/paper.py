@@ -104,8 +104,10 @@ HOWS = ("region", "mixed", "absent", "peak", "change", "lines", "trend")
 VERDICTS = ("agrees", "partly", "disagrees", "under-resolved")
 #: The rules :func:`compare` knows: the rule of the module docstring, and the one before it.
 RULES = ("share", "legacy")
-#: Share of the core a claim needs to agree, and to agree in part.
-AGREE_SHARE, PARTLY_SHARE = 0.9, 0.5
+#: Share of the core a claim needs to agree.
+AGREE_SHARE = 0.9
+#: Share of the core a claim needs to agree in part.
+PARTLY_SHARE = 0.5
 #: A core of fewer values than this agrees only when all of it matches.
 SMALL_CORE = 10
 #: Share of the core each kind of a mixed claim must cover for it to agree.
@@ -516,7 +518,8 @@ def _checked_inputs(bif, claim, scale, rule):
     if np.isnan(values).any() or not np.isfinite(values).all():
         raise ValueError("bif.values must be finite numbers, got NaN or inf at index "
                          f"{int(np.flatnonzero(~np.isfinite(values))[0])}")
-    return values[np.argsort(values)], np.argsort(values)
+    order = np.argsort(values)
+    return values[order], order
 
 
 def compare(bif, claim: Claim, scale: float = 1.0, rule: str = "share") -> Verdict:
