@@ -315,8 +315,13 @@ def test_ctrl_c_stops_a_long_run_between_chunks(monkeypatch):
     sim(revolutions=3, discard=0)                     # compiled and warm
     chunks.clear()
     armed = True
-    with pytest.raises(KeyboardInterrupt):
-        sim(revolutions=40000, discard=39990)         # 157 chunks of 256 revolutions
+    # Python's own Ctrl-C handler (an earlier test's library, e.g. a Dask cluster, may have replaced it)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            sim(revolutions=40000, discard=39990)     # 157 chunks of 256 revolutions
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert 3 <= len(chunks) <= 4                      # stopped at the first return to Python after the signal
 
 
