@@ -48,7 +48,7 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
    end of the run (``benchmarks/newmark.py``).
 7. **The Lyapunov exponent in the same loop.** :func:`lyapunov_kernel` advances a reference
    state and its companions one revolution at a time with :func:`newmark_kernel`, restarting
-   each revolution as a new run would start (:func:`_restart_acceleration`), and renormalises
+   each revolution as a new run would start (``_restart_acceleration``), and renormalises
    the companions in place: the two-trajectory estimate of :func:`rotorlab.chaos.largest_lyapunov`
    with no Python work per revolution. Before, each revolution was one :func:`rotorlab.simulate`
    call (equations, step matrix and record set up again: 10-15 times the revolution's own steps);

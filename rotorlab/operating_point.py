@@ -13,7 +13,7 @@ nothing can be dropped on the way (the tests check it).
 
 The point is a plain frozen value: it knows no solver (``rl.simulate(point)`` runs it,
 ``rl.static_equilibrium(point)`` balances it), and it imports only :mod:`rotorlab.maneuvers`
-and :mod:`rotorlab._checks`, so every solver may import it. ``dataclasses.replace`` makes a
+and ``rotorlab._checks``, so every solver may import it. ``dataclasses.replace`` makes a
 changed copy, validated again. :func:`resolve` turns a public call's arguments into its point.
 The defaults of the settings are named here once (:data:`DEFAULT_BETA`, :data:`DEFAULT_GAMMA`,
 :data:`DEFAULT_STEPS_PER_REV`, :data:`DEFAULT_SOLVER`, :data:`DEFAULT_CAGE`).

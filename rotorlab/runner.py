@@ -29,7 +29,7 @@ from .newmark import RecordPlan, newmark_reference
 from .newmark_fast import newmark_fast
 from .response import State, TimeResponse
 
-#: Largest record :func:`simulate` allocates, bytes (2 GiB). The record costs
+#: Largest record :func:`rotorlab.simulate` allocates, bytes (2 GiB). The record costs
 #: ``16 * n_dofs * (steps_per_rev / decimate + 1)`` bytes per recorded revolution
 #: (displacements and velocities, float64): 112.4 KiB for all 28 DOFs of the paper's
 #: rotor at 256 steps, i.e. about 18 600 revolutions within the limit.
