@@ -368,10 +368,10 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
     return LyapunovEstimate(float(running[-1]), running, interval)
 
 
-#: How :func:`rotor_lyapunov` advances its trajectories: ``"compiled"`` runs the reference and every
-#: companion in one compiled loop (:func:`rotorlab.newmark_fast.lyapunov_growth`); ``"reference"`` is the
+#: How :func:`rotor_lyapunov` follows the separation: ``"compiled"`` advances tangent vectors with the
+#: run in the compiled loop (:func:`rotorlab.newmark_fast.lyapunov_growth`); ``"reference"`` is the
 #: readable estimator, :func:`largest_lyapunov` over one :func:`rotorlab.simulate` call per revolution.
-#: The two give the same estimate (``tests/test_chaos.py`` compares them).
+#: The two agree within the estimate's uncertainty (``tests/test_chaos.py`` compares them).
 ESTIMATORS = ("compiled", "reference")
 
 
@@ -398,7 +398,7 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
     discard : int
         Revolutions run first as transient.
     separation : float
-        Separation, m (default 1 nm).
+        Separation of the reference estimator's two trajectories, m (default 1 nm).
     align : int
         Revolutions with renormalisation before averaging (``transient_intervals``).
     initial_state : State, optional
@@ -407,11 +407,12 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
         Initial separation of ``(q, v / speed)``, shape ``(2 n_dof,)``; default all ones. A
         2-D array ``(k, 2 n_dof)`` gives ``k`` estimates that share one reference trajectory.
     estimator : {"compiled", "reference"}
-        ``"compiled"`` (default) advances the reference and every companion together in one
-        compiled loop (:func:`rotorlab.newmark_fast.lyapunov_growth`, Newmark only);
-        ``"reference"`` is the readable estimator: :func:`largest_lyapunov` with one
-        :func:`rotorlab.simulate` call per revolution. Both restart each revolution's run
-        the same way, so they agree to round-off growing at the exponent's rate.
+        ``"compiled"`` (default, fast Newmark solver) advances tangent vectors with the run itself
+        in the compiled loop (:func:`rotorlab.newmark_fast.lyapunov_growth`): the linearised step,
+        the limit of an infinitesimal ``separation``, which it does not use. ``"reference"`` is the
+        readable estimator: :func:`largest_lyapunov` with one :func:`rotorlab.simulate` call per
+        revolution for each trajectory. They agree within the estimate's uncertainty (closely
+        where the motion is locked, where the two trajectories stay together).
     **simulate_kw
         The rest of the operating point, as :func:`rotorlab.simulate` takes it (``solver``,
         ``yaw_rate``, ``maneuver``, ``beta``, ``gamma``, ``maneuver_on_shaft``).
@@ -454,11 +455,10 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
     if estimator == "compiled" and point.solver == "fast":
         eom = rotor.equations_at(point)                 # the model contract (rotorlab.model.Model)
         nb = len(eom.contacts)
-        growth, (q, v, _, Y) = lyapunov_growth(
-            eom, start.q, start.v, start.cage_angles(nb), interval / point.steps_per_rev, point.steps_per_rev,
-            E, separation, align + revolutions, beta=point.beta, gamma=point.gamma)
-        for where, state in [("the reference", q)] + [(f"companion {i}", y[:n]) for i, y in enumerate(Y)]:
-            rotor.check_displacement(eom, state, f"in the Lyapunov run ({where})")
+        growth, (q, _) = lyapunov_growth(eom, start.q, start.v, start.cage_angles(nb),
+                                         interval / point.steps_per_rev, point.steps_per_rev, E,
+                                         align + revolutions, beta=point.beta, gamma=point.gamma)
+        rotor.check_displacement(eom, q, "at the end of the Lyapunov run")
         estimates = []
         for g in growth[:, align:]:
             running = np.cumsum(g) / (np.arange(1, g.size + 1) * interval)

@@ -46,14 +46,16 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
    call than by position, measured on 2026-12-16). A cut costs about 11 us
    (0.013 % of a chunk) and Ctrl-C then acts within 0.05-0.07 s instead of at the
    end of the run (``benchmarks/newmark.py``).
-7. **The Lyapunov exponent in the same loop.** :func:`lyapunov_kernel` advances a reference
-   state and its companions one revolution at a time with :func:`newmark_kernel`, restarting
-   each revolution as a new run would start (``_restart_acceleration``), and renormalises
-   the companions in place: the two-trajectory estimate of :func:`rotorlab.chaos.largest_lyapunov`
-   with no Python work per revolution. Before, each revolution was one :func:`rotorlab.simulate`
-   call (equations, step matrix and record set up again: 10-15 times the revolution's own steps);
-   that readable estimator stays as ``rotor_lyapunov(..., estimator="reference")``, and the tests
-   check that both give the same exponent (``benchmarks/book_build.py`` times them).
+7. **The Lyapunov exponent in the same loop.** The kernel can carry tangent vectors: each
+   follows the linearisation of the very step the run takes (the condensed equation above with
+   the contact tangent at Newton's root: one more ``n x 2n`` product and a 4 x 4 solve per
+   vector and step, no Newton iteration), and is renormalised at the end of every revolution
+   (:func:`lyapunov_growth`). That is the two-trajectory estimate of
+   :func:`rotorlab.chaos.largest_lyapunov` for an infinitesimal separation, with no second
+   nonlinear run and no Python work per revolution. The readable estimator, one
+   :func:`rotorlab.simulate` call per revolution for each of two trajectories, stays as
+   ``rotor_lyapunov(..., estimator="reference")``; the tests check that both give the same
+   exponent, and ``benchmarks/book_build.py`` times them.
 
 Examples
 --------
@@ -95,12 +97,19 @@ def _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, t):
 def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance,
                    cage0, cage_speed, cos_tab, sin_tab, dt, beta, gamma, step0, n_end, steps_per_rev,
                    rec_dofs, start, decimate, first_rev, q_rec, v_rec, q_rev, v_rev, newton_rtol,
-                   max_iter, F, F_old, F_old2, counters):
+                   max_iter, F, F_old, F_old2, counters, T, Ta, growth):
     """Integrate steps ``step0 ... n_end - 1`` in place; returns ``(status, step, residual, newton_max,
     newton_total)``.
 
     ``status`` is 0 on success, 1 if Newton did not converge, 2 if the state is
-    not finite. Array shapes: ``A (n, 2n)`` (``S^-1 [K | C]``), ``W (m, n)``
+    not finite, 3 if a tangent vector became zero or not finite.
+
+    Tangent vectors (for the Lyapunov exponent; none in a plain run): each row of ``T``
+    (shape ``(k, 2n)``, ``[dq; dv]``) with its acceleration ``Ta[t]`` is advanced by the
+    linearisation of the same step about the computed one (the condensed equation with the
+    contact tangent at Newton's root). At the end of every revolution each is renormalised
+    to length 1 in ``(dq, dv / Omega)`` and the log of its length goes to
+    ``growth[t, revolution]``. Array shapes: ``A (n, 2n)`` (``S^-1 [K | C]``), ``W (m, n)``
     (``W[k] = S^-1 P e_k``), ``Wuu (m, m)``, ``shaft, ring (n_b, 2)``, ``m = 2 n_b``.
 
     A run is cut into chunks of whole revolutions (``step0`` a multiple of
@@ -136,6 +145,17 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
     sin_b = np.empty((max(nb, 1), max_balls))
     rot_c = np.empty(max(nb, 1))
     rot_s = np.empty(max(nb, 1))
+    n_tan = T.shape[0]
+    tx = np.empty(2 * n)         # a tangent's predictor [dq~; dv~]
+    tal = np.empty(n)
+    TX = np.empty((T.shape[0], 2 * n))
+    TAL = np.empty((T.shape[0], n))
+    trhs = np.empty(m)
+    tdu = np.empty(m)
+    tdF = np.empty(m)
+    Jt = np.empty((m, m))
+    piv = np.zeros(m, dtype=np.int64)
+    inv_speed = steps_per_rev * dt / (2.0 * math.pi)
     for k in range(nb):
         rot_c[k] = math.cos(cage_speed[k] * dt)
         rot_s[k] = math.sin(cage_speed[k] * dt)
@@ -323,6 +343,143 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
                 for i in range(n):
                     al[i] += W[c, i] * fc
 
+        # ---- tangent vectors: the same step linearised, K_c at Newton's root (the last evaluation)
+        if n_tan > 0:
+            if nb > 0:
+                # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting
+                for r_ in range(m):
+                    for k in range(nb):
+                        w0 = Wuu[r_, 2 * k]
+                        w1 = Wuu[r_, 2 * k + 1]
+                        Jt[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
+                        Jt[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
+                    Jt[r_, r_] += 1.0
+                for k in range(m):
+                    p = k
+                    big = abs(Jt[k, k])
+                    for i2 in range(k + 1, m):
+                        if abs(Jt[i2, k]) > big:
+                            big = abs(Jt[i2, k])
+                            p = i2
+                    piv[k] = p
+                    if p != k:
+                        for j in range(m):
+                            tmp = Jt[k, j]
+                            Jt[k, j] = Jt[p, j]
+                            Jt[p, j] = tmp
+                    inv = 1.0 / Jt[k, k]
+                    for i2 in range(k + 1, m):
+                        Jt[i2, k] *= inv
+                        for j in range(k + 1, m):
+                            Jt[i2, j] -= Jt[i2, k] * Jt[k, j]
+            for t in range(n_tan):                          # predictors
+                for i in range(n):
+                    TX[t, i] = T[t, i] + dt * T[t, n + i] + h1 * Ta[t, i]
+                    TX[t, n + i] = T[t, n + i] + h2 * Ta[t, i]
+            t = 0                                           # linear parts -S^-1 (K dq~ + C dv~): two vectors and
+            while t < n_tan:                                # seven rows at a time, each load of A serving both
+                t2 = min(t + 1, n_tan - 1)
+                i = 0
+                while i + 7 <= n:
+                    a0 = 0.0
+                    a1 = 0.0
+                    a2 = 0.0
+                    a3 = 0.0
+                    a4 = 0.0
+                    a5 = 0.0
+                    a6 = 0.0
+                    b0 = 0.0
+                    b1 = 0.0
+                    b2 = 0.0
+                    b3 = 0.0
+                    b4 = 0.0
+                    b5 = 0.0
+                    b6 = 0.0
+                    for j in range(2 * n):
+                        xj = TX[t, j]
+                        yj = TX[t2, j]
+                        c0 = A[i, j]
+                        c1 = A[i + 1, j]
+                        c2 = A[i + 2, j]
+                        c3 = A[i + 3, j]
+                        c4 = A[i + 4, j]
+                        c5 = A[i + 5, j]
+                        c6 = A[i + 6, j]
+                        a0 += c0 * xj
+                        a1 += c1 * xj
+                        a2 += c2 * xj
+                        a3 += c3 * xj
+                        a4 += c4 * xj
+                        a5 += c5 * xj
+                        a6 += c6 * xj
+                        b0 += c0 * yj
+                        b1 += c1 * yj
+                        b2 += c2 * yj
+                        b3 += c3 * yj
+                        b4 += c4 * yj
+                        b5 += c5 * yj
+                        b6 += c6 * yj
+                    TAL[t, i] = -a0
+                    TAL[t, i + 1] = -a1
+                    TAL[t, i + 2] = -a2
+                    TAL[t, i + 3] = -a3
+                    TAL[t, i + 4] = -a4
+                    TAL[t, i + 5] = -a5
+                    TAL[t, i + 6] = -a6
+                    TAL[t2, i] = -b0
+                    TAL[t2, i + 1] = -b1
+                    TAL[t2, i + 2] = -b2
+                    TAL[t2, i + 3] = -b3
+                    TAL[t2, i + 4] = -b4
+                    TAL[t2, i + 5] = -b5
+                    TAL[t2, i + 6] = -b6
+                    i += 7
+                while i < n:
+                    acc = 0.0
+                    acc2 = 0.0
+                    for j in range(2 * n):
+                        acc += A[i, j] * TX[t, j]
+                        acc2 += A[i, j] * TX[t2, j]
+                    TAL[t, i] = -acc
+                    TAL[t2, i] = -acc2
+                    i += 1
+                t += 2
+            for t in range(n_tan):
+                for j in range(2 * n):
+                    tx[j] = TX[t, j]
+                for i in range(n):
+                    tal[i] = TAL[t, i]
+                if nb > 0:                                  # (I + beta dt^2 Wuu K_c) du = D dq~ + beta dt^2 D tal
+                    for k in range(nb):
+                        for d in range(2):
+                            r_ = 2 * k + d
+                            trhs[r_] = (tx[shaft[k, d]] - tx[ring[k, d]]) + bdt2 * (tal[shaft[k, d]] - tal[ring[k, d]])
+                    for k in range(m):
+                        p = piv[k]
+                        if p != k:
+                            tmp = trhs[k]
+                            trhs[k] = trhs[p]
+                            trhs[p] = tmp
+                    for k in range(m):
+                        for i2 in range(k + 1, m):
+                            trhs[i2] -= Jt[i2, k] * trhs[k]
+                    for k in range(m - 1, -1, -1):
+                        acc = trhs[k]
+                        for j in range(k + 1, m):
+                            acc -= Jt[k, j] * tdu[j]
+                        tdu[k] = acc / Jt[k, k]
+                    for k in range(nb):                     # dF = -K_c du, spread by S^-1 P
+                        tdF[2 * k] = -(Kt[k, 0] * tdu[2 * k] + Kt[k, 1] * tdu[2 * k + 1])
+                        tdF[2 * k + 1] = -(Kt[k, 1] * tdu[2 * k] + Kt[k, 2] * tdu[2 * k + 1])
+                    for c in range(m):
+                        fc = tdF[c]
+                        for i in range(n):
+                            tal[i] += W[c, i] * fc
+                for i in range(n):                          # corrector
+                    Ta[t, i] = tal[i]
+                    T[t, i] = tx[i] + bdt2 * tal[i]
+                    T[t, n + i] = tx[n + i] + gdt * tal[i]
+
         # ---- corrector
         total = 0.0
         for i in range(n):
@@ -332,6 +489,22 @@ def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffnes
             total += q[i]
         if not abs(total) <= 1e300:
             return 2, step + 1, total, newton_max, newton_total
+        # ---- end of a revolution: renormalise the tangent vectors, keep the log of their growth
+        if n_tan > 0 and phase == 0:
+            for t in range(n_tan):
+                d2 = 0.0
+                for i in range(n):
+                    dv = T[t, n + i] * inv_speed
+                    d2 += T[t, i] * T[t, i] + dv * dv
+                d = math.sqrt(d2)
+                if not (d > 0.0 and d <= 1e300):
+                    return 3, step + 1, d, newton_max, newton_total
+                growth[t, rev - 1] = math.log(d)
+                sc = 1.0 / d
+                for i in range(n):
+                    T[t, i] *= sc
+                    T[t, n + i] *= sc
+                    Ta[t, i] *= sc
     counters[0] = countdown
     counters[1] = row
     return 0, n_end, 0.0, newton_max, newton_total
@@ -407,6 +580,7 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
     F, F_old, F_old2 = np.zeros(2 * nb), np.zeros(2 * nb), np.zeros(2 * nb)
     counters = np.array([plan.start, 0], dtype=np.int64)
     dofs = dofs.astype(np.int64)
+    no_tangents, no_growth = np.zeros((0, 2 * eom.n_dof)), np.zeros((0, 0))
     n_max, n_total, step0 = 0, 0, 0
     while step0 < plan.n_steps:
         n_end = min(step0 + chunk, int(plan.n_steps))
@@ -415,7 +589,7 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
             n_end=n_end, steps_per_rev=spr, rec_dofs=dofs, start=int(plan.start), decimate=int(plan.decimate),
             first_rev=int(plan.first_rev), q_rec=q_rec, v_rec=v_rec, q_rev=q_rev, v_rev=v_rev,
             newton_rtol=NEWTON_RTOL, max_iter=NEWTON_MAX_ITER, F=F, F_old=F_old, F_old2=F_old2,
-            counters=counters)
+            counters=counters, T=no_tangents, Ta=no_tangents[:, :0], growth=no_growth)
         n_max, n_total = max(n_max, c_max), n_total + c_total
         if status == 1:
             raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s) did not converge in "
@@ -431,129 +605,15 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
 
 
 # ------------------------------------------------------------------ the largest Lyapunov exponent, compiled
-@njit(cache=True)
-def _restart_acceleration(q, v, a, M_inv, K, C, f_start, shaft, ring, n_balls, stiffness, clearance, cos_b,
-                          sin_b):
-    """``a = M^-1 (f(0) + P F(D q) - C v - K q)``: the acceleration of a run started at ``(q, v)``
-    at the start of a revolution (unbalance phase 0, balls at ``cos_b, sin_b``), as
-    :func:`rotorlab.newmark.initial_acceleration` gives it."""
-    n = q.shape[0]
-    rhs = f_start.copy()
-    for k in range(n_balls.shape[0]):
-        fx, fy, kxx, kxy, kyy = contact_kernel_row(q[shaft[k, 0]] - q[ring[k, 0]], q[shaft[k, 1]] - q[ring[k, 1]],
-                                                   cos_b, sin_b, k, n_balls[k], stiffness[k], clearance[k])
-        rhs[shaft[k, 0]] += fx
-        rhs[shaft[k, 1]] += fy
-        rhs[ring[k, 0]] -= fx
-        rhs[ring[k, 1]] -= fy
-    for i in range(n):
-        acc = rhs[i]
-        for j in range(n):
-            acc -= K[i, j] * q[j] + C[i, j] * v[j]
-        rhs[i] = acc
-    for i in range(n):
-        acc = 0.0
-        for j in range(n):
-            acc += M_inv[i, j] * rhs[j]
-        a[i] = acc
+def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, directions, n_revolutions: int,
+                    beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA, chunk_revolutions: int = None):
+    """Log growth per revolution of tangent vectors started along ``directions``, advanced with the
+    reference run in :func:`newmark_kernel` (the linearised step, renormalised once per revolution).
 
-
-@njit(cache=True)
-def lyapunov_kernel(q, v, Y, growth, rev0, cage, separation, speed, M_inv, K, C, f_start, A, g, uc, us, W, Wuu,
-                    shaft, ring, n_balls, stiffness, clearance, cage_speed, cos_tab, sin_tab, dt, beta, gamma,
-                    steps_per_rev, newton_rtol, max_iter):
-    """Advance a reference state and its companions revolution by revolution, renormalising each
-    companion once per revolution (Benettin's two-trajectory method), in one compiled call.
-
-    Revolutions ``rev0 ... growth.shape[1] - 1`` are run. Over each, the reference ``(q, v)``
-    and every companion ``Y[i] = (q_i, v_i / speed)`` run one revolution of
-    :func:`newmark_kernel`, each restarted at the revolution's start as
-    :func:`rotorlab.simulate` would start it (acceleration from the equation of motion,
-    contact forces of the state as Newton's first guess, balls at the cage angle ``cage``);
-    then ``growth[i, r] = ln(d_i / separation)`` with ``d_i`` the Euclidean distance in
-    ``(q, v / speed)``, and ``Y[i]`` is pulled back to ``separation`` along the difference.
-    ``q, v, Y, cage`` are updated in place. This is the loop of
-    :func:`rotorlab.chaos.largest_lyapunov` over the advance of
-    :func:`rotorlab.chaos.rotor_lyapunov`'s reference estimator, with no Python work per
-    revolution.
-
-    Returns ``(status, revolution, trajectory, value)``: status 0 on success; 1 or 2 as
-    :func:`newmark_kernel` (Newton failed, state not finite; ``value`` is the residual) in
-    revolution ``revolution`` of trajectory ``trajectory`` (-1 the reference, ``i`` companion
-    ``i``); 3 if the distance of companion ``trajectory`` became zero or non-finite (``value``).
-    """
-    n = q.shape[0]
-    nb = n_balls.shape[0]
-    m = 2 * nb
-    n_dir = Y.shape[0]
-    n_revs = growth.shape[1]
-    max_balls = 1
-    for k in range(nb):
-        max_balls = max(max_balls, n_balls[k])
-    cos_b = np.empty((max(nb, 1), max_balls))
-    sin_b = np.empty((max(nb, 1), max_balls))
-    a = np.empty(n)
-    yq = np.empty(n)
-    yv = np.empty(n)
-    ya = np.empty(n)
-    F = np.zeros(m)
-    F_old = np.zeros(m)
-    F_old2 = np.zeros(m)
-    counters = np.zeros(2, dtype=np.int64)
-    no_dofs = np.zeros(0, dtype=np.int64)
-    no_rec = np.empty((0, 0))
-    revolution_time = steps_per_rev * dt
-    two_pi = 2.0 * math.pi
-    for r in range(rev0, n_revs):
-        _reset_balls(cos_b, sin_b, n_balls, cage, cage_speed, 0.0)
-        for t_ in range(n_dir + 1):
-            if t_ == 0:                      # the reference
-                for j in range(n):
-                    yq[j] = q[j]
-                    yv[j] = v[j]
-            else:                            # companion t_ - 1, unpacked
-                for j in range(n):
-                    yq[j] = Y[t_ - 1, j]
-                    yv[j] = Y[t_ - 1, n + j] * speed
-            _restart_acceleration(yq, yv, ya, M_inv, K, C, f_start, shaft, ring, n_balls, stiffness, clearance,
-                                  cos_b, sin_b)
-            counters[0] = steps_per_rev      # no continuous record: the first sample would fall after the run
-            counters[1] = 0
-            status, step, resid, nmax, ntot = newmark_kernel(
-                yq, yv, ya, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance, cage, cage_speed,
-                cos_tab, sin_tab, dt, beta, gamma, 0, steps_per_rev, steps_per_rev, no_dofs, steps_per_rev, 1,
-                1, no_rec, no_rec, no_rec, no_rec, newton_rtol, max_iter, F, F_old, F_old2, counters)
-            if status != 0:
-                return status, r, t_ - 1, resid
-            if t_ == 0:
-                for j in range(n):
-                    q[j] = yq[j]
-                    v[j] = yv[j]
-                    a[j] = ya[j]
-                continue
-            d2 = 0.0
-            for j in range(n):
-                dq = yq[j] - q[j]
-                dv = yv[j] / speed - v[j] / speed
-                d2 += dq * dq + dv * dv
-            d = math.sqrt(d2)
-            if not (d > 0.0 and d <= 1e300):
-                return 3, r, t_ - 1, d
-            growth[t_ - 1, r] = math.log(d / separation)
-            s = separation / d
-            for j in range(n):
-                Y[t_ - 1, j] = q[j] + (yq[j] - q[j]) * s
-                Y[t_ - 1, n + j] = v[j] / speed + (yv[j] / speed - v[j] / speed) * s
-        for k in range(nb):
-            cage[k] = np.fmod(cage[k] + cage_speed[k] * revolution_time, two_pi)
-    return 0, n_revs, -1, 0.0
-
-
-def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, directions, separation: float,
-                    n_revolutions: int, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA,
-                    chunk_revolutions: int = None):
-    """Log growth ``ln(d_r / separation)`` of each revolution ``r`` for companions started along
-    ``directions``, all advanced with one reference in :func:`lyapunov_kernel`.
+    This is the two-trajectory estimate of :func:`rotorlab.chaos.largest_lyapunov` in the limit of
+    an infinitesimal separation: each tangent vector follows the linearisation of the very step
+    the reference takes (the condensed Newton equation with the contact tangent at its root), so
+    no second nonlinear run and no Python work per revolution are needed.
 
     Parameters
     ----------
@@ -562,29 +622,25 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
     q0, v0, cage_angles
         The reference state at the start of a revolution (``t = 0``: the unbalance at its phase).
     directions : ndarray
-        Initial separations in ``(q, v / speed)``, one row of ``2 * eom.n_dof`` entries per companion;
-        each companion starts ``separation`` away along its row.
-    separation : float
-        Distance after each renormalisation, in ``(q, v / speed)``, m.
+        Initial tangent vectors in ``(q, v / speed)``, one row of ``2 * eom.n_dof`` entries each.
     n_revolutions : int
-        Revolutions run (renormalised once each).
+        Revolutions run (the tangent vectors renormalised at the end of each).
     chunk_revolutions : int, optional
-        Revolutions per kernel call (default: about :data:`CHUNK_STEPS` steps of all trajectories), so
-        that Ctrl-C acts between calls; the result does not depend on it (bitwise).
+        Revolutions per kernel call (default: about :data:`CHUNK_STEPS` steps), so that Ctrl-C acts
+        between calls; the result does not depend on it (bitwise).
 
     Returns
     -------
     growth : ndarray
-        One row per companion, one column per revolution.
+        ``ln`` of each tangent vector's length after each revolution, started at length 1: one row
+        per direction, one column per revolution.
     final : tuple
-        ``(q, v, cage)`` of the reference after the last revolution, and the companions' packed states.
+        ``(q, v)`` of the reference after the last revolution.
 
     Raises
     ------
     ConvergenceError
-        When Newton fails or a state stops being finite (which trajectory, revolution and time).
-    ValueError
-        When a companion's distance becomes zero or non-finite (change ``separation``).
+        When Newton fails or a state stops being finite (the revolution and time).
 
     Examples
     --------
@@ -592,7 +648,7 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
     >>> from rotorlab.newmark import oscillator_equations
     >>> eom = oscillator_equations(mass=1.0, damping=0.2, stiffness=1.0, frequency=1.0)  # zeta 0.1
     >>> g, _ = lyapunov_growth(eom, np.array([1.0]), np.array([0.0]), 0.0, 2 * np.pi / 64, 64,
-    ...                        np.array([[1.0, 0.0]]), 1e-6, 40)
+    ...                        np.array([[1.0, 0.0]]), 40)
     >>> bool(abs(g[0, 20:].mean() / (2 * np.pi) + 0.1) < 2e-3)          # the exponent -zeta omega_n
     True
     """
@@ -602,44 +658,47 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
     n, nb = eom.n_dof, len(eom.contacts)
     E = np.array(directions, dtype=float, ndmin=2)
     if E.ndim != 2 or E.shape[1] != 2 * n:
-        raise ValueError(f"directions must have shape (k, 2 n_dof = {2 * n}), got {E.shape}")
+        raise ValueError(f"directions must have 2 n_dof = {2 * n} columns, one row per direction; "
+                         f"got shape {E.shape}")
     norms = np.linalg.norm(E, axis=1)
     if not np.all(np.isfinite(norms)) or np.any(norms == 0.0):
         raise ValueError("directions must be finite and non-zero")
     n_revolutions = _checks.integer("n_revolutions", n_revolutions, minimum=1)
-    separation = _checks.positive("separation", separation)
     speed = float(eom.speed)
+    T = E / norms[:, None]
+    T[:, n:] *= speed                                   # (dq, dv / speed) -> (dq, dv)
+    growth = np.zeros((E.shape[0], n_revolutions))
     q = np.array(q0, dtype=float)
     v = np.array(v0, dtype=float)
-    Y = np.concatenate([q, v / speed])[None, :] + E * (separation / norms)[:, None]
-    cage = np.broadcast_to(np.asarray(cage_angles, dtype=float), (nb,)).copy()
-    growth = np.zeros((E.shape[0], n_revolutions))
+    cage0 = np.broadcast_to(np.asarray(cage_angles, dtype=float), (nb,)).copy()
+    a = initial_acceleration(eom, q, v, cage0)
+    # each tangent's acceleration from the linearised equation of motion at the start (as the run's own)
+    K_c = eom.contact_tangent(q, 0.0, cage0)
+    Ta = np.linalg.solve(eom.M, -((eom.K + K_c) @ T[:, :n].T + eom.C @ T[:, n:].T)).T.copy()
+    n_steps = n_revolutions * spr
     if chunk_revolutions is None:
-        chunk_revolutions = max(1, CHUNK_STEPS // (spr * (E.shape[0] + 1)))
-    chunk = _checks.integer("chunk_revolutions", chunk_revolutions, minimum=1)
-    extra = dict(M_inv=np.linalg.inv(eom.M), K=np.ascontiguousarray(eom.K), C=np.ascontiguousarray(eom.C),
-                 f_start=np.asarray(eom.external_force(0.0), dtype=float))
-    kernel_p = {k: p[k] for k in ("A", "g", "uc", "us", "W", "Wuu", "shaft", "ring", "n_balls", "stiffness",
-                                  "clearance", "cage_speed", "cos_tab", "sin_tab")}
-    r0 = 0
-    while r0 < n_revolutions:
-        r1 = min(r0 + chunk, n_revolutions)
-        part = np.zeros((E.shape[0], r1 - r0))
-        status, rev, which, value = lyapunov_kernel(
-            q=q, v=v, Y=Y, growth=part, rev0=0, cage=cage, separation=separation, speed=speed, **extra, **kernel_p,
-            dt=float(dt), beta=float(beta), gamma=float(gamma), steps_per_rev=spr, newton_rtol=NEWTON_RTOL,
-            max_iter=NEWTON_MAX_ITER)
-        rev += r0
-        who = "the reference trajectory" if which < 0 else f"companion {which}"
+        chunk_revolutions = max(1, CHUNK_STEPS // (spr * (1 + E.shape[0])))
+    chunk = spr * _checks.integer("chunk_revolutions", chunk_revolutions, minimum=1)
+    F, F_old, F_old2 = np.zeros(2 * nb), np.zeros(2 * nb), np.zeros(2 * nb)
+    counters = np.array([n_steps, 0], dtype=np.int64)  # no continuous record: its first sample is after the run
+    no_rec = np.empty((0, 0))
+    step0 = 0
+    while step0 < n_steps:
+        n_end = min(step0 + chunk, n_steps)
+        status, step, value, _, _ = newmark_kernel(
+            q=q, v=v, a=a, **p, cage0=cage0, dt=float(dt), beta=float(beta), gamma=float(gamma), step0=step0,
+            n_end=n_end, steps_per_rev=spr, rec_dofs=np.zeros(0, dtype=np.int64), start=n_steps, decimate=1,
+            first_rev=n_revolutions, q_rec=no_rec, v_rec=no_rec, q_rev=no_rec, v_rev=no_rec,
+            newton_rtol=NEWTON_RTOL, max_iter=NEWTON_MAX_ITER, F=F, F_old=F_old, F_old2=F_old2,
+            counters=counters, T=T, Ta=Ta, growth=growth)
         if status == 1:
-            raise ConvergenceError(f"Lyapunov run, {who}, revolution {rev + 1} (t = {rev * spr * dt:.9g} s from "
-                                   f"its start): Newton did not converge in {NEWTON_MAX_ITER} iterations, "
-                                   f"residual {value:.3g} m")
+            raise ConvergenceError(f"Lyapunov run, step {step} (t = {step * dt:.9g} s): Newton did not converge "
+                                   f"in {NEWTON_MAX_ITER} iterations, residual {value:.3g} m")
         if status == 2:
-            raise ConvergenceError(f"Lyapunov run, {who}, revolution {rev + 1}: the state is no longer finite")
+            raise ConvergenceError(f"Lyapunov run, step {step} (t = {step * dt:.9g} s): the state is no longer "
+                                   "finite (NaN or inf)")
         if status == 3:
-            raise ValueError(f"the trajectories became {'identical' if value == 0.0 else 'non-finite'} after "
-                             f"{rev + 1} intervals; change separation (now {separation:g})")
-        growth[:, r0:r1] = part
-        r0 = r1
-    return growth, (q, v, cage, Y)
+            raise ConvergenceError(f"Lyapunov run, revolution {step // spr}: a tangent vector became "
+                                   f"{'zero' if value == 0.0 else 'non-finite'}")
+        step0 = n_end
+    return growth, (q, v)

@@ -172,9 +172,10 @@ def _settled(clearance, speed):
 
 @pytest.mark.parametrize("clearance, speed", LYAPUNOV_POINTS)
 def test_compiled_lyapunov_agrees_with_the_reference_estimator(clearance, speed):
-    """The compiled loop (one kernel call, no Python per revolution) and the readable estimator
-    (largest_lyapunov over one simulate call per revolution) restart each revolution alike: their
-    exponents agree far inside the stated uncertainty, for both starting directions."""
+    """The compiled estimator (tangent vectors advanced with the run, no Python per revolution) and
+    the readable one (two trajectories, largest_lyapunov over one simulate call per revolution each):
+    their exponents agree far inside the stated uncertainty, for both starting directions, at the
+    chaotic point and at the three locked speeds."""
     resp = _settled(clearance, speed)
     n2 = 2 * resp.rotor.n_dof
     directions = np.stack([np.ones(n2), np.where(np.arange(n2) % 2 == 0, 1.0, -1.0)])
@@ -200,25 +201,50 @@ def test_compiled_lyapunov_of_a_damped_oscillator_is_minus_zeta_omega():
     zeta, omega_n = 0.05, 1.0
     eom = oscillator_equations(mass=1.0, damping=2 * zeta * omega_n, stiffness=omega_n ** 2, frequency=1.0)
     growth, _ = lyapunov_growth(eom, np.array([1.0]), np.array([0.0]), 0.0, TWO_PI / 128, 128,
-                                np.array([[1.0, 0.0], [0.0, 1.0]]), 1e-7, 200)
+                                np.array([[1.0, 0.0], [0.0, 1.0]]), 200)
     for g in growth:
         assert np.mean(g[20:]) / TWO_PI == pytest.approx(-zeta * omega_n, rel=2e-3)
 
 
 def test_compiled_lyapunov_does_not_depend_on_its_chunks():
-    """Ctrl-C acts between kernel calls; where the run is cut changes nothing (bitwise)."""
+    """Ctrl-C acts between kernel calls; where the run is cut changes nothing (bitwise), and the
+    reference run is bitwise the run simulate continues (the tangent vectors do not touch it)."""
     from rotorlab.loads import equations_at
     from rotorlab.newmark_fast import lyapunov_growth
 
     resp = _settled(5e-6, 2200.0)
     eom, st = equations_at(resp.operating_point), resp.final_state
     args = (eom, st.q, st.v, st.cage_angles(len(eom.contacts)), TWO_PI / 2200.0 / 256, 256,
-            np.ones((1, 2 * eom.n_dof)), 1e-9, 12)
+            np.ones((2, 2 * eom.n_dof)), 12)
     whole, _ = lyapunov_growth(*args)
-    cut, _ = lyapunov_growth(*args, chunk_revolutions=5)
+    cut, (q, v) = lyapunov_growth(*args, chunk_revolutions=5)
     assert np.array_equal(whole, cut)
+    on = rl.simulate(resp.operating_point, revolutions=12, discard=0, initial_state=st)
+    assert np.array_equal(q, on.final_state.q) and np.array_equal(v, on.final_state.v)
 
 
 def test_rotor_lyapunov_names_an_unknown_estimator():
     with pytest.raises(ValueError, match="estimator"):
         rl.rotor_lyapunov(rl.paper_rotor("table1"), 800.0, revolutions=10, estimator="magic")
+
+
+def test_tangent_growth_of_one_revolution_is_the_finite_difference_of_the_run():
+    """The tangent vector follows the derivative of the Newmark map: over one revolution its log
+    growth equals that of two nonlinear runs 1e-9 m apart (the finite difference), to 1e-4."""
+    from rotorlab.newmark_fast import lyapunov_growth
+
+    resp = _settled(5e-6, 2200.0)
+    point, st = resp.operating_point, resp.final_state
+    eom = point.rotor.equations_at(point)
+    n = eom.n_dof
+    rng = np.random.default_rng(1)
+    for e in (np.ones(2 * n), rng.standard_normal(2 * n)):
+        g, _ = lyapunov_growth(eom, st.q, st.v, st.cage_angles(len(eom.contacts)), TWO_PI / 2200.0 / 256, 256,
+                               e[None, :], 1)
+        e = e / np.linalg.norm(e)
+        eps = 1e-9
+        moved = rl.State(st.q + eps * e[:n], st.v + eps * e[n:] * 2200.0, st.cage_angle)
+        x = rl.simulate(point, revolutions=1, discard=0, initial_state=st).final_state
+        y = rl.simulate(point, revolutions=1, discard=0, initial_state=moved).final_state
+        d = np.linalg.norm(np.concatenate([y.q - x.q, (y.v - x.v) / 2200.0])) / eps
+        assert g[0, 0] == pytest.approx(np.log(d), abs=1e-4)
