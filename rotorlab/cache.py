@@ -307,3 +307,95 @@ class Cache:
                 except OSError as exc:
                     self._unwritable(exc)
         return n
+
+    def memo(self, inputs: dict, compute, *, expect: dict = None, meta: bool = False):
+        """The arrays ``compute()`` returns for ``inputs``: from the cache on a hit, else computed and stored.
+
+        Parameters
+        ----------
+        inputs : dict
+            Everything the result depends on besides rotorlab's code (which the key covers by
+            its fingerprint): pass the computing function and its arguments explicitly.
+        compute : callable
+            Called with no arguments on a miss; returns a dict of numeric arrays (name ->
+            ndarray), or ``(arrays, meta)`` with ``meta`` plain JSON when ``meta=True``.
+        expect : dict, optional
+            The names of the arrays and their shapes (name -> tuple of ints, ``None`` for a
+            length that may be anything; or ``None`` for any shape). A stored entry whose names
+            or shapes differ is reported with a :class:`CacheWarning`, deleted and recomputed;
+            a computed result that differs is an error of the caller (``ValueError``).
+        meta : bool
+            Whether ``compute`` returns ``(arrays, meta)``, and so ``memo`` too.
+
+        Returns
+        -------
+        dict or (dict, dict)
+            The arrays (and the metadata), the same on a hit as on the miss that stored them.
+
+        Examples
+        --------
+        >>> import tempfile, numpy as np
+        >>> c = Cache(tempfile.mkdtemp(), namespace="demo")
+        >>> calls = []
+        >>> def squares(n):
+        ...     calls.append(n)
+        ...     return {"x": np.arange(n) ** 2}
+        >>> c.memo({"f": squares, "n": 4}, lambda: squares(4), expect={"x": (4,)})["x"].tolist()
+        [0, 1, 4, 9]
+        >>> c.memo({"f": squares, "n": 4}, lambda: squares(4), expect={"x": (4,)})["x"].tolist(), calls
+        ([0, 1, 4, 9], [4])
+        """
+        key = self.key(inputs)
+        hit = self.load(key)
+        if hit is not None:
+            arrays, stored_meta = hit
+            problem = _mismatch(arrays, expect)
+            if problem is None:
+                return (arrays, stored_meta) if meta else arrays
+            warnings.warn(f"cache entry {key[:12]} in {self.directory} does not hold what the caller expects "
+                          f"({problem}); recomputing", CacheWarning, stacklevel=2)
+            self.delete(key)
+        result = compute()
+        arrays, new_meta = result if meta else (result, None)
+        if not isinstance(arrays, dict):
+            raise ValueError(f"compute must return a dict of arrays, got {type(arrays).__name__}")
+        arrays = {str(k): np.asarray(v) for k, v in arrays.items()}
+        problem = _mismatch(arrays, expect)
+        if problem is not None:
+            raise ValueError(f"the computed arrays do not match expect: {problem}")
+        self.save(key, arrays, meta=new_meta, inputs=inputs)
+        return (arrays, new_meta if new_meta is not None else {}) if meta else arrays
+
+
+def _mismatch(arrays: dict, expect: dict):
+    """What differs between ``arrays`` and the ``expect`` of :meth:`Cache.memo` (``None``: nothing)."""
+    if expect is None:
+        return None
+    if set(arrays) != set(expect):
+        return f"names {sorted(arrays)}, expected {sorted(expect)}"
+    for name, shape in expect.items():
+        if shape is None:
+            continue
+        got = tuple(np.shape(arrays[name]))
+        if len(got) != len(shape) or any(s is not None and s != g for s, g in zip(shape, got)):
+            return f"{name!r} has shape {got}, expected {tuple(shape)}"
+    return None
+
+
+def cached(namespace: str, inputs: dict, compute, *, expect: dict = None, meta: bool = False, directory=None,
+           enabled: bool = True):
+    """:meth:`Cache.memo` in the cache ``namespace`` (of ``directory``, default :func:`default_directory`).
+
+    With ``enabled=False`` it only computes (``compute()``), reading and writing nothing.
+
+    Examples
+    --------
+    >>> import tempfile, numpy as np
+    >>> d = tempfile.mkdtemp()
+    >>> cached("demo", {"n": 3}, lambda: {"x": np.ones(3)}, expect={"x": (None,)}, directory=d)["x"].tolist()
+    [1.0, 1.0, 1.0]
+    """
+    if not enabled:
+        result = compute()
+        return (result if isinstance(result, tuple) else (result, {})) if meta else result
+    return Cache(directory, namespace=namespace).memo(inputs, compute, expect=expect, meta=meta)

@@ -18,6 +18,9 @@ from __future__ import annotations
 from .operating_point import (DEFAULT_BETA, DEFAULT_CAGE, DEFAULT_GAMMA, DEFAULT_SOLVER,  # noqa: F401
                               DEFAULT_STEPS_PER_REV, MIN_STEPS_PER_REV, MIN_STEPS_PER_VC_PERIOD,
                               min_steps_per_rev, resolve)
+import numpy as np
+
+from .cache import cached
 from .response import State, TimeResponse
 from .runner import MAX_RECORD_BYTES, SOLVERS, simulate_at  # noqa: F401 (re-exported)
 from .transient import simulate_transient
@@ -26,7 +29,7 @@ def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300,
              steps_per_rev: int = None, solver: str = DEFAULT_SOLVER, yaw_rate: float = None,
              initial_state: State = None, record=None, decimate: int = 1, beta: float = DEFAULT_BETA,
              gamma: float = DEFAULT_GAMMA, maneuver_on_shaft: bool = False, maneuver=None,
-             cage: str = DEFAULT_CAGE) -> TimeResponse:
+             cage: str = DEFAULT_CAGE, cache: bool = False) -> TimeResponse:
     """Integrate the rotor's equations of motion at a constant spin speed.
 
     Parameters
@@ -81,6 +84,12 @@ def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300,
     cage : {"running", "frozen"}
         The balls roll at the cage speed (default, :data:`DEFAULT_CAGE`), or stay at their angles
         of ``t = 0`` (no varying compliance).
+    cache : bool
+        Keep the response in rotorlab's on-disk cache (:mod:`rotorlab.cache`, namespace
+        ``"simulate"``) and return it from there when the same run (the resolved operating
+        point, ``revolutions``, ``discard``, ``initial_state``, ``record``, ``decimate``) with
+        the same code was made before: the same arrays, bit for bit (``wall_time`` is the
+        stored run's). Default off.
 
     Returns
     -------
@@ -100,7 +109,50 @@ def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300,
     """
     point = resolve(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver, steps_per_rev=steps_per_rev,
                     solver=solver, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft, cage=cage)
-    if not point.maneuver.is_steady:
-        return simulate_transient(point, revolutions=revolutions, discard=discard, initial_state=initial_state,
-                                  record=record, decimate=decimate)
-    return simulate_at(point, revolutions, discard, initial_state, record, decimate)
+
+    def run():
+        if not point.maneuver.is_steady:
+            return simulate_transient(point, revolutions=revolutions, discard=discard, initial_state=initial_state,
+                                      record=record, decimate=decimate)
+        return simulate_at(point, revolutions, discard, initial_state, record, decimate)
+
+    if not cache:
+        return run()
+    return cached_response(point, run, revolutions=revolutions, discard=discard, initial_state=initial_state,
+                           record=record, decimate=decimate)
+
+
+#: The arrays of a cached :class:`TimeResponse` and their number of dimensions.
+_RESPONSE_ARRAYS = {"t": 1, "dof_indices": 1, "q_record": 2, "v_record": 2, "q_per_rev": 2, "v_per_rev": 2,
+                    "final_q": 1, "final_v": 1, "final_cage": 1}
+
+
+def cached_response(point, run, **inputs) -> TimeResponse:
+    """The :class:`TimeResponse` of ``run()`` (a run at ``point``), through the on-disk cache.
+
+    ``inputs`` are the run's other arguments (``revolutions``, ``discard``, ``initial_state``,
+    ``record``, ``decimate``); with ``point`` they make the key. The response is stored as its
+    arrays (``t``, the records, the final state) and plain metadata, no pickle.
+    """
+    expect = {name: (None,) * ndim for name, ndim in _RESPONSE_ARRAYS.items()}
+    expect["final_q"] = expect["final_v"] = (point.rotor.n_dof,)
+
+    def compute():
+        resp = run()
+        fs = resp.final_state
+        arrays = {"t": resp.t, "dof_indices": resp.dof_indices, "q_record": resp.q_record,
+                  "v_record": resp.v_record, "q_per_rev": resp.q_per_rev, "v_per_rev": resp.v_per_rev,
+                  "final_q": fs.q, "final_v": fs.v, "final_cage": np.atleast_1d(np.asarray(fs.cage_angle, float))}
+        meta = {"revolutions": resp.revolutions, "discard": resp.discard, "decimate": resp.decimate,
+                "parts": list(resp.parts), "cage_scalar": bool(np.ndim(fs.cage_angle) == 0),
+                "n_newton_max": int(resp.n_newton_max), "n_newton_mean": float(resp.n_newton_mean),
+                "wall_time": float(resp.wall_time)}
+        return arrays, meta
+
+    a, m = cached("simulate", {"point": point, **inputs}, compute, expect=expect, meta=True)
+    cage = float(a["final_cage"][0]) if m["cage_scalar"] else tuple(float(c) for c in a["final_cage"])
+    return TimeResponse(t=a["t"], operating_point=point, revolutions=m["revolutions"], discard=m["discard"],
+                        decimate=m["decimate"], parts=list(m["parts"]), dof_indices=a["dof_indices"],
+                        q_record=a["q_record"], v_record=a["v_record"], q_per_rev=a["q_per_rev"],
+                        v_per_rev=a["v_per_rev"], final_state=State(a["final_q"], a["final_v"], cage),
+                        n_newton_max=m["n_newton_max"], n_newton_mean=m["n_newton_mean"], wall_time=m["wall_time"])

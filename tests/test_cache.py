@@ -160,3 +160,87 @@ def test_fingerprint_ignores_the_modules_that_only_read_sweeps(tmp_path, monkeyp
     finally:
         monkeypatch.undo()
         cache_module.code_fingerprint.cache_clear()
+
+
+# ----------------------------------------------------------------- the memo (Cache.memo, cached)
+def _counting(calls, n=5):
+    def compute():
+        calls.append(n)
+        return {"x": np.arange(float(n)) ** 2, "n": np.int64(n)}
+    return compute
+
+
+def test_memo_hit_returns_the_same_arrays_without_computing(tmp_path):
+    calls = []
+    expect = {"x": (5,), "n": ()}
+    first = cache_module.cached("memo", {"n": 5}, _counting(calls), expect=expect, directory=tmp_path)
+    again = cache_module.cached("memo", {"n": 5}, _counting(calls), expect=expect, directory=tmp_path)
+    assert calls == [5]
+    assert set(again) == {"x", "n"} and all(np.array_equal(first[k], again[k]) and first[k].dtype == again[k].dtype
+                                            for k in first)
+    arrays, meta = Cache(tmp_path, "memo").memo({"n": 6}, lambda: (_counting(calls, 6)(), {"note": "six"}),
+                                                 meta=True)
+    assert meta == {"note": "six"}
+    assert Cache(tmp_path, "memo").memo({"n": 6}, lambda: None, meta=True)[1] == {"note": "six"}   # a hit
+
+
+def test_memo_changed_input_misses(tmp_path):
+    calls = []
+    for inputs in ({"n": 5}, {"n": 5.0 + 1e-15}, {"n": 5, "rtol": 1e-9}):
+        cache_module.cached("memo", inputs, _counting(calls), directory=tmp_path)
+    assert calls == [5, 5, 5]
+    cache_module.cached("other", {"n": 5}, _counting(calls), directory=tmp_path)     # another namespace
+    assert len(calls) == 4
+
+
+def test_memo_recomputes_a_wrong_shape_entry_with_a_warning(tmp_path):
+    c = Cache(tmp_path, "memo")
+    key = c.key({"n": 5})
+    c.save(key, {"x": np.zeros(3), "n": np.int64(5)}, inputs={"n": 5})          # a stale layout
+    calls = []
+    with pytest.warns(CacheWarning, match="expects"):
+        out = c.memo({"n": 5}, _counting(calls), expect={"x": (5,), "n": ()})
+    assert calls == [5] and out["x"].shape == (5,)
+    assert c.load(key)[0]["x"].shape == (5,)                                      # replaced on disk
+    c.save(key, {"y": np.zeros(5)}, inputs={"n": 5})                              # a wrong name
+    with pytest.warns(CacheWarning, match="names"):
+        c.memo({"n": 5}, _counting(calls), expect={"x": (None,), "n": ()})
+    assert calls == [5, 5]
+    with pytest.raises(ValueError, match="expect"):                               # the caller's own error
+        c.memo({"n": 7}, _counting(calls, 7), expect={"x": (5,), "n": ()})
+
+
+def test_memo_stores_no_pickle_and_off_computes_only(tmp_path):
+    c = Cache(tmp_path, "memo")
+    c.memo({"n": 5}, _counting([]), meta=False)
+    (path,) = c.directory.glob("*.npz")
+    with np.load(path, allow_pickle=False) as data:                               # would raise on a pickle
+        assert sorted(data.files) == sorted(["x", "n", cache_module.RECORD])
+        assert all(data[k].dtype != object for k in data.files)
+    with zipfile.ZipFile(path) as z:
+        assert all(b"pickle" not in z.read(n) for n in z.namelist())
+    with pytest.raises(ValueError, match="numeric"):
+        c.memo({"n": "object"}, lambda: {"x": np.array([object()])})
+    calls = []
+    cache_module.cached("off", {"n": 5}, _counting(calls), directory=tmp_path, enabled=False)
+    assert calls == [5] and not (tmp_path / "off").exists()
+
+
+def test_simulate_cache_returns_the_same_response(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    rotor = rl.paper_rotor("table3")
+    fresh = rl.simulate(rotor, 1000.0, revolutions=6, discard=3, record=["disc1"], decimate=4)
+    stored = rl.simulate(rotor, 1000.0, revolutions=6, discard=3, record=["disc1"], decimate=4, cache=True)
+    hit = rl.simulate(rotor, 1000.0, revolutions=6, discard=3, record=["disc1"], decimate=4, cache=True)
+    assert len(list((tmp_path / "simulate").glob("*.npz"))) == 1
+    for resp in (stored, hit):
+        for name in ("t", "dof_indices", "q_record", "v_record", "q_per_rev", "v_per_rev"):
+            assert np.array_equal(getattr(resp, name), getattr(fresh, name))
+        assert np.array_equal(resp.final_state.q, fresh.final_state.q)
+        assert resp.final_state.cage_angle == fresh.final_state.cage_angle
+        assert resp.parts == fresh.parts and resp.operating_point == fresh.operating_point
+        assert np.array_equal(resp.poincare("disc1"), fresh.poincare("disc1"))
+    go_on = rl.simulate(rotor, 1000.0, revolutions=2, discard=0, initial_state=hit.final_state, cache=True)
+    assert len(list((tmp_path / "simulate").glob("*.npz"))) == 2                   # the start is part of the key
+    assert np.array_equal(go_on.final_state.q, rl.simulate(rotor, 1000.0, revolutions=2, discard=0,
+                                                           initial_state=fresh.final_state).final_state.q)

@@ -22,14 +22,17 @@ LOWER = sorted(p for p in PACKAGE.glob("*.py") if p.name != "__init__.py")
 FIGURES = sorted((PACKAGE / "figures").glob("*.py"))
 
 #: The layers, lowest first, and their modules (``figures.*``: the sub-package; ``rotorlab``: the
-#: package's face, ``__init__.py``, which gathers every layer and so stands on top).
+#: package's face, ``__init__.py``, which gathers every layer and so stands on top). ``cache`` (the
+#: on-disk store and memo) imports nothing of rotorlab but ``_version``, so it sits at the bottom,
+#: where the solvers can keep their runs in it (``simulate(..., cache=True)``); ``oracles`` (the
+#: small forced oscillators the classifiers are checked on) uses the Lyapunov estimate of ``chaos``.
 LAYERS = {
-    "model": ["_checks", "_errors", "_version", "beam_derivation", "elements", "bearing", "assembly",
+    "model": ["_checks", "_errors", "_version", "cache", "beam_derivation", "elements", "bearing", "assembly",
               "presets", "maneuver_derivation", "maneuvers", "operating_point", "loads", "response",
               "model", "jeffcott"],
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
                 "floquet", "ode_reference"],
-    "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "cache", "sweeps", "paper"],
+    "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper"],
     "figures": ["figures.*", "rotorlab"],
 }
 #: Upward imports that are allowed, each inside a ``plot`` method only: the result objects'
