@@ -14,27 +14,19 @@ import math
 import numpy as np
 import pytest
 from scipy import linalg
-from scipy.integrate import solve_ivp
-
 import rotorlab as rl
 from rotorlab.chaos import largest_lyapunov, neighbour_divergence, zero_one_test
+from rotorlab.oracles import Ueda, advance, section
 
 TWO_PI = 2 * math.pi
 
 
-def ueda_rhs(t, z, B=7.5):
-    return (z[1], -0.05 * z[1] - z[0] ** 3 + B * math.cos(t))
-
-
-def ueda_advance(z, t0, t1):
-    return solve_ivp(ueda_rhs, (t0, t1), z, method="DOP853", rtol=1e-9, atol=1e-11).y[:, -1]
+ueda_advance = advance(Ueda(7.5), rtol=1e-9, atol=1e-11)
 
 
 @functools.lru_cache(maxsize=None)
 def ueda_strobe(n=300, discard=50):
-    t = TWO_PI * np.arange(discard, discard + n)
-    sol = solve_ivp(ueda_rhs, (0, t[-1]), (0.0, 0.0), method="DOP853", rtol=1e-9, atol=1e-11, t_eval=t)
-    return sol.y.T
+    return section(Ueda(7.5), (0.0, 0.0), n, discard, rtol=1e-9)      # the book's oracle (rotorlab.oracles)
 
 
 def logistic(n, x0=0.3):

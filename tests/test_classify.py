@@ -1,6 +1,6 @@
 """Motion classification on systems whose answer is known.
 
-Oracles (all integrated here with scipy's solve_ivp, DOP853, rtol 1e-10: not the code under test):
+Oracles (the forced oscillators of rotorlab.oracles, integrated with scipy's solve_ivp, DOP853, rtol 1e-10: not the code under test):
 
 * Ueda's oscillator ``x'' + 0.05 x' + x^3 = B cos t``: chaotic at B = 7.5 (Ueda's attractor);
   period-1 at B = 0.5. Started from rest at B = 4.7 it settles on a period-1 orbit with
@@ -22,11 +22,11 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
 
 import rotorlab as rl
 from rotorlab.classify import MotionClass, classify_motion, count_clusters
 from rotorlab.classify_rotor import classify_response, classify_strobe, phase_residual
+from rotorlab.oracles import Duffing, TwoTone, Ueda, strobe
 from rotorlab.simulate import simulate
 from rotorlab.spectrum import combination_orders
 
@@ -36,13 +36,10 @@ VC_RATIO = 9 * 0.0201 / (0.0201 + 0.0439)
 
 def integrate(rhs, z0, period, n, discard, per_period=1):
     """Samples ``per_period`` times a period, after ``discard`` periods: (t, x, v)."""
-    t = (discard + np.arange(n * per_period) / per_period) * period
-    sol = solve_ivp(rhs, (0.0, t[-1]), z0, method="DOP853", rtol=1e-10, atol=1e-12, t_eval=t)
-    return t, sol.y[0], sol.y[1]
+    return strobe(rhs, z0, n, discard, per_period=per_period, period=period, rtol=1e-10)
 
 
-def ueda(B):
-    return lambda t, z: (z[1], -0.05 * z[1] - z[0] ** 3 + B * math.cos(t))
+ueda = Ueda                                   # Ueda(B): the book's oracle (rotorlab.oracles)
 
 
 @functools.lru_cache(maxsize=None)
@@ -126,10 +123,7 @@ def test_three_frequency_signal_is_not_called_chaotic():
 
 
 def test_forced_torus_is_quasi_periodic_even_where_the_0_1_test_alone_fails():
-    def rhs(t, z):
-        return (z[1], -0.1 * z[1] - z[0] - 0.5 * z[0] ** 3 + math.cos(t) + 0.5 * math.cos(math.sqrt(2) * t))
-
-    _, x, v = integrate(rhs, (0.0, 0.0), TWO_PI, 100, 150)
+    _, x, v = integrate(TwoTone(), (0.0, 0.0), TWO_PI, 100, 150)        # forced at 1 and sqrt 2
     s = np.c_[x, v]
     assert rl.zero_one_test(x).K > 0.5           # 100 samples: the 0-1 test alone says "chaos"
     m = classify_motion(s)
@@ -141,8 +135,7 @@ def test_forced_torus_is_quasi_periodic_even_where_the_0_1_test_alone_fails():
 def test_linear_forced_oscillator_is_period_1_and_settling_is_recognised():
     w, zeta = 0.7, 0.05
 
-    def rhs(t, z):
-        return (z[1], -2 * zeta * z[1] - z[0] + math.cos(w * t))
+    rhs = Duffing(damping=2 * zeta, stiffness=1.0, cubic=0.0, force=1.0, frequency=w)
 
     _, x, v = integrate(rhs, (0.0, 0.0), TWO_PI / w, 60, 60)
     m = classify_motion(np.c_[x, v])

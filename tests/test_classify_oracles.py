@@ -37,6 +37,7 @@ import rotorlab as rl
 from rotorlab.chaos import LyapunovEstimate, largest_lyapunov
 from rotorlab.classify import KINDS, MotionClass
 from rotorlab.classify_rotor import LYAPUNOV_SIGMAS, classify_response, free_line, lyapunov_verdict
+from rotorlab.oracles import TwoTone, Ueda
 from rotorlab.sweeps import run_chunk
 
 TWO_PI = 2 * math.pi
@@ -104,16 +105,14 @@ def lyapunov_of(rhs, periods=150, align=20):
 
 
 def linear_two_tone(zeta):
-    r2 = math.sqrt(2)
-    return lambda t, z: (z[1], -2 * zeta * z[1] - z[0] + math.cos(t) + 0.5 * math.cos(r2 * t))
+    return TwoTone(damping=2 * zeta, cubic=0.0)          # x'' + 2 zeta x' + x = cos t + cos(sqrt 2 t) / 2
 
 
 def vdp(t, z, mu=0.2, force=0.2, w=1.7):
     return (z[1], mu * (1 - z[0] ** 2) * z[1] - z[0] + force * math.cos(w * t))
 
 
-def ueda(t, z):
-    return (z[1], -0.05 * z[1] - z[0] ** 3 + 7.5 * math.cos(t))
+ueda = Ueda(7.5)                                         # the book's oracle (rotorlab.oracles)
 
 
 # ----------------------------------------------------------------- the sign rule
