@@ -54,6 +54,7 @@ from dataclasses import replace
 import numpy as np
 
 from . import _checks
+from .cache import cached
 from .chaos import LyapunovEstimate, combined_exponent, rotor_lyapunov
 from .classify import MIN_SAMPLES, Motion, MotionClass, classify_motion
 from .spectrum import amplitude_spectrum, combination_orders
@@ -319,7 +320,7 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
                       velocities: bool = True, vc: bool = True, max_vc_period: int = 2,
                       vc_tolerance: float = 0.05, lyapunov: bool = False, lyapunov_revolutions: int = 100,
                       lyapunov_align: int = LYAPUNOV_ALIGN, lyapunov_sigmas=LYAPUNOV_SIGMAS, *,
-                      settling_only: bool = False, **kw) -> MotionClass:
+                      settling_only: bool = False, cache: bool = False, **kw) -> MotionClass:
     """Classify the motion of one part of a rotor response, VC quasi-periodicity included.
 
     The samples decide first (:func:`classify_strobe`): periodic motion and a VC torus
@@ -395,6 +396,11 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
         value on): when the samples and the spectrum already mark the motion ``transient``,
         return that verdict without the Lyapunov exponent, which cannot clear the mark (every
         reading below keeps it). Default False: the full verdict.
+    cache : bool
+        Keep the Lyapunov estimates of ``lyapunov=True`` (the costly part: two runs as long as
+        ``lyapunov_revolutions``) in rotorlab's on-disk cache (:mod:`rotorlab.cache`, namespace
+        ``"lyapunov"``), keyed by the run's operating point, its final state and the settings
+        of the estimate; a second call returns the same verdict without running them. Default off.
     **kw
         Passed to :func:`rotorlab.classify.classify_motion`.
 
@@ -445,8 +451,7 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
         point = getattr(resp, "operating_point", None)     # the run's every setting, nothing dropped
         if point is not None:
             point = point.at(float("inf"))                  # a ramp's final, steady maneuver
-            estimates = rotor_lyapunov(point, revolutions=n_rev, discard=1, initial_state=resp.final_state,
-                                       align=align, direction=directions_)
+            estimates = _rotor_estimates(point, n_rev, resp.final_state, align, directions_, cache)
         else:                                               # a response-like object without a point
             estimates = rotor_lyapunov(resp.rotor, resp.speed, H=resp.H, yaw_rate=resp.yaw_rate,
                                        revolutions=n_rev, discard=1, steps_per_rev=resp.steps_per_rev,
@@ -487,6 +492,29 @@ def classify_response(resp, part: str, directions=("x", "y"), scale: float = Non
                        reason=f"{text}: consistent with 0, but the samples say chaotic ({motion.reason})")
     return replace(motion, kind=Motion.QUASI_PERIODIC, period=None,
                    reason=f"{text}: consistent with 0; {line}: a frequency of the rotor's own")
+
+
+def _rotor_estimates(point, revolutions, initial_state, align, direction, cache):
+    """The :func:`rotorlab.rotor_lyapunov` estimates of :func:`classify_response`, through the cache if ``cache``."""
+    def run():
+        est = rotor_lyapunov(point, revolutions=revolutions, discard=1, initial_state=initial_state, align=align,
+                             direction=direction)
+        return [est] if isinstance(est, LyapunovEstimate) else list(est)
+
+    if not cache:
+        return run()
+
+    def compute():
+        est = run()
+        return {"exponent": np.array([e.exponent for e in est], dtype=float),
+                "running": np.array([np.asarray(e.running, dtype=float) for e in est]),
+                "interval": np.array([e.interval for e in est], dtype=float)}
+
+    inputs = {"function": rotor_lyapunov, "point": point, "revolutions": revolutions, "discard": 1,
+              "initial_state": initial_state, "align": align, "direction": direction}
+    k = len(direction)
+    a = cached("lyapunov", inputs, compute, expect={"exponent": (k,), "running": (k, None), "interval": (k,)})
+    return [LyapunovEstimate(float(x), r, float(i)) for x, r, i in zip(a["exponent"], a["running"], a["interval"])]
 
 
 def _vc_torus(motion, samples, ratio, max_vc_period, vc_tolerance):

@@ -60,6 +60,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from . import _checks
+from .cache import cached
 from ._errors import ConvergenceError
 from .loads import EquationsOfMotion
 from ._checks import check_newmark_parameters
@@ -178,7 +179,7 @@ def _integrate(eom, z, n_steps, dt, steps_per_rev, cage_angles, beta, gamma, sol
 
 def period_map(eom, z, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV, cage_angles=0.0,
                jacobian: bool = True, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA,
-               solver: str = DEFAULT_SOLVER):
+               solver: str = DEFAULT_SOLVER, cache: bool = False):
     """The p-revolution Newmark map ``z -> P(z)`` and, if asked, its Jacobian ``Phi`` (the monodromy matrix).
 
     Parameters
@@ -199,6 +200,9 @@ def period_map(eom, z, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_
         Integrator of the trajectory (the fast one for ball-bearing rotors; other
         nonlinear forces always use the reference one). The tangent is always
         :func:`newmark_tangent`.
+    cache : bool
+        Keep the result in rotorlab's on-disk cache (:mod:`rotorlab.cache`, namespace
+        ``"floquet"``), keyed by the equations, ``z`` and the settings. Default off.
 
     Returns
     -------
@@ -223,10 +227,18 @@ def period_map(eom, z, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_
         raise ValueError(f"z must hold 2 n_dof = {2 * eom.n_dof} entries, got {z.size}")
     dt = 2.0 * math.pi / eom.speed / steps_per_rev
     n_steps = periods * steps_per_rev
-    z_end, path = _integrate(eom, z, n_steps, dt, steps_per_rev, cage_angles, beta, gamma, solver, jacobian)
-    if not jacobian:
-        return z_end, None
-    return z_end, newmark_tangent(eom, path, dt, np.eye(z.size), cage_angles, beta, gamma)
+
+    def compute():
+        z_end, path = _integrate(eom, z, n_steps, dt, steps_per_rev, cage_angles, beta, gamma, solver, jacobian)
+        if not jacobian:
+            return {"z": z_end}
+        return {"z": z_end, "Phi": newmark_tangent(eom, path, dt, np.eye(z.size), cage_angles, beta, gamma)}
+
+    inputs = {"function": period_map, "eom": eom, "z": z, "periods": periods, "steps_per_rev": steps_per_rev,
+              "cage_angles": cage_angles, "jacobian": jacobian, "beta": beta, "gamma": gamma, "solver": solver}
+    expect = {"z": z.shape, "Phi": (z.size, z.size)} if jacobian else {"z": z.shape}
+    out = cached("floquet", inputs, compute, expect=expect, enabled=cache)
+    return out["z"], out.get("Phi")
 
 
 # ------------------------------------------------------------------ shooting
@@ -276,7 +288,7 @@ def _scaled(z, n, speed):
 
 def shoot(eom, z0, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV, cage_angles=0.0,
           tol: float = 1e-10, max_iter: int = 30, beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA,
-          solver: str = DEFAULT_SOLVER) -> PeriodicOrbit:
+          solver: str = DEFAULT_SOLVER, cache: bool = False) -> PeriodicOrbit:
     """Newton's method on ``P(z) - z = 0`` (the p-revolution Newmark map): a periodic orbit and its multipliers.
 
     Parameters
@@ -291,6 +303,10 @@ def shoot(eom, z0, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV,
         Stop when the Newton correction of ``(q, v / Omega)`` is below ``tol`` times
         the orbit's size (the largest ``|q|``, at least 1 nm).
     max_iter : int
+    cache : bool
+        Keep the orbit in rotorlab's on-disk cache (:mod:`rotorlab.cache`, namespace
+        ``"floquet"``), keyed by the equations, ``z0`` and the settings. Default off
+        (:func:`follow` passes it on).
 
     Returns
     -------
@@ -300,6 +316,8 @@ def shoot(eom, z0, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV,
     """
     tol = _checks.positive("tol", tol)
     max_iter = _checks.integer("max_iter", max_iter, minimum=1)
+    if cache:
+        return _cached_orbit(eom, z0, periods, steps_per_rev, cage_angles, tol, max_iter, beta, gamma, solver)
     n = eom.n_dof
     z = _checks.finite_array("z0", z0, ndim=1).copy()
     W = np.concatenate([np.ones(n), np.full(n, 1.0 / eom.speed)])   # scaling of the state
@@ -325,6 +343,29 @@ def shoot(eom, z0, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV,
     mu = mu[np.argsort(-np.abs(mu))]
     return PeriodicOrbit(z=z, periods=periods, multipliers=mu, monodromy=Phi, converged=converged,
                          iterations=it, residual=res, speed=float(eom.speed))
+
+
+def _cached_orbit(eom, z0, periods, steps_per_rev, cage_angles, tol, max_iter, beta, gamma, solver):
+    """:func:`shoot` through the cache: the orbit kept as its arrays and plain numbers."""
+    z0 = _checks.finite_array("z0", z0, ndim=1)
+    args = (periods, steps_per_rev, cage_angles, tol, max_iter, beta, gamma, solver)
+
+    def compute():
+        o = shoot(eom, z0, *args)
+        return {"z": o.z, "multipliers": o.multipliers, "monodromy": o.monodromy,
+                "converged": np.bool_(o.converged), "iterations": np.int64(o.iterations),
+                "residual": np.float64(o.residual), "periods": np.int64(o.periods), "speed": np.float64(o.speed)}
+
+    inputs = {"function": shoot, "eom": eom, "z0": z0, "periods": periods, "steps_per_rev": steps_per_rev,
+              "cage_angles": cage_angles, "tol": tol, "max_iter": max_iter, "beta": beta, "gamma": gamma,
+              "solver": solver}
+    m = z0.size
+    a = cached("floquet", inputs, compute, expect={"z": (m,), "multipliers": (m,), "monodromy": (m, m),
+                                                   "converged": (), "iterations": (), "residual": (),
+                                                   "periods": (), "speed": ()})
+    return PeriodicOrbit(z=a["z"], periods=int(a["periods"]), multipliers=a["multipliers"], monodromy=a["monodromy"],
+                         converged=bool(a["converged"]), iterations=int(a["iterations"]),
+                         residual=float(a["residual"]), speed=float(a["speed"]))
 
 
 def name_crossing(multiplier) -> str:
@@ -434,7 +475,8 @@ class LyapunovSpectrum:
 
 def lyapunov_exponents(eom, q0, v0, cage_angles=0.0, revolutions: int = 100, n_exponents: int = 2,
                        steps_per_rev: int = DEFAULT_STEPS_PER_REV, discard: int = 0, beta: float = DEFAULT_BETA,
-                       gamma: float = DEFAULT_GAMMA, solver: str = DEFAULT_SOLVER) -> LyapunovSpectrum:
+                       gamma: float = DEFAULT_GAMMA, solver: str = DEFAULT_SOLVER,
+                       cache: bool = False) -> LyapunovSpectrum:
     """The ``n_exponents`` largest Lyapunov exponents of the Newmark scheme, by QR re-orthonormalisation.
 
     Each revolution is one run of the solver (which starts at ``t = 0``, keeping
@@ -443,6 +485,9 @@ def lyapunov_exponents(eom, q0, v0, cage_angles=0.0, revolutions: int = 100, n_e
     :func:`newmark_tangent` and re-orthonormalised (QR) after every revolution;
     the exponents are the mean logarithms of the diagonal of ``R``. The state is
     measured as ``(q, v / Omega)``.
+
+    With ``cache=True`` the spectrum is kept in rotorlab's on-disk cache (:mod:`rotorlab.cache`,
+    namespace ``"floquet"``), keyed by the equations, the start and the settings.
 
     Examples
     --------
@@ -457,6 +502,19 @@ def lyapunov_exponents(eom, q0, v0, cage_angles=0.0, revolutions: int = 100, n_e
     steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=8)
     n = eom.n_dof
     k = _checks.integer("n_exponents", n_exponents, minimum=1, maximum=2 * n)
+    if cache:
+        args = (cage_angles, revolutions, n_exponents, steps_per_rev, discard, beta, gamma, solver)
+
+        def compute():
+            spec = lyapunov_exponents(eom, q0, v0, *args)
+            q, v, cages = spec.final
+            return {"exponents": spec.exponents, "running": spec.running, "q": q, "v": v, "cages": cages}
+
+        inputs = {"function": lyapunov_exponents, "eom": eom, "q0": np.asarray(q0, dtype=float),
+                  "v0": np.asarray(v0, dtype=float), "args": args}
+        a = cached("floquet", inputs, compute, expect={"exponents": (k,), "running": (revolutions, k), "q": (n,),
+                                                       "v": (n,), "cages": (len(eom.contacts),)})
+        return LyapunovSpectrum(a["exponents"], a["running"], (a["q"], a["v"], a["cages"]))
     T = 2.0 * math.pi / eom.speed
     dt = T / steps_per_rev
     cages = np.broadcast_to(np.asarray(cage_angles, dtype=float), (len(eom.contacts),)).copy()

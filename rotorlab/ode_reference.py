@@ -27,10 +27,13 @@ Examples
 """
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 from scipy import integrate, linalg
 
 from . import _checks
+from .cache import cached
 from .response import State
 
 
@@ -65,7 +68,7 @@ def first_order_system(eom):
 
 
 def integrate_revolutions(eom, state: State, revolutions: int, samples_per_rev: int = 64,
-                          method: str = "Radau", rtol: float = 1e-8, atol: float = None):
+                          method: str = "Radau", rtol: float = 1e-8, atol: float = None, cache: bool = False):
     """Integrate from ``state`` (at ``t = 0``) over whole revolutions with ``solve_ivp``.
 
     Parameters
@@ -84,12 +87,17 @@ def integrate_revolutions(eom, state: State, revolutions: int, samples_per_rev: 
     atol : float, optional
         Absolute tolerance; default ``rtol`` times 1e-3 of the clearance-sized
         length scale (``rtol * 1e-9`` m, m/s).
+    cache : bool
+        Keep the integration in rotorlab's on-disk cache (:mod:`rotorlab.cache`, namespace
+        ``"ode_reference"``), keyed by the equations, the state and the settings. Default off.
 
     Returns
     -------
     (t, q, v, sol)
         Sample times (s), displacements and velocities (samples x DOFs), and the
-        ``solve_ivp`` result (``sol.nfev``, ``sol.success``...).
+        ``solve_ivp`` result (``sol.nfev``, ``sol.success``...); with ``cache=True`` ``sol`` is a
+        plain record of the same ``t``, ``y``, ``nfev``, ``njev``, ``nlu``, ``status``,
+        ``message`` and ``success``.
     """
     revolutions = _checks.integer("revolutions", revolutions, minimum=1)
     samples_per_rev = _checks.integer("samples_per_rev", samples_per_rev, minimum=1)
@@ -101,8 +109,25 @@ def integrate_revolutions(eom, state: State, revolutions: int, samples_per_rev: 
     y0 = np.concatenate([state.q, state.v, state.cage_angles(nb)])
     T = 2 * np.pi / eom.speed
     t_eval = T * np.arange(revolutions * samples_per_rev + 1) / samples_per_rev
-    sol = integrate.solve_ivp(rhs, (0.0, t_eval[-1]), y0, method=method, t_eval=t_eval, jac=jac,
-                              rtol=rtol, atol=atol)
-    if not sol.success:
-        raise RuntimeError(f"solve_ivp ({method}, rtol={rtol:g}) failed: {sol.message}")
+
+    def run():
+        sol = integrate.solve_ivp(rhs, (0.0, t_eval[-1]), y0, method=method, t_eval=t_eval, jac=jac,
+                                  rtol=rtol, atol=atol)
+        if not sol.success:
+            raise RuntimeError(f"solve_ivp ({method}, rtol={rtol:g}) failed: {sol.message}")
+        return sol
+
+    if cache:
+        def compute():
+            sol = run()
+            return ({"t": sol.t, "y": sol.y},
+                    {k: int(getattr(sol, k)) for k in ("nfev", "njev", "nlu", "status")} | {"message": str(sol.message)})
+
+        inputs = {"function": integrate_revolutions, "eom": eom, "state": state, "revolutions": revolutions,
+                  "samples_per_rev": samples_per_rev, "method": method, "rtol": rtol, "atol": atol}
+        arrays, meta = cached("ode_reference", inputs, compute, meta=True,
+                              expect={"t": t_eval.shape, "y": (y0.size, t_eval.size)})
+        sol = SimpleNamespace(t=arrays["t"], y=arrays["y"], success=True, **meta)
+    else:
+        sol = run()
     return sol.t, sol.y[:n].T, sol.y[n:2 * n].T, sol

@@ -244,3 +244,45 @@ def test_simulate_cache_returns_the_same_response(tmp_path, monkeypatch):
     assert len(list((tmp_path / "simulate").glob("*.npz"))) == 2                   # the start is part of the key
     assert np.array_equal(go_on.final_state.q, rl.simulate(rotor, 1000.0, revolutions=2, discard=0,
                                                            initial_state=fresh.final_state).final_state.q)
+
+
+def test_floquet_and_ode_reference_caches_return_the_same_results(tmp_path, monkeypatch):
+    from rotorlab.floquet import follow, lyapunov_exponents, period_map, shoot
+    from rotorlab.newmark import oscillator_equations
+    from rotorlab.ode_reference import integrate_revolutions
+
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    eom = oscillator_equations(1.0, 0.1, 4.0, force=1.0, frequency=1.5)
+    for _ in range(2):                                            # a miss, then a hit
+        z, Phi = period_map(eom, [0.1, 0.0], steps_per_rev=32, cache=True)
+        assert np.array_equal(z, period_map(eom, [0.1, 0.0], steps_per_rev=32)[0])
+        assert np.array_equal(Phi, period_map(eom, [0.1, 0.0], steps_per_rev=32)[1])
+        assert period_map(eom, [0.1, 0.0], steps_per_rev=32, jacobian=False, cache=True)[1] is None
+        o, fresh = shoot(eom, [0.0, 0.0], steps_per_rev=32, cache=True), shoot(eom, [0.0, 0.0], steps_per_rev=32)
+        assert np.array_equal(o.z, fresh.z) and np.array_equal(o.multipliers, fresh.multipliers)
+        assert (o.converged, o.iterations, o.residual, o.speed, o.periods) == \
+            (fresh.converged, fresh.iterations, fresh.residual, fresh.speed, fresh.periods)
+        make = lambda w: oscillator_equations(1.0, 0.1, 4.0, force=1.0, frequency=w)     # noqa: E731
+        branch = follow(make, [1.0, 1.5], np.zeros(2), steps_per_rev=32, cache=True)
+        assert np.array_equal(branch.multipliers, follow(make, [1.0, 1.5], np.zeros(2), steps_per_rev=32).multipliers)
+        spec = lyapunov_exponents(eom, [0.0], [0.0], revolutions=5, steps_per_rev=32, cache=True)
+        assert np.array_equal(spec.running, lyapunov_exponents(eom, [0.0], [0.0], revolutions=5,
+                                                               steps_per_rev=32).running)
+    assert len(list((tmp_path / "floquet").glob("*.npz"))) == 6
+    rotor = rl.paper_rotor("table3", clearance=5e-6)
+    warm = rl.simulate(rotor, 500.0, revolutions=3, discard=2, record=["disc1"])
+    eom_r = rl.equations_of_motion(rotor, 500.0)
+    fresh = integrate_revolutions(eom_r, warm.final_state, 1, 2, "Radau", rtol=1e-4)
+    for _ in range(2):
+        t, q, v, sol = integrate_revolutions(eom_r, warm.final_state, 1, 2, "Radau", rtol=1e-4, cache=True)
+        assert np.array_equal(q, fresh[1]) and np.array_equal(v, fresh[2]) and sol.nfev == fresh[3].nfev
+
+
+def test_classify_response_cache_keeps_the_lyapunov_verdict(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    resp = rl.simulate(rl.paper_rotor("table3"), 1500.0, revolutions=60, discard=30, record=["disc1"])
+    fresh = rl.classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=10)
+    for _ in range(2):
+        hit = rl.classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=10, cache=True)
+        assert hit == fresh and hit.lyapunov is not None
+    assert len(list((tmp_path / "lyapunov").glob("*.npz"))) == 1
