@@ -66,6 +66,11 @@ and the moments and stiffnesses printed by :func:`general_disc_terms`. With
 against Newton-Euler mechanics in inertial axes). ``C_b`` is non-zero only for a
 roll rate ``omega_z`` about the shaft axis.
 
+The longest derivations (:func:`shaft_element_terms`, :func:`general_disc_terms`,
+:func:`general_point_mass_terms`, seconds each) are kept in rotorlab's on-disk cache
+(:mod:`rotorlab.cache`, namespace ``"derivation"``) as ``sympy.srepr`` text, keyed by the code and
+the sympy version, and read back by a parser that rebuilds sympy objects only and runs no code.
+
 Examples
 --------
 >>> F_h, C_b, K_b = disc_terms()
@@ -76,11 +81,14 @@ True
 """
 from __future__ import annotations
 
+import ast
+import functools
 from functools import lru_cache
 
 import sympy as sp
 
 from . import beam_derivation as bd
+from .cache import cached
 
 #: Symbols of the derivation.
 t = sp.Symbol("t", real=True)
@@ -163,6 +171,92 @@ def linearise(T, coords, potential=0, substitutions=()):
     return M, C, K, F
 
 
+def _from_srepr(text: str):
+    """The sympy object ``sp.srepr`` wrote as ``text``, rebuilt without ``eval``.
+
+    Only calls of sympy's expression and matrix classes are rebuilt, with numbers, tuples, lists,
+    sympy's named constants (``pi``, ``I``...) and, for ``Symbol``, ``Dummy``, ``Function`` and
+    ``Float`` only, strings as their arguments; anything else is refused (``ValueError``).
+    So a stored derivation is data: reading it runs no code (strings never reach sympify).
+
+    Examples
+    --------
+    >>> e = sp.Symbol("x", real=True) ** 2 / 3 + sp.pi * sp.Symbol("y")
+    >>> _from_srepr(sp.srepr(e)) == e
+    True
+    >>> _from_srepr("Add('x + 1', Integer(1))")
+    Traceback (most recent call last):
+    ...
+    ValueError: a string argument of Add in a stored expression
+    """
+    def sympy_name(name, kind):
+        obj = getattr(sp, name, None)
+        if kind == "call" and isinstance(obj, type) and issubclass(obj, (sp.Basic, sp.MatrixBase)):
+            return obj
+        if kind == "value" and isinstance(obj, sp.Basic):
+            return obj
+        raise ValueError(f"{name!r} in a stored expression is no sympy class or constant")
+
+    def build(node):
+        if isinstance(node, ast.Constant) and isinstance(node.value, (bool, int, float, str, type(None))):
+            return node.value
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub) and isinstance(node.operand, ast.Constant) \
+                and type(node.operand.value) in (int, float):
+            return -node.operand.value
+        if isinstance(node, ast.List):
+            return [build(e) for e in node.elts]
+        if isinstance(node, ast.Tuple):
+            return tuple(build(e) for e in node.elts)
+        if isinstance(node, ast.Name):
+            return sympy_name(node.id, "value")
+        if isinstance(node, ast.Call):
+            if isinstance(node.func, ast.Name):
+                name, func = node.func.id, sympy_name(node.func.id, "call")
+            elif isinstance(node.func, ast.Call):             # Function('x')(t): an undefined function applied
+                name, func = "an applied function", build(node.func)
+                if not isinstance(func, sp.core.function.UndefinedFunction):
+                    raise ValueError("only an undefined function may be applied in a stored expression")
+            else:
+                raise ValueError("a stored expression calls something other than a sympy class")
+            args = [build(a) for a in node.args]
+            keywords = {k.arg: build(k.value) for k in node.keywords}
+            if any(k is None for k in keywords) or any(isinstance(v, str) for v in keywords.values()):
+                raise ValueError(f"a keyword argument of {name} in a stored expression")
+            if name not in ("Symbol", "Dummy", "Function", "Float") and any(isinstance(a, str) for a in args):
+                raise ValueError(f"a string argument of {name} in a stored expression")
+            return func(*args, **keywords)
+        raise ValueError(f"a stored expression holds {type(node).__name__}, which is no sympy construct")
+
+    return build(ast.parse(text, mode="eval").body)
+
+
+def _stored(function):
+    """Keep the sympy matrices ``function()`` returns in rotorlab's on-disk cache, as ``srepr`` text.
+
+    The key is the function and the sympy version (and, as for every entry, rotorlab's code);
+    an entry is read back with :func:`_from_srepr`, and a result is stored only if it reads back
+    equal. The derivations take seconds; reading them, milliseconds.
+    """
+    @functools.wraps(function)
+    def wrapper(*args):
+        def compute():
+            result = function(*args)
+            text = [sp.srepr(x) for x in result]
+            exact = all(_from_srepr(t) == x for t, x in zip(text, result))
+            return {}, {"srepr": text if exact else None}
+
+        inputs = {"function": function, "args": list(args), "sympy": sp.__version__}
+        _, meta = cached("derivation", inputs, compute, expect={}, meta=True)
+        if meta.get("srepr") is None:
+            return function(*args)
+        try:
+            return tuple(_from_srepr(t) for t in meta["srepr"])
+        except (ValueError, TypeError, SyntaxError):
+            return function(*args)
+
+    return wrapper
+
+
 def _maneuver_part(M, C, K, F):
     """Split off the maneuver terms: whatever vanishes when the base stops (``omega_y = V = 0``)."""
     still = {omega_y: 0, V: 0}
@@ -224,6 +318,7 @@ def point_mass_terms(with_axial: bool = False):
 
 
 @lru_cache(maxsize=None)
+@_stored
 def shaft_element_terms():
     """Maneuver terms ``(F_h, C_b, K_b)`` of a Rayleigh-beam element (8 DOFs).
 
@@ -331,6 +426,7 @@ def general_disc_equations():
 
 
 @lru_cache(maxsize=None)
+@_stored
 def general_disc_terms():
     """Maneuver terms ``(F_h, C_b, K_b)`` of a rigid disc for any base motion.
 
@@ -346,6 +442,7 @@ def general_disc_terms():
 
 
 @lru_cache(maxsize=None)
+@_stored
 def general_point_mass_terms():
     """Maneuver terms ``(F_h, C_b, K_b)`` of a point mass on ``[x, y]`` for any base motion.
 

@@ -286,3 +286,25 @@ def test_classify_response_cache_keeps_the_lyapunov_verdict(tmp_path, monkeypatc
         hit = rl.classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=10, cache=True)
         assert hit == fresh and hit.lyapunov is not None
     assert len(list((tmp_path / "lyapunov").glob("*.npz"))) == 1
+
+
+def test_derivations_are_stored_as_text_and_read_without_eval(tmp_path, monkeypatch):
+    import sympy as sp
+
+    from rotorlab import maneuver_derivation as md
+
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    fresh = md.general_point_mass_terms.__wrapped__.__wrapped__()          # neither lru_cache nor disk
+    for _ in range(2):                                                     # a miss, then a hit
+        stored = md.general_point_mass_terms.__wrapped__()
+        assert all(a == b for a, b in zip(stored, fresh))
+    (entry,) = (tmp_path / "derivation").glob("*.npz")
+    with np.load(entry, allow_pickle=False) as data:
+        assert data.files == [cache_module.RECORD]                         # text only
+    x = sp.Symbol("x", real=True)
+    for e in (sp.Matrix([[x ** 2 / 3, sp.pi * x], [sp.Float(0.1), -sp.I]]), sp.Function("f")(x).diff(x)):
+        assert md._from_srepr(sp.srepr(e)) == e
+    for bad in ("__import__('os')", "Add('x + 1', Integer(1))", "sympify(Integer(1))", "Symbol('x').evalf()",
+                "Matrix([[lambda: 1]])", "Symbol('x', **{'real': True})"):
+        with pytest.raises((ValueError, SyntaxError)):
+            md._from_srepr(bad)
