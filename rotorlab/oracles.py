@@ -130,7 +130,7 @@ def strobe(rhs, z0, periods: int, discard: int = 0, per_period: int = 1, period:
     rhs : callable
         ``rhs(t, (x, v)) -> (x', v')``: an oracle of this module, or any function (then ``cache``
         must be off).
-    z0 : pair of float
+    z0 : tuple of float
         ``(x, v)`` at ``t = 0``.
     periods, discard, per_period : int
         Number of periods sampled, periods left out first, samples per period.

@@ -118,7 +118,7 @@ def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300,
 
     if not cache:
         return run()
-    return cached_response(point, run, revolutions=revolutions, discard=discard, initial_state=initial_state,
+    return _cached_response(point, run, revolutions=revolutions, discard=discard, initial_state=initial_state,
                            record=record, decimate=decimate)
 
 
@@ -127,7 +127,7 @@ _RESPONSE_ARRAYS = {"t": 1, "dof_indices": 1, "q_record": 2, "v_record": 2, "q_p
                     "final_q": 1, "final_v": 1, "final_cage": 1}
 
 
-def cached_response(point, run, **inputs) -> TimeResponse:
+def _cached_response(point, run, **inputs) -> TimeResponse:
     """The :class:`TimeResponse` of ``run()`` (a run at ``point``), through the on-disk cache.
 
     ``inputs`` are the run's other arguments (``revolutions``, ``discard``, ``initial_state``,
