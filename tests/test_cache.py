@@ -160,3 +160,151 @@ def test_fingerprint_ignores_the_modules_that_only_read_sweeps(tmp_path, monkeyp
     finally:
         monkeypatch.undo()
         cache_module.code_fingerprint.cache_clear()
+
+
+# ----------------------------------------------------------------- the memo (Cache.memo, cached)
+def _counting(calls, n=5):
+    def compute():
+        calls.append(n)
+        return {"x": np.arange(float(n)) ** 2, "n": np.int64(n)}
+    return compute
+
+
+def test_memo_hit_returns_the_same_arrays_without_computing(tmp_path):
+    calls = []
+    expect = {"x": (5,), "n": ()}
+    first = cache_module.cached("memo", {"n": 5}, _counting(calls), expect=expect, directory=tmp_path)
+    again = cache_module.cached("memo", {"n": 5}, _counting(calls), expect=expect, directory=tmp_path)
+    assert calls == [5]
+    assert set(again) == {"x", "n"} and all(np.array_equal(first[k], again[k]) and first[k].dtype == again[k].dtype
+                                            for k in first)
+    arrays, meta = Cache(tmp_path, "memo").memo({"n": 6}, lambda: (_counting(calls, 6)(), {"note": "six"}),
+                                                 meta=True)
+    assert meta == {"note": "six"}
+    assert Cache(tmp_path, "memo").memo({"n": 6}, lambda: None, meta=True)[1] == {"note": "six"}   # a hit
+
+
+def test_memo_changed_input_misses(tmp_path):
+    calls = []
+    for inputs in ({"n": 5}, {"n": 5.0 + 1e-15}, {"n": 5, "rtol": 1e-9}):
+        cache_module.cached("memo", inputs, _counting(calls), directory=tmp_path)
+    assert calls == [5, 5, 5]
+    cache_module.cached("other", {"n": 5}, _counting(calls), directory=tmp_path)     # another namespace
+    assert len(calls) == 4
+
+
+def test_memo_recomputes_a_wrong_shape_entry_with_a_warning(tmp_path):
+    c = Cache(tmp_path, "memo")
+    key = c.key({"n": 5})
+    c.save(key, {"x": np.zeros(3), "n": np.int64(5)}, inputs={"n": 5})          # a stale layout
+    calls = []
+    with pytest.warns(CacheWarning, match="expects"):
+        out = c.memo({"n": 5}, _counting(calls), expect={"x": (5,), "n": ()})
+    assert calls == [5] and out["x"].shape == (5,)
+    assert c.load(key)[0]["x"].shape == (5,)                                      # replaced on disk
+    c.save(key, {"y": np.zeros(5)}, inputs={"n": 5})                              # a wrong name
+    with pytest.warns(CacheWarning, match="names"):
+        c.memo({"n": 5}, _counting(calls), expect={"x": (None,), "n": ()})
+    assert calls == [5, 5]
+    with pytest.raises(ValueError, match="expect"):                               # the caller's own error
+        c.memo({"n": 7}, _counting(calls, 7), expect={"x": (5,), "n": ()})
+
+
+def test_memo_stores_no_pickle_and_off_computes_only(tmp_path):
+    c = Cache(tmp_path, "memo")
+    c.memo({"n": 5}, _counting([]), meta=False)
+    (path,) = c.directory.glob("*.npz")
+    with np.load(path, allow_pickle=False) as data:                               # would raise on a pickle
+        assert sorted(data.files) == sorted(["x", "n", cache_module.RECORD])
+        assert all(data[k].dtype != object for k in data.files)
+    with zipfile.ZipFile(path) as z:
+        assert all(b"pickle" not in z.read(n) for n in z.namelist())
+    with pytest.raises(ValueError, match="numeric"):
+        c.memo({"n": "object"}, lambda: {"x": np.array([object()])})
+    calls = []
+    cache_module.cached("off", {"n": 5}, _counting(calls), directory=tmp_path, enabled=False)
+    assert calls == [5] and not (tmp_path / "off").exists()
+
+
+def test_simulate_cache_returns_the_same_response(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    rotor = rl.paper_rotor("table3")
+    fresh = rl.simulate(rotor, 1000.0, revolutions=6, discard=3, record=["disc1"], decimate=4)
+    stored = rl.simulate(rotor, 1000.0, revolutions=6, discard=3, record=["disc1"], decimate=4, cache=True)
+    hit = rl.simulate(rotor, 1000.0, revolutions=6, discard=3, record=["disc1"], decimate=4, cache=True)
+    assert len(list((tmp_path / "simulate").glob("*.npz"))) == 1
+    for resp in (stored, hit):
+        for name in ("t", "dof_indices", "q_record", "v_record", "q_per_rev", "v_per_rev"):
+            assert np.array_equal(getattr(resp, name), getattr(fresh, name))
+        assert np.array_equal(resp.final_state.q, fresh.final_state.q)
+        assert resp.final_state.cage_angle == fresh.final_state.cage_angle
+        assert resp.parts == fresh.parts and resp.operating_point == fresh.operating_point
+        assert np.array_equal(resp.poincare("disc1"), fresh.poincare("disc1"))
+    go_on = rl.simulate(rotor, 1000.0, revolutions=2, discard=0, initial_state=hit.final_state, cache=True)
+    assert len(list((tmp_path / "simulate").glob("*.npz"))) == 2                   # the start is part of the key
+    assert np.array_equal(go_on.final_state.q, rl.simulate(rotor, 1000.0, revolutions=2, discard=0,
+                                                           initial_state=fresh.final_state).final_state.q)
+
+
+def test_floquet_and_ode_reference_caches_return_the_same_results(tmp_path, monkeypatch):
+    from rotorlab.floquet import follow, lyapunov_exponents, period_map, shoot
+    from rotorlab.newmark import oscillator_equations
+    from rotorlab.ode_reference import integrate_revolutions
+
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    eom = oscillator_equations(1.0, 0.1, 4.0, force=1.0, frequency=1.5)
+    for _ in range(2):                                            # a miss, then a hit
+        z, Phi = period_map(eom, [0.1, 0.0], steps_per_rev=32, cache=True)
+        assert np.array_equal(z, period_map(eom, [0.1, 0.0], steps_per_rev=32)[0])
+        assert np.array_equal(Phi, period_map(eom, [0.1, 0.0], steps_per_rev=32)[1])
+        assert period_map(eom, [0.1, 0.0], steps_per_rev=32, jacobian=False, cache=True)[1] is None
+        o, fresh = shoot(eom, [0.0, 0.0], steps_per_rev=32, cache=True), shoot(eom, [0.0, 0.0], steps_per_rev=32)
+        assert np.array_equal(o.z, fresh.z) and np.array_equal(o.multipliers, fresh.multipliers)
+        assert (o.converged, o.iterations, o.residual, o.speed, o.periods) == \
+            (fresh.converged, fresh.iterations, fresh.residual, fresh.speed, fresh.periods)
+        make = lambda w: oscillator_equations(1.0, 0.1, 4.0, force=1.0, frequency=w)     # noqa: E731
+        branch = follow(make, [1.0, 1.5], np.zeros(2), steps_per_rev=32, cache=True)
+        assert np.array_equal(branch.multipliers, follow(make, [1.0, 1.5], np.zeros(2), steps_per_rev=32).multipliers)
+        spec = lyapunov_exponents(eom, [0.0], [0.0], revolutions=5, steps_per_rev=32, cache=True)
+        assert np.array_equal(spec.running, lyapunov_exponents(eom, [0.0], [0.0], revolutions=5,
+                                                               steps_per_rev=32).running)
+    assert len(list((tmp_path / "floquet").glob("*.npz"))) == 6
+    rotor = rl.paper_rotor("table3", clearance=5e-6)
+    warm = rl.simulate(rotor, 500.0, revolutions=3, discard=2, record=["disc1"])
+    eom_r = rl.equations_of_motion(rotor, 500.0)
+    fresh = integrate_revolutions(eom_r, warm.final_state, 1, 2, "Radau", rtol=1e-4)
+    for _ in range(2):
+        t, q, v, sol = integrate_revolutions(eom_r, warm.final_state, 1, 2, "Radau", rtol=1e-4, cache=True)
+        assert np.array_equal(q, fresh[1]) and np.array_equal(v, fresh[2]) and sol.nfev == fresh[3].nfev
+
+
+def test_classify_response_cache_keeps_the_lyapunov_verdict(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    resp = rl.simulate(rl.paper_rotor("table3"), 1500.0, revolutions=60, discard=30, record=["disc1"])
+    fresh = rl.classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=10)
+    for _ in range(2):
+        hit = rl.classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=10, cache=True)
+        assert hit == fresh and hit.lyapunov is not None
+    assert len(list((tmp_path / "lyapunov").glob("*.npz"))) == 1
+
+
+def test_derivations_are_stored_as_text_and_read_without_eval(tmp_path, monkeypatch):
+    import sympy as sp
+
+    from rotorlab import maneuver_derivation as md
+
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    fresh = md.general_point_mass_terms.__wrapped__.__wrapped__()          # neither lru_cache nor disk
+    for _ in range(2):                                                     # a miss, then a hit
+        stored = md.general_point_mass_terms.__wrapped__()
+        assert all(a == b for a, b in zip(stored, fresh))
+    (entry,) = (tmp_path / "derivation").glob("*.npz")
+    with np.load(entry, allow_pickle=False) as data:
+        assert data.files == [cache_module.RECORD]                         # text only
+    x = sp.Symbol("x", real=True)
+    for e in (sp.Matrix([[x ** 2 / 3, sp.pi * x], [sp.Float(0.1), -sp.I]]), sp.Function("f")(x).diff(x)):
+        assert md._from_srepr(sp.srepr(e)) == e
+    for bad in ("__import__('os')", "Add('x + 1', Integer(1))", "sympify(Integer(1))", "Symbol('x').evalf()",
+                "Matrix([[lambda: 1]])", "Symbol('x', **{'real': True})"):
+        with pytest.raises((ValueError, SyntaxError)):
+            md._from_srepr(bad)
