@@ -93,421 +93,434 @@ def _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, t):
             sin_b[k, j] = math.sin(th)
 
 
-@njit(cache=True, fastmath={"reassoc", "contract"})
-def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance,
-                   cage0, cage_speed, cos_tab, sin_tab, dt, beta, gamma, step0, n_end, steps_per_rev,
-                   rec_dofs, start, decimate, first_rev, q_rec, v_rec, q_rev, v_rev, newton_rtol,
-                   max_iter, F, F_old, F_old2, counters, T, Ta, growth):
-    """Integrate steps ``step0 ... n_end - 1`` in place; returns ``(status, step, residual, newton_max,
-    newton_total)``.
+def _make_newmark_kernel(tangents: bool):
+    """The step loop, compiled twice from one source: without tangent vectors (``tangents`` False,
+    the loop every run uses; the tangent blocks are compiled out, so they cost it nothing) and with
+    them (:func:`lyapunov_growth`). ``tangents`` is a constant of the closure, which numba folds."""
 
-    ``status`` is 0 on success, 1 if Newton did not converge, 2 if the state is
-    not finite, 3 if a tangent vector became zero or not finite.
+    @njit(cache=True, fastmath={"reassoc", "contract"})
+    def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance,
+                       cage0, cage_speed, cos_tab, sin_tab, dt, beta, gamma, step0, n_end, steps_per_rev,
+                       rec_dofs, start, decimate, first_rev, q_rec, v_rec, q_rev, v_rev, newton_rtol,
+                       max_iter, F, F_old, F_old2, counters, T, Ta, growth):
+        """Integrate steps ``step0 ... n_end - 1`` in place; returns ``(status, step, residual, newton_max,
+        newton_total)``.
 
-    Tangent vectors (for the Lyapunov exponent; none in a plain run): each row of ``T``
-    (shape ``(k, 2n)``, ``[dq; dv]``) with its acceleration ``Ta[t]`` is advanced by the
-    linearisation of the same step about the computed one (the condensed equation with the
-    contact tangent at Newton's root). At the end of every revolution each is renormalised
-    to length 1 in ``(dq, dv / Omega)`` and the log of its length goes to
-    ``growth[t, revolution]``. Array shapes: ``A (n, 2n)`` (``S^-1 [K | C]``), ``W (m, n)``
-    (``W[k] = S^-1 P e_k``), ``Wuu (m, m)``, ``shaft, ring (n_b, 2)``, ``m = 2 n_b``.
+        ``status`` is 0 on success, 1 if Newton did not converge, 2 if the state is
+        not finite, 3 if a tangent vector became zero or not finite.
 
-    A run is cut into chunks of whole revolutions (``step0`` a multiple of
-    ``steps_per_rev``); what one chunk hands to the next lives in the arrays
-    ``q, v, a``, the contact forces of the last three steps ``F, F_old, F_old2``
-    (computed from the initial state when ``step0 == 0``) and ``counters =
-    [countdown, row]`` of the continuous record. The ball angles are exact at the
-    start of every revolution, so any cut gives bitwise the same run.
-    """
-    n = q.shape[0]
-    nb = n_balls.shape[0]
-    m = 2 * nb
-    bdt2 = beta * dt * dt
-    h1 = dt * dt * (0.5 - beta)
-    h2 = dt * (1.0 - gamma)
-    gdt = gamma * dt
-    max_balls = 1
-    for k in range(nb):
-        max_balls = max(max_balls, n_balls[k])
-    # work arrays, allocated once
-    x = np.empty(2 * n)          # [q~; v~]
-    xq = x[:n]
-    xv = x[n:]
-    al = np.empty(n)
-    ut = np.empty(m)
-    alu = np.empty(m)
-    u = np.empty(m)
-    Kt = np.zeros((max(nb, 1), 3))
-    R = np.empty(m)
-    du = np.empty(m)
-    J = np.empty((m, m))
-    cos_b = np.empty((max(nb, 1), max_balls))
-    sin_b = np.empty((max(nb, 1), max_balls))
-    rot_c = np.empty(max(nb, 1))
-    rot_s = np.empty(max(nb, 1))
-    n_tan = T.shape[0]
-    tx = np.empty(2 * n)         # a tangent's predictor [dq~; dv~]
-    tal = np.empty(n)
-    TX = np.empty((T.shape[0], 2 * n))
-    TAL = np.empty((T.shape[0], n))
-    trhs = np.empty(m)
-    tdu = np.empty(m)
-    tdF = np.empty(m)
-    Jt = np.empty((m, m))
-    piv = np.zeros(m, dtype=np.int64)
-    inv_speed = steps_per_rev * dt / (2.0 * math.pi)
-    for k in range(nb):
-        rot_c[k] = math.cos(cage_speed[k] * dt)
-        rot_s[k] = math.sin(cage_speed[k] * dt)
-    _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, step0 * dt)
-    if step0 == 0:
-        # contact forces of the initial state: the start of the Newton guesses
+        Tangent vectors (for the Lyapunov exponent; none in a plain run): each row of ``T``
+        (shape ``(k, 2n)``, ``[dq; dv]``) with its acceleration ``Ta[t]`` is advanced by the
+        linearisation of the same step about the computed one (the condensed equation with the
+        contact tangent at Newton's root). At the end of every revolution each is renormalised
+        to length 1 in ``(dq, dv / Omega)`` and the log of its length goes to
+        ``growth[t, revolution]``. Array shapes: ``A (n, 2n)`` (``S^-1 [K | C]``), ``W (m, n)``
+        (``W[k] = S^-1 P e_k``), ``Wuu (m, m)``, ``shaft, ring (n_b, 2)``, ``m = 2 n_b``.
+
+        A run is cut into chunks of whole revolutions (``step0`` a multiple of
+        ``steps_per_rev``); what one chunk hands to the next lives in the arrays
+        ``q, v, a``, the contact forces of the last three steps ``F, F_old, F_old2``
+        (computed from the initial state when ``step0 == 0``) and ``counters =
+        [countdown, row]`` of the continuous record. The ball angles are exact at the
+        start of every revolution, so any cut gives bitwise the same run.
+        """
+        n = q.shape[0]
+        nb = n_balls.shape[0]
+        m = 2 * nb
+        bdt2 = beta * dt * dt
+        h1 = dt * dt * (0.5 - beta)
+        h2 = dt * (1.0 - gamma)
+        gdt = gamma * dt
+        max_balls = 1
         for k in range(nb):
-            for d in range(2):
-                u[2 * k + d] = q[shaft[k, d]] - q[ring[k, d]]
+            max_balls = max(max_balls, n_balls[k])
+        # work arrays, allocated once
+        x = np.empty(2 * n)          # [q~; v~]
+        xq = x[:n]
+        xv = x[n:]
+        al = np.empty(n)
+        ut = np.empty(m)
+        alu = np.empty(m)
+        u = np.empty(m)
+        Kt = np.zeros((max(nb, 1), 3))
+        R = np.empty(m)
+        du = np.empty(m)
+        J = np.empty((m, m))
+        cos_b = np.empty((max(nb, 1), max_balls))
+        sin_b = np.empty((max(nb, 1), max_balls))
+        rot_c = np.empty(max(nb, 1))
+        rot_s = np.empty(max(nb, 1))
+        n_tan = T.shape[0]
+        tx = np.empty(2 * n)         # a tangent's predictor [dq~; dv~]
+        tal = np.empty(n)
+        TX = np.empty((T.shape[0], 2 * n))
+        TAL = np.empty((T.shape[0], n))
+        trhs = np.empty(m)
+        tdu = np.empty(m)
+        tdF = np.empty(m)
+        Jt = np.empty((m, m))
+        piv = np.zeros(m, dtype=np.int64)
+        inv_speed = steps_per_rev * dt / (2.0 * math.pi)
         for k in range(nb):
-            fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k, n_balls[k],
-                                                       stiffness[k], clearance[k])
-            F[2 * k] = fx
-            F[2 * k + 1] = fy
-        for c in range(m):
-            F_old[c] = F[c]
-            F_old2[c] = F[c]
-    clr = 0.0
-    for k in range(nb):
-        clr = max(clr, clearance[k])
-    n_rec_dofs = rec_dofs.shape[0]
-    newton_max = 0
-    newton_total = 0
-    phase = 0                   # step % steps_per_rev
-    rev = step0 // steps_per_rev
-    countdown = counters[0]     # steps until the next continuous sample
-    row = counters[1]
-
-    for step in range(step0, n_end):
-        # ---- record the state after `step` steps
-        if countdown == 0:
-            for c in range(n_rec_dofs):
-                q_rec[row, c] = q[rec_dofs[c]]
-                v_rec[row, c] = v[rec_dofs[c]]
-            row += 1
-            countdown = decimate
-        countdown -= 1
-        if phase == 0 and rev >= first_rev:
-            for c in range(n_rec_dofs):
-                q_rev[rev - first_rev, c] = q[rec_dofs[c]]
-                v_rev[rev - first_rev, c] = v[rec_dofs[c]]
-
-        # ---- predictor x = [q~; v~]
-        for i in range(n):
-            xq[i] = q[i] + dt * v[i] + h1 * a[i]
-            xv[i] = v[i] + h2 * a[i]
-        # ---- time t_{n+1}: unbalance phase from the table, balls by rotation (exact once per rev)
-        phase += 1
-        if phase == steps_per_rev:
-            phase = 0
-            rev += 1
-            _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, (step + 1) * dt)
-        else:
-            for k in range(nb):
-                cr = rot_c[k]
-                sr = rot_s[k]
-                for j in range(n_balls[k]):
-                    c0 = cos_b[k, j]
-                    s0 = sin_b[k, j]
-                    cos_b[k, j] = c0 * cr - s0 * sr
-                    sin_b[k, j] = s0 * cr + c0 * sr
-        cw = cos_tab[phase]
-        sw = sin_tab[phase]
-        # ---- linear part of the new acceleration: al = S^-1 (f - K q~ - C v~), seven rows at a time
-        i = 0
-        while i + 7 <= n:
-            a0 = 0.0
-            a1 = 0.0
-            a2 = 0.0
-            a3 = 0.0
-            a4 = 0.0
-            a5 = 0.0
-            a6 = 0.0
-            for j in range(2 * n):
-                xj = x[j]
-                a0 += A[i, j] * xj
-                a1 += A[i + 1, j] * xj
-                a2 += A[i + 2, j] * xj
-                a3 += A[i + 3, j] * xj
-                a4 += A[i + 4, j] * xj
-                a5 += A[i + 5, j] * xj
-                a6 += A[i + 6, j] * xj
-            al[i] = a0
-            al[i + 1] = a1
-            al[i + 2] = a2
-            al[i + 3] = a3
-            al[i + 4] = a4
-            al[i + 5] = a5
-            al[i + 6] = a6
-            i += 7
-        while i < n:
-            acc = 0.0
-            for j in range(2 * n):
-                acc += A[i, j] * x[j]
-            al[i] = acc
-            i += 1
-        for i in range(n):
-            al[i] = g[i] + cw * uc[i] + sw * us[i] - al[i]
-
-        # ---- Newton on the bearings' relative displacements: u = u~ + beta dt^2 (D a_lin + Wuu F(u))
-        if nb > 0:
-            scale = clr
+            rot_c[k] = math.cos(cage_speed[k] * dt)
+            rot_s[k] = math.sin(cage_speed[k] * dt)
+        _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, step0 * dt)
+        if step0 == 0:
+            # contact forces of the initial state: the start of the Newton guesses
             for k in range(nb):
                 for d in range(2):
-                    r_ = 2 * k + d
-                    ut[r_] = xq[shaft[k, d]] - xq[ring[k, d]]
-                    alu[r_] = al[shaft[k, d]] - al[ring[k, d]]
-                    scale = max(scale, abs(ut[r_]))
-            tol = newton_rtol * max(scale, 1e-9)
-            # first guess: contact forces extrapolated (quadratically) from the last three steps
-            for r_ in range(m):
-                acc = alu[r_]
-                for c in range(m):
-                    acc += Wuu[r_, c] * (3.0 * F[c] - 3.0 * F_old[c] + F_old2[c])
-                u[r_] = ut[r_] + bdt2 * acc
+                    u[2 * k + d] = q[shaft[k, d]] - q[ring[k, d]]
+            for k in range(nb):
+                fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k, n_balls[k],
+                                                           stiffness[k], clearance[k])
+                F[2 * k] = fx
+                F[2 * k + 1] = fy
             for c in range(m):
-                F_old2[c] = F_old[c]
                 F_old[c] = F[c]
-            it = 0
-            while True:
-                it += 1
+                F_old2[c] = F[c]
+        clr = 0.0
+        for k in range(nb):
+            clr = max(clr, clearance[k])
+        n_rec_dofs = rec_dofs.shape[0]
+        newton_max = 0
+        newton_total = 0
+        phase = 0                   # step % steps_per_rev
+        rev = step0 // steps_per_rev
+        countdown = counters[0]     # steps until the next continuous sample
+        row = counters[1]
+
+        for step in range(step0, n_end):
+            # ---- record the state after `step` steps
+            if countdown == 0:
+                for c in range(n_rec_dofs):
+                    q_rec[row, c] = q[rec_dofs[c]]
+                    v_rec[row, c] = v[rec_dofs[c]]
+                row += 1
+                countdown = decimate
+            countdown -= 1
+            if phase == 0 and rev >= first_rev:
+                for c in range(n_rec_dofs):
+                    q_rev[rev - first_rev, c] = q[rec_dofs[c]]
+                    v_rev[rev - first_rev, c] = v[rec_dofs[c]]
+
+            # ---- predictor x = [q~; v~]
+            for i in range(n):
+                xq[i] = q[i] + dt * v[i] + h1 * a[i]
+                xv[i] = v[i] + h2 * a[i]
+            # ---- time t_{n+1}: unbalance phase from the table, balls by rotation (exact once per rev)
+            phase += 1
+            if phase == steps_per_rev:
+                phase = 0
+                rev += 1
+                _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, (step + 1) * dt)
+            else:
                 for k in range(nb):
-                    fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k,
-                                                               n_balls[k], stiffness[k], clearance[k])
-                    F[2 * k] = fx
-                    F[2 * k + 1] = fy
-                    Kt[k, 0] = kxx
-                    Kt[k, 1] = kxy
-                    Kt[k, 2] = kyy
-                resid = 0.0
+                    cr = rot_c[k]
+                    sr = rot_s[k]
+                    for j in range(n_balls[k]):
+                        c0 = cos_b[k, j]
+                        s0 = sin_b[k, j]
+                        cos_b[k, j] = c0 * cr - s0 * sr
+                        sin_b[k, j] = s0 * cr + c0 * sr
+            cw = cos_tab[phase]
+            sw = sin_tab[phase]
+            # ---- linear part of the new acceleration: al = S^-1 (f - K q~ - C v~), seven rows at a time
+            i = 0
+            while i + 7 <= n:
+                a0 = 0.0
+                a1 = 0.0
+                a2 = 0.0
+                a3 = 0.0
+                a4 = 0.0
+                a5 = 0.0
+                a6 = 0.0
+                for j in range(2 * n):
+                    xj = x[j]
+                    a0 += A[i, j] * xj
+                    a1 += A[i + 1, j] * xj
+                    a2 += A[i + 2, j] * xj
+                    a3 += A[i + 3, j] * xj
+                    a4 += A[i + 4, j] * xj
+                    a5 += A[i + 5, j] * xj
+                    a6 += A[i + 6, j] * xj
+                al[i] = a0
+                al[i + 1] = a1
+                al[i + 2] = a2
+                al[i + 3] = a3
+                al[i + 4] = a4
+                al[i + 5] = a5
+                al[i + 6] = a6
+                i += 7
+            while i < n:
+                acc = 0.0
+                for j in range(2 * n):
+                    acc += A[i, j] * x[j]
+                al[i] = acc
+                i += 1
+            for i in range(n):
+                al[i] = g[i] + cw * uc[i] + sw * us[i] - al[i]
+
+            # ---- Newton on the bearings' relative displacements: u = u~ + beta dt^2 (D a_lin + Wuu F(u))
+            if nb > 0:
+                scale = clr
+                for k in range(nb):
+                    for d in range(2):
+                        r_ = 2 * k + d
+                        ut[r_] = xq[shaft[k, d]] - xq[ring[k, d]]
+                        alu[r_] = al[shaft[k, d]] - al[ring[k, d]]
+                        scale = max(scale, abs(ut[r_]))
+                tol = newton_rtol * max(scale, 1e-9)
+                # first guess: contact forces extrapolated (quadratically) from the last three steps
                 for r_ in range(m):
                     acc = alu[r_]
                     for c in range(m):
-                        acc += Wuu[r_, c] * F[c]
-                    R[r_] = ut[r_] + bdt2 * acc - u[r_]
-                    resid = max(resid, abs(R[r_]))
-                if resid <= tol:
-                    break
-                if not resid <= 1e300:            # NaN or inf
-                    return 2, step + 1, resid, newton_max, newton_total
-                if it >= max_iter:
-                    return 1, step + 1, resid, newton_max, newton_total
-                # Jacobian I + beta dt^2 Wuu Kt (dF/du = -Kt, in 2 x 2 blocks)
-                for r_ in range(m):
+                        acc += Wuu[r_, c] * (3.0 * F[c] - 3.0 * F_old[c] + F_old2[c])
+                    u[r_] = ut[r_] + bdt2 * acc
+                for c in range(m):
+                    F_old2[c] = F_old[c]
+                    F_old[c] = F[c]
+                it = 0
+                while True:
+                    it += 1
                     for k in range(nb):
-                        w0 = Wuu[r_, 2 * k]
-                        w1 = Wuu[r_, 2 * k + 1]
-                        J[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
-                        J[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
-                    J[r_, r_] += 1.0
-                # J du = R by Gaussian elimination (J is close to the identity: pivot only if needed)
-                for k in range(m):
-                    if abs(J[k, k]) < 1e-3:
-                        p = k
-                        big = abs(J[k, k])
-                        for i2 in range(k + 1, m):
-                            if abs(J[i2, k]) > big:
-                                big = abs(J[i2, k])
-                                p = i2
-                        for j in range(m):
-                            tmp = J[k, j]
-                            J[k, j] = J[p, j]
-                            J[p, j] = tmp
-                        tmp = R[k]
-                        R[k] = R[p]
-                        R[p] = tmp
-                    inv = 1.0 / J[k, k]
-                    for i2 in range(k + 1, m):
-                        f = J[i2, k] * inv
-                        for j in range(k + 1, m):
-                            J[i2, j] -= f * J[k, j]
-                        R[i2] -= f * R[k]
-                for k in range(m - 1, -1, -1):
-                    acc = R[k]
-                    for j in range(k + 1, m):
-                        acc -= J[k, j] * du[j]
-                    du[k] = acc / J[k, k]
-                for r_ in range(m):
-                    u[r_] += du[r_]
-            newton_max = max(newton_max, it)
-            newton_total += it
-            # full acceleration: a = a_lin + S^-1 P F
-            for c in range(m):
-                fc = F[c]
-                for i in range(n):
-                    al[i] += W[c, i] * fc
-
-        # ---- tangent vectors: the same step linearised, K_c at Newton's root (the last evaluation)
-        if n_tan > 0:
-            if nb > 0:
-                # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting
-                for r_ in range(m):
-                    for k in range(nb):
-                        w0 = Wuu[r_, 2 * k]
-                        w1 = Wuu[r_, 2 * k + 1]
-                        Jt[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
-                        Jt[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
-                    Jt[r_, r_] += 1.0
-                for k in range(m):
-                    p = k
-                    big = abs(Jt[k, k])
-                    for i2 in range(k + 1, m):
-                        if abs(Jt[i2, k]) > big:
-                            big = abs(Jt[i2, k])
-                            p = i2
-                    piv[k] = p
-                    if p != k:
-                        for j in range(m):
-                            tmp = Jt[k, j]
-                            Jt[k, j] = Jt[p, j]
-                            Jt[p, j] = tmp
-                    inv = 1.0 / Jt[k, k]
-                    for i2 in range(k + 1, m):
-                        Jt[i2, k] *= inv
-                        for j in range(k + 1, m):
-                            Jt[i2, j] -= Jt[i2, k] * Jt[k, j]
-            for t in range(n_tan):                          # predictors
-                for i in range(n):
-                    TX[t, i] = T[t, i] + dt * T[t, n + i] + h1 * Ta[t, i]
-                    TX[t, n + i] = T[t, n + i] + h2 * Ta[t, i]
-            t = 0                                           # linear parts -S^-1 (K dq~ + C dv~): two vectors and
-            while t < n_tan:                                # seven rows at a time, each load of A serving both
-                t2 = min(t + 1, n_tan - 1)
-                i = 0
-                while i + 7 <= n:
-                    a0 = 0.0
-                    a1 = 0.0
-                    a2 = 0.0
-                    a3 = 0.0
-                    a4 = 0.0
-                    a5 = 0.0
-                    a6 = 0.0
-                    b0 = 0.0
-                    b1 = 0.0
-                    b2 = 0.0
-                    b3 = 0.0
-                    b4 = 0.0
-                    b5 = 0.0
-                    b6 = 0.0
-                    for j in range(2 * n):
-                        xj = TX[t, j]
-                        yj = TX[t2, j]
-                        c0 = A[i, j]
-                        c1 = A[i + 1, j]
-                        c2 = A[i + 2, j]
-                        c3 = A[i + 3, j]
-                        c4 = A[i + 4, j]
-                        c5 = A[i + 5, j]
-                        c6 = A[i + 6, j]
-                        a0 += c0 * xj
-                        a1 += c1 * xj
-                        a2 += c2 * xj
-                        a3 += c3 * xj
-                        a4 += c4 * xj
-                        a5 += c5 * xj
-                        a6 += c6 * xj
-                        b0 += c0 * yj
-                        b1 += c1 * yj
-                        b2 += c2 * yj
-                        b3 += c3 * yj
-                        b4 += c4 * yj
-                        b5 += c5 * yj
-                        b6 += c6 * yj
-                    TAL[t, i] = -a0
-                    TAL[t, i + 1] = -a1
-                    TAL[t, i + 2] = -a2
-                    TAL[t, i + 3] = -a3
-                    TAL[t, i + 4] = -a4
-                    TAL[t, i + 5] = -a5
-                    TAL[t, i + 6] = -a6
-                    TAL[t2, i] = -b0
-                    TAL[t2, i + 1] = -b1
-                    TAL[t2, i + 2] = -b2
-                    TAL[t2, i + 3] = -b3
-                    TAL[t2, i + 4] = -b4
-                    TAL[t2, i + 5] = -b5
-                    TAL[t2, i + 6] = -b6
-                    i += 7
-                while i < n:
-                    acc = 0.0
-                    acc2 = 0.0
-                    for j in range(2 * n):
-                        acc += A[i, j] * TX[t, j]
-                        acc2 += A[i, j] * TX[t2, j]
-                    TAL[t, i] = -acc
-                    TAL[t2, i] = -acc2
-                    i += 1
-                t += 2
-            for t in range(n_tan):
-                for j in range(2 * n):
-                    tx[j] = TX[t, j]
-                for i in range(n):
-                    tal[i] = TAL[t, i]
-                if nb > 0:                                  # (I + beta dt^2 Wuu K_c) du = D dq~ + beta dt^2 D tal
-                    for k in range(nb):
-                        for d in range(2):
-                            r_ = 2 * k + d
-                            trhs[r_] = (tx[shaft[k, d]] - tx[ring[k, d]]) + bdt2 * (tal[shaft[k, d]] - tal[ring[k, d]])
+                        fx, fy, kxx, kxy, kyy = contact_kernel_row(u[2 * k], u[2 * k + 1], cos_b, sin_b, k,
+                                                                   n_balls[k], stiffness[k], clearance[k])
+                        F[2 * k] = fx
+                        F[2 * k + 1] = fy
+                        Kt[k, 0] = kxx
+                        Kt[k, 1] = kxy
+                        Kt[k, 2] = kyy
+                    resid = 0.0
+                    for r_ in range(m):
+                        acc = alu[r_]
+                        for c in range(m):
+                            acc += Wuu[r_, c] * F[c]
+                        R[r_] = ut[r_] + bdt2 * acc - u[r_]
+                        resid = max(resid, abs(R[r_]))
+                    if resid <= tol:
+                        break
+                    if not resid <= 1e300:            # NaN or inf
+                        return 2, step + 1, resid, newton_max, newton_total
+                    if it >= max_iter:
+                        return 1, step + 1, resid, newton_max, newton_total
+                    # Jacobian I + beta dt^2 Wuu Kt (dF/du = -Kt, in 2 x 2 blocks)
+                    for r_ in range(m):
+                        for k in range(nb):
+                            w0 = Wuu[r_, 2 * k]
+                            w1 = Wuu[r_, 2 * k + 1]
+                            J[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
+                            J[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
+                        J[r_, r_] += 1.0
+                    # J du = R by Gaussian elimination (J is close to the identity: pivot only if needed)
                     for k in range(m):
-                        p = piv[k]
-                        if p != k:
-                            tmp = trhs[k]
-                            trhs[k] = trhs[p]
-                            trhs[p] = tmp
-                    for k in range(m):
+                        if abs(J[k, k]) < 1e-3:
+                            p = k
+                            big = abs(J[k, k])
+                            for i2 in range(k + 1, m):
+                                if abs(J[i2, k]) > big:
+                                    big = abs(J[i2, k])
+                                    p = i2
+                            for j in range(m):
+                                tmp = J[k, j]
+                                J[k, j] = J[p, j]
+                                J[p, j] = tmp
+                            tmp = R[k]
+                            R[k] = R[p]
+                            R[p] = tmp
+                        inv = 1.0 / J[k, k]
                         for i2 in range(k + 1, m):
-                            trhs[i2] -= Jt[i2, k] * trhs[k]
+                            f = J[i2, k] * inv
+                            for j in range(k + 1, m):
+                                J[i2, j] -= f * J[k, j]
+                            R[i2] -= f * R[k]
                     for k in range(m - 1, -1, -1):
-                        acc = trhs[k]
+                        acc = R[k]
                         for j in range(k + 1, m):
-                            acc -= Jt[k, j] * tdu[j]
-                        tdu[k] = acc / Jt[k, k]
-                    for k in range(nb):                     # dF = -K_c du, spread by S^-1 P
-                        tdF[2 * k] = -(Kt[k, 0] * tdu[2 * k] + Kt[k, 1] * tdu[2 * k + 1])
-                        tdF[2 * k + 1] = -(Kt[k, 1] * tdu[2 * k] + Kt[k, 2] * tdu[2 * k + 1])
-                    for c in range(m):
-                        fc = tdF[c]
-                        for i in range(n):
-                            tal[i] += W[c, i] * fc
-                for i in range(n):                          # corrector
-                    Ta[t, i] = tal[i]
-                    T[t, i] = tx[i] + bdt2 * tal[i]
-                    T[t, n + i] = tx[n + i] + gdt * tal[i]
+                            acc -= J[k, j] * du[j]
+                        du[k] = acc / J[k, k]
+                    for r_ in range(m):
+                        u[r_] += du[r_]
+                newton_max = max(newton_max, it)
+                newton_total += it
+                # full acceleration: a = a_lin + S^-1 P F
+                for c in range(m):
+                    fc = F[c]
+                    for i in range(n):
+                        al[i] += W[c, i] * fc
 
-        # ---- corrector
-        total = 0.0
-        for i in range(n):
-            a[i] = al[i]
-            q[i] = xq[i] + bdt2 * al[i]
-            v[i] = xv[i] + gdt * al[i]
-            total += q[i]
-        if not abs(total) <= 1e300:
-            return 2, step + 1, total, newton_max, newton_total
-        # ---- end of a revolution: renormalise the tangent vectors, keep the log of their growth
-        if n_tan > 0 and phase == 0:
-            for t in range(n_tan):
-                d2 = 0.0
-                for i in range(n):
-                    dv = T[t, n + i] * inv_speed
-                    d2 += T[t, i] * T[t, i] + dv * dv
-                d = math.sqrt(d2)
-                if not (d > 0.0 and d <= 1e300):
-                    return 3, step + 1, d, newton_max, newton_total
-                growth[t, rev - 1] = math.log(d)
-                sc = 1.0 / d
-                for i in range(n):
-                    T[t, i] *= sc
-                    T[t, n + i] *= sc
-                    Ta[t, i] *= sc
-    counters[0] = countdown
-    counters[1] = row
-    return 0, n_end, 0.0, newton_max, newton_total
+            # ---- tangent vectors: the same step linearised, K_c at Newton's root (the last evaluation)
+            if tangents and n_tan > 0:
+                if nb > 0:
+                    # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting
+                    for r_ in range(m):
+                        for k in range(nb):
+                            w0 = Wuu[r_, 2 * k]
+                            w1 = Wuu[r_, 2 * k + 1]
+                            Jt[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
+                            Jt[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
+                        Jt[r_, r_] += 1.0
+                    for k in range(m):
+                        p = k
+                        big = abs(Jt[k, k])
+                        for i2 in range(k + 1, m):
+                            if abs(Jt[i2, k]) > big:
+                                big = abs(Jt[i2, k])
+                                p = i2
+                        piv[k] = p
+                        if p != k:
+                            for j in range(m):
+                                tmp = Jt[k, j]
+                                Jt[k, j] = Jt[p, j]
+                                Jt[p, j] = tmp
+                        inv = 1.0 / Jt[k, k]
+                        for i2 in range(k + 1, m):
+                            Jt[i2, k] *= inv
+                            for j in range(k + 1, m):
+                                Jt[i2, j] -= Jt[i2, k] * Jt[k, j]
+                for t in range(n_tan):                          # predictors
+                    for i in range(n):
+                        TX[t, i] = T[t, i] + dt * T[t, n + i] + h1 * Ta[t, i]
+                        TX[t, n + i] = T[t, n + i] + h2 * Ta[t, i]
+                t = 0                                           # linear parts -S^-1 (K dq~ + C dv~): two vectors and
+                while t < n_tan:                                # seven rows at a time, each load of A serving both
+                    t2 = min(t + 1, n_tan - 1)
+                    i = 0
+                    while i + 7 <= n:
+                        a0 = 0.0
+                        a1 = 0.0
+                        a2 = 0.0
+                        a3 = 0.0
+                        a4 = 0.0
+                        a5 = 0.0
+                        a6 = 0.0
+                        b0 = 0.0
+                        b1 = 0.0
+                        b2 = 0.0
+                        b3 = 0.0
+                        b4 = 0.0
+                        b5 = 0.0
+                        b6 = 0.0
+                        for j in range(2 * n):
+                            xj = TX[t, j]
+                            yj = TX[t2, j]
+                            c0 = A[i, j]
+                            c1 = A[i + 1, j]
+                            c2 = A[i + 2, j]
+                            c3 = A[i + 3, j]
+                            c4 = A[i + 4, j]
+                            c5 = A[i + 5, j]
+                            c6 = A[i + 6, j]
+                            a0 += c0 * xj
+                            a1 += c1 * xj
+                            a2 += c2 * xj
+                            a3 += c3 * xj
+                            a4 += c4 * xj
+                            a5 += c5 * xj
+                            a6 += c6 * xj
+                            b0 += c0 * yj
+                            b1 += c1 * yj
+                            b2 += c2 * yj
+                            b3 += c3 * yj
+                            b4 += c4 * yj
+                            b5 += c5 * yj
+                            b6 += c6 * yj
+                        TAL[t, i] = -a0
+                        TAL[t, i + 1] = -a1
+                        TAL[t, i + 2] = -a2
+                        TAL[t, i + 3] = -a3
+                        TAL[t, i + 4] = -a4
+                        TAL[t, i + 5] = -a5
+                        TAL[t, i + 6] = -a6
+                        TAL[t2, i] = -b0
+                        TAL[t2, i + 1] = -b1
+                        TAL[t2, i + 2] = -b2
+                        TAL[t2, i + 3] = -b3
+                        TAL[t2, i + 4] = -b4
+                        TAL[t2, i + 5] = -b5
+                        TAL[t2, i + 6] = -b6
+                        i += 7
+                    while i < n:
+                        acc = 0.0
+                        acc2 = 0.0
+                        for j in range(2 * n):
+                            acc += A[i, j] * TX[t, j]
+                            acc2 += A[i, j] * TX[t2, j]
+                        TAL[t, i] = -acc
+                        TAL[t2, i] = -acc2
+                        i += 1
+                    t += 2
+                for t in range(n_tan):
+                    for j in range(2 * n):
+                        tx[j] = TX[t, j]
+                    for i in range(n):
+                        tal[i] = TAL[t, i]
+                    if nb > 0:                                  # (I + beta dt^2 Wuu K_c) du = D dq~ + beta dt^2 D tal
+                        for k in range(nb):
+                            for d in range(2):
+                                r_ = 2 * k + d
+                                trhs[r_] = (tx[shaft[k, d]] - tx[ring[k, d]]) + bdt2 * (tal[shaft[k, d]] - tal[ring[k, d]])
+                        for k in range(m):
+                            p = piv[k]
+                            if p != k:
+                                tmp = trhs[k]
+                                trhs[k] = trhs[p]
+                                trhs[p] = tmp
+                        for k in range(m):
+                            for i2 in range(k + 1, m):
+                                trhs[i2] -= Jt[i2, k] * trhs[k]
+                        for k in range(m - 1, -1, -1):
+                            acc = trhs[k]
+                            for j in range(k + 1, m):
+                                acc -= Jt[k, j] * tdu[j]
+                            tdu[k] = acc / Jt[k, k]
+                        for k in range(nb):                     # dF = -K_c du, spread by S^-1 P
+                            tdF[2 * k] = -(Kt[k, 0] * tdu[2 * k] + Kt[k, 1] * tdu[2 * k + 1])
+                            tdF[2 * k + 1] = -(Kt[k, 1] * tdu[2 * k] + Kt[k, 2] * tdu[2 * k + 1])
+                        for c in range(m):
+                            fc = tdF[c]
+                            for i in range(n):
+                                tal[i] += W[c, i] * fc
+                    for i in range(n):                          # corrector
+                        Ta[t, i] = tal[i]
+                        T[t, i] = tx[i] + bdt2 * tal[i]
+                        T[t, n + i] = tx[n + i] + gdt * tal[i]
+
+            # ---- corrector
+            total = 0.0
+            for i in range(n):
+                a[i] = al[i]
+                q[i] = xq[i] + bdt2 * al[i]
+                v[i] = xv[i] + gdt * al[i]
+                total += q[i]
+            if not abs(total) <= 1e300:
+                return 2, step + 1, total, newton_max, newton_total
+            # ---- end of a revolution: renormalise the tangent vectors, keep the log of their growth
+            if tangents and n_tan > 0 and phase == 0:
+                for t in range(n_tan):
+                    d2 = 0.0
+                    for i in range(n):
+                        dv = T[t, n + i] * inv_speed
+                        d2 += T[t, i] * T[t, i] + dv * dv
+                    d = math.sqrt(d2)
+                    if not (d > 0.0 and d <= 1e300):
+                        return 3, step + 1, d, newton_max, newton_total
+                    growth[t, rev - 1] = math.log(d)
+                    sc = 1.0 / d
+                    for i in range(n):
+                        T[t, i] *= sc
+                        T[t, n + i] *= sc
+                        Ta[t, i] *= sc
+        counters[0] = countdown
+        counters[1] = row
+        return 0, n_end, 0.0, newton_max, newton_total
+
+    return newmark_kernel
+
+
+#: The compiled step loop of every run (``_make_newmark_kernel(False)``); its tangent arguments are empty.
+newmark_kernel = _make_newmark_kernel(False)
+#: The same loop carrying tangent vectors, for the Lyapunov exponent (:func:`lyapunov_growth`).
+newmark_tangent_kernel = _make_newmark_kernel(True)
 
 
 def prepare(eom, dt: float, beta: float, gamma: float, steps_per_rev: int):
@@ -608,7 +621,7 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
 def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, directions, n_revolutions: int,
                     beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA, chunk_revolutions: int = None):
     """Log growth per revolution of tangent vectors started along ``directions``, advanced with the
-    reference run in :func:`newmark_kernel` (the linearised step, renormalised once per revolution).
+    reference run in :func:`newmark_tangent_kernel` (the linearised step, renormalised once per revolution).
 
     This is the two-trajectory estimate of :func:`rotorlab.chaos.largest_lyapunov` in the limit of
     an infinitesimal separation: each tangent vector follows the linearisation of the very step
@@ -685,7 +698,7 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
     step0 = 0
     while step0 < n_steps:
         n_end = min(step0 + chunk, n_steps)
-        status, step, value, _, _ = newmark_kernel(
+        status, step, value, _, _ = newmark_tangent_kernel(
             q=q, v=v, a=a, **p, cage0=cage0, dt=float(dt), beta=float(beta), gamma=float(gamma), step0=step0,
             n_end=n_end, steps_per_rev=spr, rec_dofs=np.zeros(0, dtype=np.int64), start=n_steps, decimate=1,
             first_rev=n_revolutions, q_rec=no_rec, v_rec=no_rec, q_rev=no_rec, v_rev=no_rec,
