@@ -59,6 +59,9 @@ def test_markdown_table_and_values():
     assert bt.markdown_table(("a", "b"), [(1, 2)]) == "| a | b |\n|---|---|\n| 1 | 2 |"
     assert bt.show_value("contact_stiffness", 5e8) == "0.5·10⁹ N/m$^{1.5}$"
     assert bt.show_value("clearance", 5e-6) == "5 µm" and bt.show_value("n_balls", 9.0) == "9"
+    # grid values print exactly: the clearance grid's 0.625 µm steps, the stiffness grid's 0.25·10⁹
+    assert bt.fmt_value("clearance", 8.125e-6) == "8.125" and bt.fmt_value("clearance", 1.0625e-5) == "10.625"
+    assert bt.fmt_value("contact_stiffness", 6.25e9) == "6.25" and bt.fmt_value("clearance", 0.0) == "0"
 
 
 def test_vc_ripple_falls_with_the_number_of_balls():

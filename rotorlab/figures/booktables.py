@@ -141,9 +141,13 @@ def markdown_table(header, rows) -> str:
 
 
 def fmt_value(parameter: str, value: float) -> str:
-    """A swept value in the book's units, without the unit: ``"0.5"`` (10⁹ N/m^1.5), ``"5"`` (µm), ``"9"``."""
+    """A swept value in the book's units, without the unit: ``"0.5"`` (10⁹ N/m^1.5), ``"5"`` (µm), ``"9"``.
+
+    Grid values print exactly (``"6.25"``, ``"8.125"``), not rounded to a few digits; the rounding to
+    six decimals only strips the float noise of the scaling.
+    """
     scale = SCALES[parameter][0]
-    return f"{scale * value:.0f}" if parameter in ("n_balls", "speed") else f"{scale * value:.3g}"
+    return f"{scale * value:.0f}" if parameter in ("n_balls", "speed") else f"{round(scale * value, 6):g}"
 
 
 def show_value(parameter: str, value: float) -> str:
