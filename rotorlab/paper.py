@@ -53,6 +53,8 @@ judges a claim by the share of grid values that show it, and only by values the 
 - **under-resolved** (the fourth verdict): an interval claim whose interval holds fewer than 3
   grid values, and any claim the sweep does not cover (a stated edge, or a point, farther
   than half a grid step beyond the sweep's range). Its share is None: it is counted apart.
+  A whole-number parameter (:data:`DISCRETE`: the number of balls) cannot be refined: there an
+  interval is resolved when it holds every whole number in it (Table 7's [4, 5] holds two).
 - a *lines* claim (a row of Table 4) is a region claim whose per-value test is the set of
   sub-synchronous spectral lines: the same lines as the paper's, each within
   :func:`line_tolerance` (one frequency bin of the sweep's spectra plus half the last printed
@@ -114,6 +116,9 @@ SMALL_CORE = 10
 MIXED_EACH = 0.2
 #: Fewest grid values inside an interval for a verdict other than "under-resolved".
 FEWEST_INSIDE = 3
+#: Parameters that take whole values only; an interval of fewer than FEWEST_INSIDE whole numbers
+#: is resolved when the grid holds all of them.
+DISCRETE = ("n_balls",)
 #: The share of a verdict that has no share of its own (point, absent and trend claims).
 CREDIT = {"agrees": 1.0, "partly": 0.5, "disagrees": 0.0}
 #: The parameters the paper sweeps (and ``"H"``).
@@ -588,9 +593,14 @@ def compare(bif, claim: Claim, scale: float = 1.0, rule: str = "share") -> Verdi
     n_inside = int(inside.sum())
     covered = (values.size >= 2 and (claim.low is None or values[0] <= lo + s_lo / 2 + eps)
                and (claim.high is None or values[-1] >= hi - s_hi / 2 - eps))
-    if not covered or n_inside < FEWEST_INSIDE:
+    fewest = FEWEST_INSIDE
+    if claim.parameter in DISCRETE:            # every whole number of the interval, at most FEWEST_INSIDE
+        whole = np.arange(np.ceil(lo - eps), np.floor(hi + eps) + 1.0)
+        fewest = min(FEWEST_INSIDE, int(_inside(whole, claim.low, claim.high, claim.low_closed,
+                                                claim.high_closed).sum()) if whole.size else FEWEST_INSIDE)
+    if not covered or n_inside < fewest:
         why = (f"the sweep ({f(values[0])}-{f(values[-1])}) does not cover {span}" if not covered else
-               f"{n_inside} grid value{'s' if n_inside != 1 else ''} inside {span}, fewer than {FEWEST_INSIDE}")
+               f"{n_inside} grid value{'s' if n_inside != 1 else ''} inside {span}, fewer than {fewest}")
         return Verdict(claim, "under-resolved", why, {"share": None, "n_values": n_inside})
     core = inside.copy()
     if claim.low is not None:

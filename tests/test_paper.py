@@ -313,6 +313,16 @@ def test_fewer_than_three_values_inside_is_under_resolved():
     assert paper.compare(sweep(k, ["period-2"] * k.size, "contact_stiffness"), stiff).verdict == "under-resolved"
 
 
+def test_a_whole_number_interval_is_resolved_when_it_holds_every_whole_number():
+    band = paper.claim("T7-H1.5-qp-1")               # [4, 5] balls: two whole numbers, both on the grid
+    assert (band.low, band.high, band.parameter) == (4.0, 5.0, "n_balls")
+    balls = np.arange(4.0, 31.0)
+    v = paper.compare(sweep(balls, ["quasi-periodic"] * balls.size, "n_balls"), band)
+    assert v.verdict == "agrees" and v.found["n_values"] == 2
+    gappy = np.r_[4.0, np.arange(6.0, 31.0)]          # 5 missing: one whole number of two
+    assert paper.compare(sweep(gappy, ["quasi-periodic"] * gappy.size, "n_balls"), band).verdict == "under-resolved"
+
+
 # --- lines, input checks, the legacy rule ------------------------------------------------------
 
 def test_table_4_lines_within_one_bin_and_the_papers_rounding():
