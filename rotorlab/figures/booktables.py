@@ -53,16 +53,22 @@ STUDY1_LOADS = (0.0, 0.4)
 #: Study 2: as Study 1, two chunks per sweep; Lyapunov exponents at the small clearance only.
 STUDY2_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=DEFAULT_STEPS_PER_REV, parts=("disc1",), n_jobs=-1,
                     chunk_size=21, cache=True, progress=False)
-STUDY2_SPEEDS = np.arange(1000.0, 2001.0, 25.0)
+#: Steps of 12.5 rad/s, so that each band of Table 4 holds at least three speeds; Table 4's narrowest
+#: half-open band, [1750, 1775) at H = 0, gets two more (1756.25, 1768.75).
+STUDY2_SPEEDS = np.union1d(np.arange(1000.0, 2001.0, 12.5), [1756.25, 1768.75])
 STUDY2_LOADS = (0.0, 0.4, 1.0, 1.5)
 STUDY2_LYAPUNOV = {STATED: False, SMALL: True}
 #: Studies 3-5: the fixed speed, the second speed of the ball study, and the three parameters.
 STUDY3_SPEED, STUDY3_ALT_SPEED = 1325.0, 1000.0
 STUDY3_SWEEP = STUDY1_SWEEP
 STUDIES = {
-    "contact_stiffness": dict(values=np.round(np.r_[0.1e9, np.arange(0.25e9, 8.01e9, 0.25e9)], 3),
+    # Steps of 0.05e9, finer than the paper's printed 0.1e9 so that Table 5's [1, 1.1] holds three values.
+    "contact_stiffness": dict(values=np.round(np.arange(0.1e9, 8.001e9, 0.05e9), 3),
                               loads=(0.0, 1.0), table3=5e9, symbol="$k_c$", table=5),
-    "clearance": dict(values=np.round(np.arange(0.0, 2.001e-5, 0.625e-6), 12),
+    # Steps of 0.3125 µm (the paper prints about 0.3 µm), and of 0.078125 µm below 0.625 µm, so that
+    # Table 6's [0, 0.3] µm holds four values.
+    "clearance": dict(values=np.round(np.r_[np.arange(0.0, 0.62e-6, 0.078125e-6),
+                                            np.arange(0.625e-6, 2.001e-5, 0.3125e-6)], 12),
                       loads=(0.0, 2.0), table3=STATED, symbol=r"$\delta_0$", table=6),
     "n_balls": dict(values=np.arange(4.0, 31.0), loads=(0.0, 1.5), table3=9, symbol="$N_b$", table=7),
 }
