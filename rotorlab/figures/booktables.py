@@ -312,8 +312,8 @@ def side_by_side(name: str, bifs: dict, speed: float = STUDY3_SPEED) -> str:
                            f"rotorlab at {speed:.0f} rad/s"), rows)
 
 
-def onset(bif, kinds) -> float:
-    """The smallest value from which every larger value but at most one matches one of the paper's ``kinds``.
+def onset(bif, kinds, allow: int = 1) -> float:
+    """The smallest value from which every larger value but at most ``allow`` matches one of the paper's ``kinds``.
 
     ``kinds="non-periodic"`` matches every class that is not a period-p motion or VC torus
     (``indeterminate`` included). Returns ``None`` when no such value exists.
@@ -323,7 +323,7 @@ def onset(bif, kinds) -> float:
     else:
         ok = np.array([any(paper.MATCHES[k](paper_word(m)) for k in kinds) for m in bif.motion])
     for i, v in enumerate(bif.values):
-        if ok[i] and np.sum(~ok[i:]) <= 1:
+        if ok[i] and np.sum(~ok[i:]) <= allow:
             return float(v)
     return None
 
