@@ -52,7 +52,7 @@ STUDY1_SPEEDS = np.arange(500.0, 2501.0, 25.0)
 STUDY1_LOADS = (0.0, 0.4)
 #: Study 2: as Study 1, two chunks per sweep; Lyapunov exponents at the small clearance only.
 STUDY2_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=DEFAULT_STEPS_PER_REV, parts=("disc1",), n_jobs=-1,
-                    chunk_size=21, cache=True, progress=False)
+                    chunk_size=42, cache=True, progress=False)
 #: Steps of 12.5 rad/s, so that each band of Table 4 holds at least three speeds; Table 4's narrowest
 #: half-open band, [1750, 1775) at H = 0, gets two more (1756.25, 1768.75).
 STUDY2_SPEEDS = np.union1d(np.arange(1000.0, 2001.0, 12.5), [1756.25, 1768.75])
