@@ -612,17 +612,7 @@ def compare(bif, claim: Claim, scale: float = 1.0, rule: str = "share") -> Verdi
         core = inside
     n_core = int(core.sum())
 
-    if claim.how == "lines":
-        tol = line_tolerance(bif)
-        found = [sub_lines(bif, int(i)) for i in order]
-        match = np.array([same_lines(x, claim.lines, tol) for x in found])
-        labels = [", ".join(f"{o:g}" for o in x) or "f_r alone" if len(x) <= 4 else "more than four lines"
-                  for x in found]
-    else:
-        tests = [MATCHES[k] for k in claim.kinds]
-        allowed = tests + [MATCHES[k] for k in claim.also]
-        match = np.array([any(t(w) for t in allowed) for w in words])
-        labels = words
+    match, labels = _matching(bif, claim, order, words)
     which = "core values" if is_core else "values"
 
     if claim.how == "absent":
@@ -717,6 +707,21 @@ def _compare_point(bif, claim, values, order, words, f, eps):
     return Verdict(claim, verdict, detail, {**extra, "share": CREDIT[verdict], "n_values": int(around.size)})
 
 
+def _matching(bif, claim, order, words):
+    """``(match, labels)`` per grid value (ascending): whether the value has what ``claim`` states
+    (its spectral lines for a ``"lines"`` claim, else one of its kinds or ``also`` kinds), and
+    what the value has, in words, for the verdict's text."""
+    if claim.how == "lines":
+        tol = line_tolerance(bif)
+        found = [sub_lines(bif, int(i)) for i in order]
+        match = np.array([same_lines(x, claim.lines, tol) for x in found])
+        labels = [", ".join(f"{o:g}" for o in x) or "f_r alone" if len(x) <= 4 else "more than four lines"
+                  for x in found]
+        return match, labels
+    allowed = [MATCHES[k] for k in claim.kinds] + [MATCHES[k] for k in claim.also]
+    return np.array([any(t(w) for t in allowed) for w in words]), words
+
+
 def _compare_legacy(bif, claim, scale, values, order, words):
     """The rule of the book's first audit (kept only for the audit's old totals): a region claim
     agrees when every core value matches and is partly met by one matching value of the interval
@@ -744,17 +749,7 @@ def _compare_legacy(bif, claim, scale, values, order, words):
                         f"no change of kind within one grid step of {f(lo)} ({words[near[0]]})"),
                        {"changes": [float(values[i]) for i, _ in pairs]})
 
-    if claim.how == "lines":
-        tol = line_tolerance(bif)
-        found = [sub_lines(bif, int(i)) for i in order]
-        match = np.array([same_lines(x, claim.lines, tol) for x in found])
-        labels = [", ".join(f"{o:g}" for o in x) or "f_r alone" if len(x) <= 4 else "more than four lines"
-                  for x in found]
-    else:
-        tests = [MATCHES[k] for k in claim.kinds]
-        allowed = tests + [MATCHES[k] for k in claim.also]
-        match = np.array([any(t(w) for t in allowed) for w in words])
-        labels = words
+    match, labels = _matching(bif, claim, order, words)
 
     if claim.how == "absent":
         inside = _inside(values, claim.low, claim.high, claim.low_closed, claim.high_closed)
@@ -775,7 +770,7 @@ def _compare_legacy(bif, claim, scale, values, order, words):
     n_ref, n_ok = int(ref.sum()), int((match & ref).sum())
     complete = True
     if claim.how == "mixed":
-        complete = all(any(t(w) for w, s in zip(words, inside) if s) for t in tests)
+        complete = all(any(MATCHES[k](w) for w, s in zip(words, inside) if s) for k in claim.kinds)
     if n_ok == n_ref and complete:
         verdict = "agrees"
     elif (match & wide).any():

@@ -236,6 +236,15 @@ def _key(part, direction=None, what="points"):
     return f"{what}__{part}" + (f"__{direction}" if direction else "")
 
 
+def _verdicts(resp, settings, extension, settling_only):
+    """Each recorded part's verdict on ``resp``, ``extension`` revolutions after the value's first run.
+    ``settling_only``: another run on may follow, so a verdict already marked transient skips the
+    exponent (:func:`rotorlab.classify_response`)."""
+    return {p: replace(classify_response(resp, p, settings["directions"], lyapunov=settings["lyapunov"],
+                                         settling_only=settling_only), extension=extension)
+            for p in settings["parts"]}
+
+
 def run_chunk(simulate, points, parameter, values, settings) -> tuple:
     """Compute one chunk: continuation over ``values`` (one :class:`rotorlab.OperatingPoint` each)
     from the static equilibrium.
@@ -263,18 +272,13 @@ def run_chunk(simulate, points, parameter, values, settings) -> tuple:
         try:
             resp = simulate(point, initial_state=state, **run)
             extension = 0
-
-            def verdicts_of(resp):
-                # while another extension may follow, a verdict already marked transient skips the exponent
-                more = extension + settings["revolutions"] <= cap
-                return {p: replace(classify_response(resp, p, directions, lyapunov=settings["lyapunov"],
-                                                     settling_only=more), extension=extension) for p in parts}
-
-            verdicts = verdicts_of(resp)
-            while any(m.transient for m in verdicts.values()) and extension + settings["revolutions"] <= cap:
+            while True:
+                may_run_on = extension + settings["revolutions"] <= cap
+                verdicts = _verdicts(resp, settings, extension, settling_only=may_run_on)
+                if not (may_run_on and any(m.transient for m in verdicts.values())):
+                    break
                 resp = simulate(point, initial_state=resp.final_state, **run)
                 extension += settings["revolutions"]
-                verdicts = verdicts_of(resp)
         except (ConvergenceError, ValueError) as exc:     # say which value of the sweep failed
             raise type(exc)(f"at {parameter} = {v!r} of the sweep: {exc}") from None
         state = resp.final_state
