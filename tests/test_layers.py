@@ -32,7 +32,8 @@ LAYERS = {
               "model", "jeffcott"],
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
                 "floquet", "ode_reference"],
-    "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper"],
+    "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper",
+                    "exercises"],
     "figures": ["figures.*", "rotorlab"],
 }
 #: Upward imports that are allowed, each inside a ``plot`` method only: the result objects'
