@@ -51,7 +51,8 @@ from .figures import plotting
 from .chaos import largest_lyapunov, neighbour_divergence, rotor_lyapunov, zero_one_test
 from .classify import KINDS, MIN_SAMPLES, Motion, MotionClass, classify_motion
 from .classify_rotor import classify_response, classify_strobe
-from .spectrum import Spectrum, amplitude_spectrum, orbit, spectrum, waterfall
+from .spectrum import (DirectionalSpectrum, Spectrum, amplitude_spectrum, directional_spectrum, orbit,
+                       response_directional_spectrum, spectrum, waterfall)
 from .regions import Region, RegionTable
 from .sweeps import Bifurcation, bifurcation
 from .cache import Cache

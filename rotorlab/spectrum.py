@@ -233,6 +233,126 @@ def spectrum(resp, part: str, direction: str = "x", window: str = "hann") -> Spe
     return amplitude_spectrum(x, dt, resp.speed / (2.0 * math.pi), window, label=f"{part} {direction}")
 
 
+@dataclass(frozen=True)
+class DirectionalSpectrum:
+    """The full (directional) spectrum of an orbit: forward and backward whirl apart.
+
+    The complex displacement ``z = x + i y`` of a point that whirls forward (in the sense of
+    rotation, x towards y) on a circle of radius ``a`` at ``f`` is ``a exp(+2 pi i f t)``, and
+    one that whirls backward is ``a exp(-2 pi i f t)``. The FFT of ``z`` therefore puts forward
+    whirl at positive and backward whirl at negative frequencies. An ellipse is the sum of a
+    forward and a backward circle: a straight-line motion ``x = a cos(2 pi f t)`` shows ``a/2``
+    in each.
+
+    Attributes
+    ----------
+    forward : Spectrum
+        Radii of the forward circular components, m, over frequencies from 0 (Hz).
+    backward : Spectrum
+        Radii of the backward circular components, m, over the same frequencies.
+    """
+
+    forward: Spectrum
+    backward: Spectrum
+
+    def whirl(self, order: float, *, halfwidth: int = 2) -> str:
+        """``"forward"`` or ``"backward"``: which component is the larger at ``order`` (± ``halfwidth`` bins).
+
+        Examples
+        --------
+        >>> dt = 2 * np.pi / 64
+        >>> t = np.arange(64 * 64) * dt
+        >>> x, y = np.cos(t) + 0.3 * np.cos(0.4 * t), np.sin(t) - 0.3 * np.sin(0.4 * t)
+        >>> d = directional_spectrum(x, y, dt, 1 / (2 * np.pi))
+        >>> d.whirl(1.0), d.whirl(0.4)
+        ('forward', 'backward')
+        """
+        order = _checks.positive("order", order)
+        halfwidth = _checks.integer("halfwidth", halfwidth, minimum=0)
+        k = int(np.argmin(np.abs(self.forward.order - order)))
+        window = slice(max(k - halfwidth, 0), k + halfwidth + 1)
+        fwd = float(self.forward.amplitude[window].max())
+        bwd = float(self.backward.amplitude[window].max())
+        return "forward" if fwd >= bwd else "backward"
+
+    def plot(self, ax=None, max_order: float = 5.0, **kw):
+        """Forward whirl to the right, backward to the left (``rotorlab.figures.plotting_nonlinear``)."""
+        from .figures.plotting_nonlinear import plot_directional_spectrum
+        return plot_directional_spectrum(self, ax=ax, max_order=max_order, **kw)
+
+
+def directional_spectrum(x, y, dt: float, rotation_frequency: float, *, window: str = "hann",
+                         remove_mean: bool = True, label: str = "") -> DirectionalSpectrum:
+    """The full spectrum of an orbit ``(x, y)``: the FFT of ``x + i y``, forward and backward whirl apart.
+
+    Parameters
+    ----------
+    x, y : array_like, shape (n,)
+        The two displacements of one point, m, uniformly sampled, n >= 8, equal lengths.
+    dt : float
+        Sampling interval, s (> 0).
+    rotation_frequency : float
+        ``f_r``, Hz (> 0); sets the order axis.
+    window : {"hann", "rect"}
+    remove_mean : bool
+        Subtract the mean orbit centre first (the static deflection would otherwise leak).
+    label : str
+
+    Returns
+    -------
+    DirectionalSpectrum
+        Radii of the forward and backward circular components (the window's coherent gain
+        corrected, so a circle of radius ``a`` on a bin shows ``a``).
+
+    Examples
+    --------
+    >>> dt = 2 * np.pi / 64                       # f_r = 1/(2 pi), 64 samples per revolution
+    >>> t = np.arange(100 * 64) * dt
+    >>> x, y = 2e-5 * np.cos(t), 1e-5 * np.sin(t)  # an ellipse whirling forward at 1x
+    >>> d = directional_spectrum(x, y, dt, 1 / (2 * np.pi))
+    >>> k = int(np.argmin(abs(d.forward.order - 1.0)))
+    >>> round(float(d.forward.amplitude[k]) * 1e6, 3), round(float(d.backward.amplitude[k]) * 1e6, 3)  # (a+b)/2, (a-b)/2
+    (15.0, 5.0)
+    """
+    xs = _checks.finite_array("x", x, ndim=1)
+    ys = _checks.finite_array("y", y, ndim=1)
+    if xs.size != ys.size:
+        raise ValueError(f"x and y must have the same length, got {xs.size} and {ys.size}")
+    if xs.size < 8:
+        raise ValueError(f"x and y must hold at least 8 samples, got {xs.size}")
+    dt = _checks.positive("dt", dt, "s")
+    f_r = _checks.positive("rotation_frequency", rotation_frequency, "Hz")
+    z = xs + 1j * ys
+    if remove_mean:
+        z = z - np.mean(z)
+    w = _window(window, z.size)
+    Z = np.fft.fft(z * w) / np.sum(w)
+    n = z.size
+    n_pos = n // 2 + 1                              # bins 0 .. floor(n/2), as rfft
+    frequency = np.arange(n_pos) / (n * dt)
+    forward = np.abs(Z[:n_pos])
+    backward = np.abs(np.concatenate(([Z[0]], Z[::-1][:n_pos - 1])))   # bin -k is Z[n-k]
+    return DirectionalSpectrum(Spectrum(frequency, forward, f_r, f"{label} forward".strip()),
+                               Spectrum(frequency, backward, f_r, f"{label} backward".strip()))
+
+
+def response_directional_spectrum(resp, part: str, *, window: str = "hann") -> DirectionalSpectrum:
+    """The full spectrum of one part's orbit in a :class:`rotorlab.TimeResponse` (last whole revolutions).
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> resp = rl.simulate(rl.paper_rotor("table1", eccentricity=2e-5), 600.0, revolutions=60,
+    ...                    discard=40, record=["disc1"])
+    >>> rl.response_directional_spectrum(resp, "disc1").whirl(1.0)   # unbalance drives forward whirl
+    'forward'
+    """
+    x = _whole_revolutions(resp, resp.displacement(part, "x"))
+    y = _whole_revolutions(resp, resp.displacement(part, "y"))
+    return directional_spectrum(x, y, resp.dt * resp.decimate, resp.speed / (2.0 * math.pi), window=window,
+                                label=part)
+
+
 def combination_orders(ratios, max_combination: int = 2, max_order: float = 10.0) -> np.ndarray:
     """Orders ``|m + n_1 r_1 + n_2 r_2 + ...|`` for integers ``m`` and ``|n_k| <= max_combination``.
 

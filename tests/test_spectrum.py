@@ -125,3 +125,49 @@ def test_waterfall_from_responses_and_plots():
     assert ax.get_lines()[0].get_xdata().size == responses[0].t.size
     with pytest.raises(ValueError, match="part"):
         waterfall(responses)
+
+
+# --- the full (directional) spectrum ------------------------------------------------------------
+def _revolutions(n_rev=64, per_rev=64):
+    dt = 2 * np.pi / per_rev
+    return np.arange(n_rev * per_rev) * dt, dt
+
+
+def test_directional_circles_and_ellipse_split():
+    """A forward circle shows only forward, a backward circle only backward, an ellipse (a+b)/2 and (a-b)/2."""
+    from rotorlab.spectrum import directional_spectrum
+    t, dt = _revolutions()
+    f_r = 1 / (2 * np.pi)
+    for sense in (+1, -1):
+        d = directional_spectrum(3e-6 * np.cos(2 * t), sense * 3e-6 * np.sin(2 * t), dt, f_r)
+        k = int(np.argmin(abs(d.forward.order - 2.0)))
+        main, other = (d.forward, d.backward) if sense > 0 else (d.backward, d.forward)
+        assert main.amplitude[k] == pytest.approx(3e-6, rel=1e-12)
+        assert other.amplitude.max() < 1e-18
+        assert d.whirl(2.0) == ("forward" if sense > 0 else "backward")
+    a, b = 5e-6, 2e-6
+    d = directional_spectrum(a * np.cos(0.5 * t), b * np.sin(0.5 * t), dt, f_r, window="rect")
+    k = int(np.argmin(abs(d.forward.order - 0.5)))
+    assert d.forward.amplitude[k] == pytest.approx((a + b) / 2, rel=1e-12)
+    assert d.backward.amplitude[k] == pytest.approx((a - b) / 2, rel=1e-12)
+
+
+def test_directional_sums_to_the_single_sided_spectrum_of_x():
+    """Parseval per line: for y = 0 each circle is half the x amplitude (independent check via rfft)."""
+    from rotorlab.spectrum import amplitude_spectrum, directional_spectrum
+    t, dt = _revolutions()
+    rng = np.random.default_rng(3)
+    x = sum(rng.uniform(1, 3) * 1e-6 * np.cos(o * t + rng.uniform(0, 6)) for o in (0.25, 1.0, 2.83))
+    d = directional_spectrum(x, np.zeros_like(x), dt, 1 / (2 * np.pi))
+    s = amplitude_spectrum(x, dt, 1 / (2 * np.pi))
+    assert np.allclose(d.forward.amplitude[1:-1] + d.backward.amplitude[1:-1], s.amplitude[1:-1], atol=1e-15)
+
+
+def test_directional_bad_input():
+    from rotorlab.spectrum import directional_spectrum
+    with pytest.raises(ValueError, match="same length"):
+        directional_spectrum(np.ones(16), np.ones(15), 0.1, 1.0)
+    with pytest.raises(ValueError, match="dt"):
+        directional_spectrum(np.ones(16), np.ones(16), 0.0, 1.0)
+    with pytest.raises(ValueError, match="y"):
+        directional_spectrum(np.ones(16), np.full(16, np.nan), 0.1, 1.0)

@@ -85,6 +85,21 @@ def plot_spectrum(spec, ax=None, max_order: float = 5.0, log: bool = True, scale
     return ax
 
 
+def plot_directional_spectrum(dspec, ax=None, max_order: float = 5.0, log: bool = True, scale: float = 1e6):
+    """The full spectrum: forward whirl at positive orders, backward whirl mirrored to negative ones."""
+    ax = _axes(ax)
+    fwd, bwd = dspec.forward, dspec.backward
+    sel = fwd.order <= max_order
+    plot = ax.semilogy if log else ax.plot
+    plot(fwd.order[sel], fwd.amplitude[sel] * scale, lw=0.8, color="#0072B2", label="forward")
+    plot(-bwd.order[sel], bwd.amplitude[sel] * scale, lw=0.8, color="#D55E00", ls="--", label="backward")
+    ax.axvline(0.0, color="0.6", lw=0.5)
+    ax.set_xlabel("whirl frequency / rotation frequency $f/f_r$ (backward < 0 < forward)")
+    ax.set_ylabel(f"radius ({'µm' if scale == 1e6 else 'signal units'})")
+    ax.legend(fontsize=8, loc="best")
+    return ax
+
+
 def plot_waterfall(cascade, ax=None, scale: float = 1e6, max_order: float = None):
     """3-D spectrum cascade: one spectrum line per swept value."""
     ax = _axes(ax, projection="3d", figsize=(7.0, 5.0))
