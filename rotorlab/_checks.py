@@ -12,8 +12,9 @@ import numpy as np
 
 
 def _not_number(value) -> bool:
-    """Booleans and complex numbers are not accepted where a real number is expected."""
-    return isinstance(value, (bool, np.bool_, complex, np.complexfloating)) or value is None
+    """Booleans, complex numbers and strings are not accepted where a real number is expected
+    (``float("0.1")`` would read a string; a slider or a typo should not)."""
+    return isinstance(value, (bool, np.bool_, complex, np.complexfloating, str, bytes)) or value is None
 
 
 def finite(name: str, value) -> float:
@@ -159,6 +160,11 @@ PLAUSIBLE = {
     "n_balls": (1, 200, ""),
     "gravity": (0.0, 1000.0, "m/s^2"),
     "yaw_rate": (-10.0, 10.0, "rad/s"),
+    "rate": (-10.0, 10.0, "rad/s"),
+    "angular_frequency": (1e-3, 1e7, "rad/s"),   # a natural frequency (Rayleigh damping's basis)          # any angular rate of the casing (yaw, pitch, roll)
+    "angular_acceleration": (-1e3, 1e3, "rad/s^2"),
+    "time": (0.0, 1e6, "s"),
+    "position": (-1e3, 1e3, "m"),
     "speed": (0.0, 2e4, "rad/s"),
     "H": (-100.0, 100.0, ""),
 }
@@ -189,12 +195,47 @@ def plausible(name: str, value, quantity: str = None) -> float:
     return x
 
 
-def rotor(name: str, value, needs=("dofs", "n_dof")):
-    """Raise unless ``value`` is a :class:`rotorlab.Rotor` (or has its attributes ``needs``)."""
-    if value is None or isinstance(value, (str, bytes, int, float)) or \
-            not all(hasattr(value, a) for a in needs):
-        raise ValueError(f"{name} must be a rotorlab Rotor (e.g. rotorlab.paper_rotor('table3')), "
-                         f"got {type(value).__name__}")
+def angles(name: str, value, count: int) -> np.ndarray:
+    """One angle per ball bearing (rad): a number for all, or ``count`` numbers, finite.
+
+    Examples
+    --------
+    >>> angles("cage_angles", 0.5, 2).tolist()
+    [0.5, 0.5]
+    >>> angles("cage_angles", [0.1, 0.2, 0.3], 2)
+    Traceback (most recent call last):
+    ...
+    ValueError: cage_angles must be one angle or 2 angles (one per ball bearing), rad; got shape (3,)
+    """
+    a = finite_array(name, value)
+    if a.ndim > 1 or (a.ndim == 1 and a.size not in (1, count)):
+        raise ValueError(f"{name} must be one angle or {count} angles (one per ball bearing), rad; "
+                         f"got shape {a.shape}")
+    return np.broadcast_to(a.reshape(-1) if a.ndim else a, (count,)).astype(float).copy()
+
+
+def rotor(name: str, value, needs=None, *, contract: bool = True):
+    """Raise unless ``value`` is a model: it fills the contract of :class:`rotorlab.model.Model`
+    (a :class:`rotorlab.Rotor`, a :class:`rotorlab.JeffcottRotor`), and has the members ``needs``
+    that the caller uses beyond it. ``contract=False`` asks only for ``needs`` (a sweep, which hands
+    the model to a simulator of the caller's choice, needs only ``with_parameter``).
+
+    Examples
+    --------
+    >>> class Half:
+    ...     dofs, n_dof = None, 3
+    >>> rotor("rotor", Half())
+    Traceback (most recent call last):
+    ...
+    ValueError: rotor must be a rotorlab model (e.g. rotorlab.paper_rotor('table3')), got Half, which lacks ball_bearings, gravity, equations_at, check_displacement, rest_state
+    """
+    from .model import MEMBERS          # the contract, written once (rotorlab.model imports nothing of ours)
+    wanted = (tuple(MEMBERS) if contract else ()) + tuple(needs or ())
+    lacking = [] if value is None else [a for a in wanted if not hasattr(value, a)]
+    if value is None or isinstance(value, (str, bytes, int, float)) or lacking:
+        why = f", which lacks {', '.join(lacking)}" if lacking and value is not None else ""
+        raise ValueError(f"{name} must be a rotorlab model (e.g. rotorlab.paper_rotor('table3')), "
+                         f"got {type(value).__name__}{why}")
     return value
 
 

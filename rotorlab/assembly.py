@@ -118,8 +118,8 @@ def rayleigh_coefficients(omega_1: float, omega_2: float, xi_1: float, xi_2: flo
     >>> round(a / 200 + b * 100 / 2, 12), round(a / 600 + b * 300 / 2, 12)
     (0.02, 0.04)
     """
-    w1 = _checks.positive("omega_1", omega_1, "rad/s")
-    w2 = _checks.positive("omega_2", omega_2, "rad/s")
+    w1 = _checks.plausible("omega_1", omega_1, "angular_frequency")
+    w2 = _checks.plausible("omega_2", omega_2, "angular_frequency")
     if abs(w2 - w1) <= 1e-12 * w2:
         raise ValueError("omega_1 and omega_2 must differ to fit Rayleigh damping")
     alpha = 2.0 * w1 * w2 * (xi_1 * w2 - xi_2 * w1) / (w2**2 - w1**2)
@@ -246,7 +246,7 @@ class Rotor:
             if len(w) != 2:
                 raise ValueError("damping_basis must be 'supports' or a pair (omega_1, omega_2) in rad/s")
             for k, v in enumerate(w, 1):
-                _checks.positive(f"damping_basis[{k - 1}] (omega_{k})", v, "rad/s")
+                _checks.plausible(f"damping_basis[{k - 1}] (omega_{k})", v, "angular_frequency")
             self._set(damping_basis=w)
 
         # names, in order along the shaft

@@ -180,6 +180,9 @@ class Cache:
     def __init__(self, directory=None, namespace: str = "bifurcation"):
         if not isinstance(namespace, str) or not namespace or "/" in namespace or namespace.startswith("."):
             raise ValueError(f"namespace must be a plain directory name, got {namespace!r}")
+        if directory is not None and not isinstance(directory, (str, os.PathLike)):
+            raise ValueError(f"directory must be a path (str or Path) or None, got {type(directory).__name__} "
+                             f"{directory!r}")
         self.root = Path(directory).expanduser() if directory is not None else default_directory()
         self.namespace = namespace
         self.directory = self.root / namespace
@@ -380,6 +383,31 @@ def _mismatch(arrays: dict, expect: dict):
         if len(got) != len(shape) or any(s is not None and s != g for s, g in zip(shape, got)):
             return f"{name!r} has shape {got}, expected {tuple(shape)}"
     return None
+
+
+def store_for(cache, namespace: str = "bifurcation"):
+    """The :class:`Cache` a ``cache=`` option names: ``True`` (the default directory), a path, a
+    :class:`Cache`; ``False`` or ``None`` gives ``None`` (no cache). Anything else is refused.
+
+    Examples
+    --------
+    >>> store_for(False) is None
+    True
+    >>> store_for(123)
+    Traceback (most recent call last):
+    ...
+    ValueError: cache must be True, False, a directory (str or Path) or a rotorlab Cache, got int 123
+    """
+    if isinstance(cache, Cache):
+        return cache
+    if cache is None or cache is False:
+        return None
+    if cache is True:
+        return Cache(None, namespace=namespace)
+    if isinstance(cache, (str, os.PathLike)) and not isinstance(cache, bool):
+        return Cache(cache, namespace=namespace)
+    raise ValueError(f"cache must be True, False, a directory (str or Path) or a rotorlab Cache, got "
+                     f"{type(cache).__name__} {cache!r}")
 
 
 def cached(namespace: str, inputs: dict, compute, *, expect: dict = None, meta: bool = False, directory=None,

@@ -188,10 +188,14 @@ def classify_strobe(samples, vc_ratio: float = None, scale: float = None, rtol: 
     >>> m.kind, "every 23 revolutions" in m.reason
     ('indeterminate', True)
     """
+    vc = _checks.flag("vc", vc)
+    max_vc_period = _checks.integer("max_vc_period", max_vc_period, minimum=1)
+    vc_tolerance = _checks.in_range("vc_tolerance", vc_tolerance, 0.0, 1.0, low_open=True)
+    if vc_ratio is not None:
+        vc_ratio = _checks.positive("vc_ratio", vc_ratio)
     motion = classify_motion(samples, scale=scale, rtol=rtol, **kw)
     if not vc or vc_ratio is None:
         return motion
-    vc_ratio = _checks.finite("vc_ratio", vc_ratio)
     s = np.asarray(samples, dtype=float)
     s = s[:, None] if s.ndim == 1 else s
     if motion.kind == Motion.PERIODIC and motion.period > max_vc_period:

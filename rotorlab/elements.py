@@ -93,8 +93,10 @@ def cowper_shear_coefficient(outer_radius, inner_radius=0.0, poissons_ratio=0.3)
     >>> round(cowper_shear_coefficient(0.02, 0.019999), 4)   # thin tube
     0.5306
     """
-    _checks.positive("outer_radius", outer_radius, "m")
-    _checks.non_negative("inner_radius", inner_radius, "m")
+    outer_radius = _checks.plausible("outer_radius", outer_radius)
+    inner_radius = _checks.plausible("inner_radius", inner_radius)
+    if not inner_radius < outer_radius:
+        raise ValueError(f"inner_radius must be < outer_radius ({outer_radius:g} m), got {inner_radius!r}")
     _checks.in_range("poissons_ratio", poissons_ratio, -1.0, 0.5, low_open=True, high_open=True)
     m2 = (inner_radius / outer_radius) ** 2
     nu = poissons_ratio
@@ -153,14 +155,15 @@ class ShaftElement:
     poissons_ratio: float = 0.3
 
     def __post_init__(self):
-        _checks.positive("length", self.length, "m")
-        _checks.positive("outer_radius", self.outer_radius, "m")
-        _checks.non_negative("inner_radius", self.inner_radius, "m")
+        # plausible ranges (rotorlab._checks.PLAUSIBLE), so that absurd sizes are refused, not overflowed
+        _checks.plausible("length", self.length)
+        _checks.plausible("outer_radius", self.outer_radius)
+        _checks.plausible("inner_radius", self.inner_radius)
         if not self.inner_radius < self.outer_radius:
             raise ValueError(
                 f"inner_radius must be < outer_radius ({self.outer_radius:g} m), got {self.inner_radius!r}")
-        _checks.positive("density", self.density, "kg/m^3")
-        _checks.positive("youngs_modulus", self.youngs_modulus, "Pa")
+        _checks.plausible("density", self.density)
+        _checks.plausible("youngs_modulus", self.youngs_modulus)
         if not isinstance(self.shear, (bool, np.bool_)):
             raise ValueError(f"shear must be True (Timoshenko) or False (Rayleigh), got {self.shear!r}")
         _checks.in_range("poissons_ratio", self.poissons_ratio, -1.0, 0.5, low_open=True, high_open=True)

@@ -165,6 +165,7 @@ def equilibrium_at(point, cage_angle: float = 0.0, *, equations=None) -> Equilib
     if not point.maneuver.is_steady:
         raise ValueError("maneuver must be steady for a static equilibrium (ramp_time == 0); "
                          "use maneuver.frozen(t)")
+    _checks.rotor("rotor", point.rotor)              # the whole model contract (rotorlab.model.Model)
     eom = point.rotor.equations_at(point) if equations is None else equations
     K, f = eom.K, eom.f_static
     force_scale = max(np.max(np.abs(f)), 1.0)

@@ -147,7 +147,15 @@ def newmark_tangent(eom, q_path, dt: float, vectors, cage_angles=0.0, beta: floa
     beta, gamma = check_newmark_parameters(beta, gamma)
     M, C, K = eom.M, eom.C, eom.K
     n = eom.n_dof
-    X = np.array(vectors, dtype=float).reshape(2 * n, -1)
+    dt = _checks.positive("dt", dt, "s")
+    q_path = _checks.finite_array("q_path", q_path, ndim=2)
+    if q_path.shape[1] != n or q_path.shape[0] < 1:
+        raise ValueError(f"q_path must have one row per instant and n_dof = {n} columns, got shape {q_path.shape}")
+    X = _checks.finite_array("vectors", vectors)
+    if X.shape[0] != 2 * n or X.ndim > 2:
+        raise ValueError(f"vectors must have 2 n_dof = {2 * n} rows (one vector per column), got shape {X.shape}")
+    X = X.reshape(2 * n, -1)
+    _checks.angles("cage_angles", cage_angles, len(eom.contacts))
     dq, dv = X[:n].copy(), X[n:].copy()
     M_inv = np.linalg.inv(M)
     lead = M / (beta * dt**2) + gamma / (beta * dt) * C
@@ -225,6 +233,9 @@ def period_map(eom, z, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_
     z = _checks.finite_array("z", z, ndim=1)
     if z.shape != (2 * eom.n_dof,):
         raise ValueError(f"z must hold 2 n_dof = {2 * eom.n_dof} entries, got {z.size}")
+    _checks.angles("cage_angles", cage_angles, len(eom.contacts))
+    jacobian = _checks.flag("jacobian", jacobian)
+    cache = _checks.flag("cache", cache)
     dt = 2.0 * math.pi / eom.speed / steps_per_rev
     n_steps = periods * steps_per_rev
 
@@ -376,7 +387,14 @@ def name_crossing(multiplier) -> str:
     >>> name_crossing(-1.02), name_crossing(1.01), name_crossing(0.3 + 1.0j), name_crossing(0.5)
     ('period doubling', 'fold or symmetry breaking', 'Neimark-Sacker', 'inside the unit circle')
     """
-    mu = complex(multiplier)
+    if isinstance(multiplier, (str, bytes, bool, np.bool_)) or multiplier is None:
+        raise ValueError(f"multiplier must be a (complex) number, got {multiplier!r}")
+    try:
+        mu = complex(multiplier)
+    except (TypeError, ValueError):
+        raise ValueError(f"multiplier must be a (complex) number, got {multiplier!r}") from None
+    if not (math.isfinite(mu.real) and math.isfinite(mu.imag)):
+        raise ValueError(f"multiplier must be finite (a failed orbit has no multiplier), got {multiplier!r}")
     if abs(mu) < 1.0 - UNIT_CIRCLE_TOL:
         return "inside the unit circle"
     if abs(mu.imag) > UNIT_CIRCLE_TOL * max(abs(mu), 1.0):
@@ -443,6 +461,8 @@ def follow(make_equations, values, z0, periods: int = 1, steps_per_rev: int = DE
     if not callable(make_equations):
         raise ValueError("make_equations must be a callable value -> EquationsOfMotion")
     values = _checks.finite_array("values", values, ndim=1)
+    if values.size == 0:
+        raise ValueError("values must hold at least one parameter value to follow, got none")
     z = _checks.finite_array("z0", z0, ndim=1)
     orbits = []
     for value in values:
@@ -502,7 +522,13 @@ def lyapunov_exponents(eom, q0, v0, cage_angles=0.0, revolutions: int = 100, n_e
     steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=8)
     n = eom.n_dof
     k = _checks.integer("n_exponents", n_exponents, minimum=1, maximum=2 * n)
-    if cache:
+    for name, x in (("q0", q0), ("v0", v0)):
+        if _checks.finite_array(name, x, ndim=1).shape != (n,):
+            raise ValueError(f"{name} must hold n_dof = {n} entries, got {np.size(x)}")
+    _checks.angles("cage_angles", cage_angles, len(eom.contacts))
+    _checks.choice("solver", solver, SOLVER_NAMES)
+    check_newmark_parameters(beta, gamma)
+    if _checks.flag("cache", cache):
         args = (cage_angles, revolutions, n_exponents, steps_per_rev, discard, beta, gamma, solver)
 
         def compute():
@@ -517,7 +543,7 @@ def lyapunov_exponents(eom, q0, v0, cage_angles=0.0, revolutions: int = 100, n_e
         return LyapunovSpectrum(a["exponents"], a["running"], (a["q"], a["v"], a["cages"]))
     T = 2.0 * math.pi / eom.speed
     dt = T / steps_per_rev
-    cages = np.broadcast_to(np.asarray(cage_angles, dtype=float), (len(eom.contacts),)).copy()
+    cages = _checks.angles("cage_angles", cage_angles, len(eom.contacts))
     cage_speeds = np.array([b.cage_speed for b in eom.contacts])
     z = np.concatenate([np.asarray(q0, dtype=float), np.asarray(v0, dtype=float)])
     S = np.concatenate([np.ones(n), np.full(n, eom.speed)])      # tangent in (dq, dv/Omega) -> (dq, dv)

@@ -260,7 +260,7 @@ class EquationsOfMotion:
         return self.f_static + np.cos(w) * self.unbalance_cos + np.sin(w) * self.unbalance_sin
 
     def _cages(self, cage_angle0):
-        return np.broadcast_to(np.asarray(cage_angle0, dtype=float), (len(self.contacts),))
+        return _checks.angles("cage_angle0", cage_angle0, len(self.contacts))
 
     def contact_force(self, q: np.ndarray, t: float, cage_angle0=0.0) -> np.ndarray:
         """Ball-bearing forces on every DOF (shaft nodes and rings), N."""

@@ -46,7 +46,7 @@ KINDS = ("custom", "level_turn", "pull_up", "roll", "entering_turn")
 #: Gravity used to turn a load factor ``H`` into a flight speed (the paper's preset value), m/s^2.
 GRAVITY = 9.8
 #: Largest base rate accepted, rad/s (a fighter rolls at a few rad/s).
-MAX_RATE = 100.0
+MAX_RATE = _checks.PLAUSIBLE["rate"][1]   # rad/s: the plausible range of every casing rate
 #: Yaw rate of a level turn that does not say, rad/s: our reading of the paper's Table 3
 #: (``omega_H = 0.05``). It is what the ``H=`` shorthand of the solvers means (:func:`load_case`).
 DEFAULT_YAW_RATE = 0.05
@@ -59,8 +59,9 @@ def _vector(name, value):
         raise ValueError(f"{name} must be three numbers (rad/s), got {value!r}") from None
     if w.shape != (3,) or not np.all(np.isfinite(w)):
         raise ValueError(f"{name} must be three finite numbers (x, y, z), got {value!r}")
+    quantity = "angular_acceleration" if name == "angular_acceleration" else "rate"
     for c, wc in zip("xyz", w):
-        _checks.in_range(f"{name}[{c}]", float(wc), -MAX_RATE, MAX_RATE)
+        _checks.plausible(f"{name}[{c}]", float(wc), quantity)
     return tuple(float(c) for c in w)
 
 
@@ -109,10 +110,10 @@ class Maneuver:
         object.__setattr__(self, "angular_velocity", _vector("angular_velocity", self.angular_velocity))
         object.__setattr__(self, "flight_speed", _checks.finite("flight_speed", self.flight_speed))
         object.__setattr__(self, "rotation_centre_z",
-                           _checks.finite("rotation_centre_z", self.rotation_centre_z))
-        object.__setattr__(self, "ramp_time", _checks.non_negative("ramp_time", self.ramp_time, "s"))
+                           _checks.plausible("rotation_centre_z", self.rotation_centre_z, "position"))
+        object.__setattr__(self, "ramp_time", _checks.plausible("ramp_time", self.ramp_time, "time"))
         _checks.choice("kind", self.kind, set(KINDS))
-        object.__setattr__(self, "gravity", _checks.non_negative("gravity", self.gravity, "m/s^2"))
+        object.__setattr__(self, "gravity", _checks.plausible("gravity", self.gravity))
         object.__setattr__(self, "angular_acceleration",
                            _vector("angular_acceleration", self.angular_acceleration))
         if self.ramp_time > 0 and any(self.angular_acceleration):
@@ -165,7 +166,8 @@ class Maneuver:
 
 def _speed_for(H, rate, gravity, rate_name):
     H = _checks.plausible("H", H)
-    rate = _checks.finite(rate_name, rate)
+    rate = _checks.plausible(rate_name, rate, "rate")
+    gravity = _checks.plausible("gravity", gravity)      # checked here, not as the flight speed it makes
     if H == 0.0:
         return 0.0, 0.0
     if rate == 0.0:
@@ -238,7 +240,7 @@ def roll(rate: float, flight_speed: float = 0.0, rotation_centre_z: float = 0.0)
     >>> roll(rate=1.0).angular_velocity
     (0.0, 0.0, 1.0)
     """
-    rate = _checks.finite("rate", rate)
+    rate = _checks.plausible("rate", rate)
     return Maneuver((0.0, 0.0, rate), flight_speed, rotation_centre_z, 0.0, "roll")
 
 
@@ -309,8 +311,8 @@ def maneuver_terms(rotor, maneuver: Maneuver, speed: float, t: float = 0.0) -> M
     _checks.rotor("rotor", rotor)
     if not isinstance(maneuver, Maneuver):
         raise ValueError(f"maneuver must be a rotorlab Maneuver, got {type(maneuver).__name__}")
-    speed = _checks.finite("speed", speed)
-    t = _checks.finite("t", t)
+    speed = _checks.plausible("speed", speed)
+    t = _checks.plausible("t", t, "time")
     W, dW = maneuver.rates(t)
     V = maneuver.flight_speed
     z_nodes = rotor.node_positions

@@ -151,8 +151,6 @@ def _make_newmark_kernel(tangents: bool):
         rot_c = np.empty(max(nb, 1))
         rot_s = np.empty(max(nb, 1))
         n_tan = T.shape[0]
-        tx = np.empty(2 * n)         # a tangent's predictor [dq~; dv~]
-        tal = np.empty(n)
         TX = np.empty((T.shape[0], 2 * n))
         TAL = np.empty((T.shape[0], n))
         trhs = np.empty(m)
@@ -449,16 +447,14 @@ def _make_newmark_kernel(tangents: bool):
                         TAL[t2, i] = -acc2
                         i += 1
                     t += 2
-                for t in range(n_tan):
-                    for j in range(2 * n):
-                        tx[j] = TX[t, j]
-                    for i in range(n):
-                        tal[i] = TAL[t, i]
+                for t in range(n_tan):                          # contact part and corrector, in place in the rows
                     if nb > 0:                                  # (I + beta dt^2 Wuu K_c) du = D dq~ + beta dt^2 D tal
                         for k in range(nb):
                             for d in range(2):
                                 r_ = 2 * k + d
-                                trhs[r_] = (tx[shaft[k, d]] - tx[ring[k, d]]) + bdt2 * (tal[shaft[k, d]] - tal[ring[k, d]])
+                                js = shaft[k, d]
+                                jr = ring[k, d]
+                                trhs[r_] = (TX[t, js] - TX[t, jr]) + bdt2 * (TAL[t, js] - TAL[t, jr])
                         for k in range(m):
                             p = piv[k]
                             if p != k:
@@ -479,11 +475,12 @@ def _make_newmark_kernel(tangents: bool):
                         for c in range(m):
                             fc = tdF[c]
                             for i in range(n):
-                                tal[i] += W[c, i] * fc
+                                TAL[t, i] += W[c, i] * fc
                     for i in range(n):                          # corrector
-                        Ta[t, i] = tal[i]
-                        T[t, i] = tx[i] + bdt2 * tal[i]
-                        T[t, n + i] = tx[n + i] + gdt * tal[i]
+                        ti = TAL[t, i]
+                        Ta[t, i] = ti
+                        T[t, i] = TX[t, i] + bdt2 * ti
+                        T[t, n + i] = TX[t, n + i] + gdt * ti
 
             # ---- corrector
             total = 0.0
@@ -579,7 +576,7 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
     p = prepare(eom, dt, beta, gamma, plan.steps_per_rev)
     q = np.array(q0, dtype=float)
     v = np.array(v0, dtype=float)
-    cage0 = np.broadcast_to(np.asarray(cage_angles, dtype=float), (nb,)).copy()
+    cage0 = _checks.angles("cage_angles", cage_angles, nb)
     a = initial_acceleration(eom, q, v, cage0)
     dofs = np.arange(eom.n_dof) if plan.dofs is None else np.asarray(plan.dofs, dtype=np.int64)
     q_rec = np.empty((plan.n_record, len(dofs)))
@@ -683,7 +680,7 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
     growth = np.zeros((E.shape[0], n_revolutions))
     q = np.array(q0, dtype=float)
     v = np.array(v0, dtype=float)
-    cage0 = np.broadcast_to(np.asarray(cage_angles, dtype=float), (nb,)).copy()
+    cage0 = _checks.angles("cage_angles", cage_angles, nb)
     a = initial_acceleration(eom, q, v, cage0)
     # each tangent's acceleration from the linearised equation of motion at the start (as the run's own)
     K_c = eom.contact_tangent(q, 0.0, cage0)

@@ -34,7 +34,7 @@ from scipy import integrate, linalg
 
 from . import _checks
 from .cache import cached
-from .response import State
+from .response import State, checked_state
 
 
 def first_order_system(eom):
@@ -105,6 +105,8 @@ def integrate_revolutions(eom, state: State, revolutions: int, samples_per_rev: 
     rtol = _checks.positive("rtol", rtol)
     atol = rtol * 1e-9 if atol is None else _checks.positive("atol", atol)
     n, nb = eom.n_dof, len(eom.contacts)
+    checked_state("state", state, n)
+    cache = _checks.flag("cache", cache)
     rhs, jac = first_order_system(eom)
     y0 = np.concatenate([state.q, state.v, state.cage_angles(nb)])
     T = 2 * np.pi / eom.speed

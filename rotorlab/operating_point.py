@@ -81,6 +81,11 @@ def _is_pure_yaw(m: Maneuver) -> bool:
     return m.is_steady and wx == 0.0 and wz == 0.0 and not any(m.angular_acceleration)
 
 
+#: What a point reads of its model (a sweep's toy model may have no more); a solver asks for the
+#: whole contract of :class:`rotorlab.model.Model` when it runs the point.
+POINT_NEEDS = ("dofs", "n_dof", "ball_bearings", "gravity")
+
+
 @dataclass(frozen=True)
 class OperatingPoint:
     """Rotor, spin speed (rad/s), maneuver and Newmark settings of a run.
@@ -128,7 +133,7 @@ class OperatingPoint:
     cage: str = DEFAULT_CAGE
 
     def __post_init__(self):
-        _checks.rotor("rotor", self.rotor)
+        _checks.rotor("rotor", self.rotor, needs=POINT_NEEDS, contract=False)
         speed = _checks.plausible("speed", _checks.non_negative("speed", self.speed, "rad/s"))
         object.__setattr__(self, "speed", speed)
         if not isinstance(self.maneuver, Maneuver):
@@ -173,7 +178,7 @@ class OperatingPoint:
             if (H is not None and H != 0.0) or yaw_rate is not None:
                 raise ValueError("give the maneuver either as maneuver=... or by H/yaw_rate, not both")
         else:
-            _checks.rotor("rotor", rotor)
+            _checks.rotor("rotor", rotor, needs=POINT_NEEDS, contract=False)
             maneuver = load_case(0.0 if H is None else H, yaw_rate, gravity=rotor.gravity)
         return cls(rotor, speed, maneuver, **settings)
 
@@ -235,7 +240,7 @@ def resolve(rotor, speed=None, speed_default=None, **loose) -> OperatingPoint:
             raise ValueError(f"give either an OperatingPoint or {', '.join(given)}, not both "
                              "(dataclasses.replace(point, ...) changes a point)")
         return rotor
-    _checks.rotor("rotor", rotor)
+    _checks.rotor("rotor", rotor, needs=POINT_NEEDS, contract=False)
     if speed is None:
         raise ValueError("speed (rad/s, >= 0) is required with a rotor")
     return OperatingPoint.build(rotor, speed, **loose)

@@ -59,13 +59,28 @@ class State:
             object.__setattr__(self, "cage_angle", tuple(float(x) for x in a))
 
     def cage_angles(self, n_bearings: int) -> np.ndarray:
-        """One cage angle per ball bearing (a scalar is broadcast)."""
-        a = np.atleast_1d(np.asarray(self.cage_angle, dtype=float))
-        if a.size == 1:
-            return np.full(n_bearings, a[0])
-        if a.size != n_bearings:
-            raise ValueError(f"cage_angle must be a scalar or hold {n_bearings} angles, got {a.size}")
-        return a.copy()
+        """One cage angle per ball bearing (a scalar is broadcast; :func:`rotorlab._checks.angles`)."""
+        return _checks.angles("cage_angle", self.cage_angle, n_bearings)
+
+
+def checked_state(name: str, value, n_dof: int) -> State:
+    """``value`` if it is a :class:`State` of ``n_dof`` DOFs; a ``ValueError`` naming ``name`` otherwise.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> checked_state("initial_state", State(np.zeros(2), np.zeros(2)), 2).q.tolist()
+    [0.0, 0.0]
+    >>> checked_state("initial_state", "rest", 2)
+    Traceback (most recent call last):
+    ...
+    ValueError: initial_state must be a rotorlab State, got str
+    """
+    if not isinstance(value, State):
+        raise ValueError(f"{name} must be a rotorlab State, got {type(value).__name__}")
+    if value.q.shape != (n_dof,):
+        raise ValueError(f"{name} must have {n_dof} DOFs, got {value.q.shape[0]}")
+    return value
 
 
 @dataclass

@@ -27,7 +27,7 @@ from ._errors import ConvergenceError
 from .equilibrium import start_state
 from .newmark import RecordPlan, newmark_reference
 from .newmark_fast import newmark_fast
-from .response import State, TimeResponse
+from .response import State, TimeResponse, checked_state
 
 #: Largest record :func:`rotorlab.simulate` allocates, bytes (2 GiB). The record costs
 #: ``16 * n_dofs * (steps_per_rev / decimate + 1)`` bytes per recorded revolution
@@ -104,6 +104,7 @@ def simulate_at(point, revolutions: int = 300, discard: int = 200, initial_state
     TimeResponse
     """
     rotor, speed, steps_per_rev, solver = point.rotor, point.speed, point.steps_per_rev, point.solver
+    _checks.rotor("rotor", rotor)                    # the whole model contract (rotorlab.model.Model)
     if speed == 0.0:
         raise ValueError("speed must be > 0 rad/s to integrate in time (in (0, 2e4])")
     revolutions = _checks.integer("revolutions", revolutions, minimum=1)
@@ -116,11 +117,7 @@ def simulate_at(point, revolutions: int = 300, discard: int = 200, initial_state
     nb = len(eom.contacts)
     if initial_state is None:
         initial_state = start_state(point, equations=eom)          # the equations assembled once
-    if not isinstance(initial_state, State):
-        raise ValueError("initial_state must be a rotorlab State or None, "
-                         f"got {type(initial_state).__name__}")
-    if initial_state.q.shape != (rotor.n_dof,):
-        raise ValueError(f"initial_state must have {rotor.n_dof} DOFs, got {initial_state.q.shape[0]}")
+    checked_state("initial_state", initial_state, rotor.n_dof)
     cage0 = initial_state.cage_angles(nb)
 
     dt = 2.0 * np.pi / speed / steps_per_rev

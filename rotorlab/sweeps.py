@@ -66,7 +66,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from . import _checks
-from .cache import Cache, CacheWarning
+from .cache import Cache, CacheWarning, store_for
 from .classify import MIN_SAMPLES, Motion, MotionClass
 from ._errors import ConvergenceError
 from .maneuvers import DEFAULT_YAW_RATE, Maneuver, level_turn, pull_up, roll
@@ -180,7 +180,7 @@ def sweep_points(rotor, parameter: str, values, H: float = 0.0, speed: float = N
             raise ValueError(f"sweeping {parameter!r} needs a rotor and maneuver=... (a point fixes its maneuver)")
         given, rotor = rotor, rotor.rotor
         speed = None if parameter == "speed" else given.speed
-    _checks.rotor("rotor", rotor, needs=("with_parameter",))
+    _checks.rotor("rotor", rotor, needs=("with_parameter",), contract=False)
     names = set(LOAD_CASE_PARAMETERS) | set(getattr(rotor, "PARAMETERS", {}))
     _checks.choice("parameter", parameter, names)
     _checks.choice("maneuver", maneuver, set(SWEEP_MANEUVERS))
@@ -503,7 +503,7 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
     effective_n_jobs(n_jobs, 1)                  # checks n_jobs
     chunk_size = default_chunk_size(vals.size) if chunk_size is None else \
         _checks.integer("chunk_size", chunk_size, minimum=1)
-    store = cache if isinstance(cache, Cache) else Cache(None if cache is True else cache) if cache else None
+    store = store_for(cache)
 
     simulate = _simulator()
     directions_run = ["up", "down"] if sweep == "both" else [sweep]
