@@ -203,7 +203,7 @@ def empty_chunk_us(eom, q0, v0, dt, calls=2000):
     """Fixed cost of one chunk, us: a call of the compiled kernel that runs no step (dispatch of its
     arguments, its work arrays, the ball-angle reset), plus the Python loop of ``newmark_fast``."""
     from rotorlab.newmark import NEWTON_MAX_ITER, NEWTON_RTOL
-    from rotorlab.newmark_fast import newmark_kernel, prepare
+    from rotorlab.newmark_fast import _ball_angles, newmark_kernel, prepare
 
     p = prepare(eom, dt, 0.25, 0.5, SPR)
     nb = len(eom.contacts)
@@ -213,13 +213,16 @@ def empty_chunk_us(eom, q0, v0, dt, calls=2000):
     F = [np.zeros(2 * nb) for _ in range(3)]
     counters = np.zeros(2, dtype=np.int64)
     dofs = np.array([4, 5], dtype=np.int64)
+    no_tangents, no_growth = np.zeros((0, 2 * eom.n_dof)), np.zeros((0, 0))
+    cos_b, sin_b = _ball_angles(eom)
 
     def call():
         for _ in range(calls):
             out = newmark_kernel(q=q, v=v, a=a, **p, cage0=np.zeros(nb), dt=dt, beta=0.25, gamma=0.5,
                                  step0=SPR, n_end=SPR, steps_per_rev=SPR, rec_dofs=dofs, start=0, decimate=1,
                                  first_rev=0, q_rec=rec, v_rec=rec, q_rev=rec, v_rev=rec, newton_rtol=NEWTON_RTOL,
-                                 max_iter=NEWTON_MAX_ITER, F=F[0], F_old=F[1], F_old2=F[2], counters=counters)
+                                 max_iter=NEWTON_MAX_ITER, F=F[0], F_old=F[1], F_old2=F[2], counters=counters,
+                                 T=no_tangents, Ta=no_tangents[:, :0], growth=no_growth, cos_b=cos_b, sin_b=sin_b)
             min(out[1], 10 ** 9)
     call()
     return min(timings(call, 5)) / calls * 1e6
@@ -231,21 +234,20 @@ def chunk_overhead(eom, q0, v0, dt, revolutions, repeats):
                       dofs=(4, 5))
 
     def run(chunk):
-        return lambda: newmark_fast(eom, q0, v0, 0.0, dt, plan, chunk_revolutions=chunk)
+        return lambda: newmark_fast(eom, q0, v0, 0.0, dt, plan, chunk_steps=chunk)
 
     unbroken, default = [], []
     run(None)()
     for _ in range(repeats):              # interleaved, so that a change of machine load hits both
-        unbroken += timings(run(revolutions), 1)
+        unbroken += timings(run(plan.n_steps), 1)
         default += timings(run(None), 1)
     t_unbroken, t_default = statistics.median(unbroken), statistics.median(default)
     us_per_chunk = empty_chunk_us(eom, q0, v0, dt)
-    chunk_revs = max(1, CHUNK_STEPS // SPR)
-    chunk_seconds = min(unbroken) / plan.n_steps * SPR * chunk_revs
+    chunk_seconds = min(unbroken) / plan.n_steps * CHUNK_STEPS
     return {"us_per_chunk": us_per_chunk, "chunk_seconds": chunk_seconds,
             "chunk_overhead_percent": 100 * us_per_chunk * 1e-6 / chunk_seconds,
             "chunk_overhead_direct_percent": 100 * (t_default / t_unbroken - 1.0),
-            "chunk_run_revolutions": revolutions, "chunk_revolutions_default": chunk_revs}
+            "chunk_run_revolutions": revolutions, "chunk_steps_default": CHUNK_STEPS}
 
 
 def interrupt_latency_seconds(cache_dir):
@@ -335,7 +337,7 @@ def main(argv=None):
           f"{'; 41 speeds measured, scaled' if quick else ''})")
     print(f"  slider update        {res['slider_seconds']:10.3f} s")
     print(f"  chunks               {res['chunk_overhead_percent']:10.3f} % overhead "
-          f"({res['us_per_chunk']:.1f} us per chunk of {res['chunk_revolutions_default']} rev, "
+          f"({res['us_per_chunk']:.1f} us per chunk of {res['chunk_steps_default']} steps, "
           f"{res['chunk_seconds']:.3f} s; direct comparison {res['chunk_overhead_direct_percent']:+.2f} %)")
     print(f"  Ctrl-C latency       {res['interrupt_latency_seconds']:10.3f} s")
     print(f"  first call           {res['first_call_seconds']:10.2f} s (warm cache; import "

@@ -102,7 +102,7 @@ def _make_newmark_kernel(tangents: bool):
     def newmark_kernel(q, v, a, A, g, uc, us, W, Wuu, shaft, ring, n_balls, stiffness, clearance,
                        cage0, cage_speed, cos_tab, sin_tab, dt, beta, gamma, step0, n_end, steps_per_rev,
                        rec_dofs, start, decimate, first_rev, q_rec, v_rec, q_rev, v_rev, newton_rtol,
-                       max_iter, F, F_old, F_old2, counters, T, Ta, growth):
+                       max_iter, F, F_old, F_old2, counters, T, Ta, growth, cos_b, sin_b):
         """Integrate steps ``step0 ... n_end - 1`` in place; returns ``(status, step, residual, newton_max,
         newton_total)``.
 
@@ -117,12 +117,12 @@ def _make_newmark_kernel(tangents: bool):
         ``growth[t, revolution]``. Array shapes: ``A (n, 2n)`` (``S^-1 [K | C]``), ``W (m, n)``
         (``W[k] = S^-1 P e_k``), ``Wuu (m, m)``, ``shaft, ring (n_b, 2)``, ``m = 2 n_b``.
 
-        A run is cut into chunks of whole revolutions (``step0`` a multiple of
-        ``steps_per_rev``); what one chunk hands to the next lives in the arrays
-        ``q, v, a``, the contact forces of the last three steps ``F, F_old, F_old2``
-        (computed from the initial state when ``step0 == 0``) and ``counters =
-        [countdown, row]`` of the continuous record. The ball angles are exact at the
-        start of every revolution, so any cut gives bitwise the same run.
+        A run is cut into chunks of any number of steps; what one chunk hands to the next lives
+        in the arrays ``q, v, a``, the contact forces of the last three steps ``F, F_old,
+        F_old2`` (computed from the initial state when ``step0 == 0``), ``counters =
+        [countdown, row]`` of the continuous record, and the ball angles ``cos_b, sin_b``
+        (shape ``(n_b, max balls)``: set exactly from the time at the start of every
+        revolution, rotated step by step within one), so any cut gives bitwise the same run.
         """
         n = q.shape[0]
         nb = n_balls.shape[0]
@@ -131,9 +131,6 @@ def _make_newmark_kernel(tangents: bool):
         h1 = dt * dt * (0.5 - beta)
         h2 = dt * (1.0 - gamma)
         gdt = gamma * dt
-        max_balls = 1
-        for k in range(nb):
-            max_balls = max(max_balls, n_balls[k])
         # work arrays, allocated once
         x = np.empty(2 * n)          # [q~; v~]
         xq = x[:n]
@@ -146,8 +143,6 @@ def _make_newmark_kernel(tangents: bool):
         R = np.empty(m)
         du = np.empty(m)
         J = np.empty((m, m))
-        cos_b = np.empty((max(nb, 1), max_balls))
-        sin_b = np.empty((max(nb, 1), max_balls))
         rot_c = np.empty(max(nb, 1))
         rot_s = np.empty(max(nb, 1))
         n_tan = T.shape[0]
@@ -162,7 +157,8 @@ def _make_newmark_kernel(tangents: bool):
         for k in range(nb):
             rot_c[k] = math.cos(cage_speed[k] * dt)
             rot_s[k] = math.sin(cage_speed[k] * dt)
-        _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, step0 * dt)
+        if step0 % steps_per_rev == 0:               # else the angles come from the last chunk
+            _reset_balls(cos_b, sin_b, n_balls, cage0, cage_speed, step0 * dt)
         if step0 == 0:
             # contact forces of the initial state: the start of the Newton guesses
             for k in range(nb):
@@ -182,7 +178,7 @@ def _make_newmark_kernel(tangents: bool):
         n_rec_dofs = rec_dofs.shape[0]
         newton_max = 0
         newton_total = 0
-        phase = 0                   # step % steps_per_rev
+        phase = step0 % steps_per_rev   # step % steps_per_rev
         rev = step0 // steps_per_rev
         countdown = counters[0]     # steps until the next continuous sample
         row = counters[1]
@@ -553,22 +549,30 @@ def prepare(eom, dt: float, beta: float, gamma: float, steps_per_rev: int):
 
 
 #: Steps the compiled kernel runs between two returns to Python (whole revolutions, at least one):
-#: a Ctrl-C (KeyboardInterrupt) or a ``monitor`` acts between chunks. About 0.1 s of work for the
-#: paper's rotor; the cost of the cut is measured in ``benchmarks/newmark.py`` (``chunk_overhead``).
+#: a Ctrl-C (KeyboardInterrupt) or a ``monitor`` acts between chunks. About 0.03 s of work for the
+#: paper's rotor, whatever ``steps_per_rev`` is (a chunk may end inside a revolution); the cost
+#: of the cut is measured in ``benchmarks/newmark.py`` (``chunk_overhead``).
 CHUNK_STEPS = 1 << 16
 
 
+def _ball_angles(eom):
+    """The arrays of the balls' angles that the kernel carries from chunk to chunk."""
+    counts = [b.n_balls for b in eom.contacts] or [1]
+    shape = (max(len(eom.contacts), 1), max(max(counts), 1))
+    return np.empty(shape), np.empty(shape)
+
+
 def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: float = DEFAULT_BETA,
-                 gamma: float = DEFAULT_GAMMA, chunk_revolutions: int = None, monitor=None) -> NewmarkOutput:
+                 gamma: float = DEFAULT_GAMMA, *, chunk_steps: int = None, monitor=None) -> NewmarkOutput:
     """Same interface and result as :func:`rotorlab.newmark.newmark_reference`, compiled.
 
     The unbalance is taken as periodic with ``plan.steps_per_rev`` steps per
     period (``eom.speed * dt = 2 pi / steps_per_rev``), which :func:`rotorlab.simulate` ensures.
 
-    The kernel runs in chunks of ``chunk_revolutions`` revolutions (default
-    ``CHUNK_STEPS // steps_per_rev``, at least 1), returning to Python between them,
-    so that Ctrl-C interrupts a long run within one chunk; the result does not depend
-    on the chunk length (bitwise). ``monitor(q, step)``, if given, is called after
+    The kernel runs in chunks of ``chunk_steps`` steps (default :data:`CHUNK_STEPS`; a chunk may
+    end inside a revolution), returning to Python between them, so that Ctrl-C interrupts a long
+    run within one chunk whatever ``steps_per_rev`` is; the result does not depend on the chunk
+    length (bitwise). ``monitor(q, step)``, if given, is called after
     each chunk with the state after ``step`` steps, and may raise to stop the run.
     """
     beta, gamma = check_newmark_parameters(beta, gamma)
@@ -584,10 +588,9 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
     q_rev = np.empty((plan.n_per_rev, len(dofs)))
     v_rev = np.empty_like(q_rev)
     spr = int(plan.steps_per_rev)
-    if chunk_revolutions is None:
-        chunk_revolutions = max(1, CHUNK_STEPS // spr)
-    chunk = spr * _checks.integer("chunk_revolutions", chunk_revolutions, minimum=1)
+    chunk = CHUNK_STEPS if chunk_steps is None else _checks.integer("chunk_steps", chunk_steps, minimum=1)
     F, F_old, F_old2 = np.zeros(2 * nb), np.zeros(2 * nb), np.zeros(2 * nb)
+    cos_b, sin_b = _ball_angles(eom)
     counters = np.array([plan.start, 0], dtype=np.int64)
     dofs = dofs.astype(np.int64)
     no_tangents, no_growth = np.zeros((0, 2 * eom.n_dof)), np.zeros((0, 0))
@@ -599,7 +602,7 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
             n_end=n_end, steps_per_rev=spr, rec_dofs=dofs, start=int(plan.start), decimate=int(plan.decimate),
             first_rev=int(plan.first_rev), q_rec=q_rec, v_rec=v_rec, q_rev=q_rev, v_rev=v_rev,
             newton_rtol=NEWTON_RTOL, max_iter=NEWTON_MAX_ITER, F=F, F_old=F_old, F_old2=F_old2,
-            counters=counters, T=no_tangents, Ta=no_tangents[:, :0], growth=no_growth)
+            counters=counters, T=no_tangents, Ta=no_tangents[:, :0], growth=no_growth, cos_b=cos_b, sin_b=sin_b)
         n_max, n_total = max(n_max, c_max), n_total + c_total
         if status == 1:
             raise ConvergenceError(f"Newmark step {step} (t = {step * dt:.9g} s) did not converge in "
@@ -616,7 +619,7 @@ def newmark_fast(eom, q0, v0, cage_angles, dt: float, plan: RecordPlan, beta: fl
 
 # ------------------------------------------------------------------ the largest Lyapunov exponent, compiled
 def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, directions, n_revolutions: int,
-                    beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA, chunk_revolutions: int = None):
+                    beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA, *, chunk_steps: int = None):
     """Log growth per revolution of tangent vectors started along ``directions``, advanced with the
     reference run in :func:`newmark_tangent_kernel` (the linearised step, renormalised once per revolution).
 
@@ -635,9 +638,10 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
         Initial tangent vectors in ``(q, v / speed)``, one row of ``2 * eom.n_dof`` entries each.
     n_revolutions : int
         Revolutions run (the tangent vectors renormalised at the end of each).
-    chunk_revolutions : int, optional
-        Revolutions per kernel call (default: about :data:`CHUNK_STEPS` steps), so that Ctrl-C acts
-        between calls; the result does not depend on it (bitwise).
+    chunk_steps : int, optional
+        Steps per kernel call (default :data:`CHUNK_STEPS` shared by the reference and the
+        tangents: ``CHUNK_STEPS // (1 + len(directions))``), so that Ctrl-C acts between calls; the
+        result does not depend on it (bitwise).
 
     Returns
     -------
@@ -686,9 +690,9 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
     K_c = eom.contact_tangent(q, 0.0, cage0)
     Ta = np.linalg.solve(eom.M, -((eom.K + K_c) @ T[:, :n].T + eom.C @ T[:, n:].T)).T.copy()
     n_steps = n_revolutions * spr
-    if chunk_revolutions is None:
-        chunk_revolutions = max(1, CHUNK_STEPS // (spr * (1 + E.shape[0])))
-    chunk = spr * _checks.integer("chunk_revolutions", chunk_revolutions, minimum=1)
+    chunk = max(1, CHUNK_STEPS // (1 + E.shape[0])) if chunk_steps is None else \
+        _checks.integer("chunk_steps", chunk_steps, minimum=1)
+    cos_b, sin_b = _ball_angles(eom)
     F, F_old, F_old2 = np.zeros(2 * nb), np.zeros(2 * nb), np.zeros(2 * nb)
     counters = np.array([n_steps, 0], dtype=np.int64)  # no continuous record: its first sample is after the run
     no_rec = np.empty((0, 0))
@@ -700,7 +704,7 @@ def lyapunov_growth(eom, q0, v0, cage_angles, dt: float, steps_per_rev: int, dir
             n_end=n_end, steps_per_rev=spr, rec_dofs=np.zeros(0, dtype=np.int64), start=n_steps, decimate=1,
             first_rev=n_revolutions, q_rec=no_rec, v_rec=no_rec, q_rev=no_rec, v_rev=no_rec,
             newton_rtol=NEWTON_RTOL, max_iter=NEWTON_MAX_ITER, F=F, F_old=F_old, F_old2=F_old2,
-            counters=counters, T=T, Ta=Ta, growth=growth)
+            counters=counters, T=T, Ta=Ta, growth=growth, cos_b=cos_b, sin_b=sin_b)
         if status == 1:
             raise ConvergenceError(f"Lyapunov run, step {step} (t = {step * dt:.9g} s): Newton did not converge "
                                    f"in {NEWTON_MAX_ITER} iterations, residual {value:.3g} m")

@@ -209,7 +209,7 @@ def test_compiled_lyapunov_does_not_depend_on_its_chunks():
     args = (eom, st.q, st.v, st.cage_angles(len(eom.contacts)), TWO_PI / 2200.0 / 256, 256,
             np.ones((2, 2 * eom.n_dof)), 12)
     whole, _ = lyapunov_growth(*args)
-    cut, (q, v) = lyapunov_growth(*args, chunk_revolutions=5)
+    cut, (q, v) = lyapunov_growth(*args, chunk_steps=5 * 256 + 37)   # chunks that end inside a revolution
     assert np.array_equal(whole, cut)
     on = rl.simulate(resp.operating_point, revolutions=12, discard=0, initial_state=st)
     assert np.array_equal(q, on.final_state.q) and np.array_equal(v, on.final_state.v)

@@ -273,12 +273,12 @@ def _run(chunk, n_revs=30, monitor=None):
     q0 = rl.static_equilibrium(rotor, 0.4, 1000.0).q
     plan = RecordPlan(n_steps=n_revs * 64, start=5 * 64 + 3, decimate=3, steps_per_rev=64, first_rev=5,
                       dofs=tuple(range(28)))
-    return newmark_fast(eom, q0, np.zeros(28), 0.0, 2 * np.pi / 1000.0 / 64, plan, chunk_revolutions=chunk,
+    return newmark_fast(eom, q0, np.zeros(28), 0.0, 2 * np.pi / 1000.0 / 64, plan, chunk_steps=chunk,
                         monitor=monitor)
 
 
 def test_chunked_kernel_gives_bitwise_the_same_run():
-    runs = [_run(c) for c in (None, 1, 7, 30)]
+    runs = [_run(c) for c in (None, 1, 64, 7 * 64, 30 * 64, 100, 1001)]   # whole revolutions or not
     for out in runs[1:]:
         for name in ("q", "v", "q_record", "v_record", "q_per_rev", "v_per_rev"):
             assert np.array_equal(getattr(out, name), getattr(runs[0], name))
@@ -287,13 +287,31 @@ def test_chunked_kernel_gives_bitwise_the_same_run():
 
 def test_monitor_sees_every_chunk_and_can_stop_the_run():
     steps = []
-    _run(7, monitor=lambda q, step: steps.append(step))
-    assert steps == [7 * 64, 14 * 64, 21 * 64, 28 * 64, 30 * 64]
+    _run(7 * 64 + 5, monitor=lambda q, step: steps.append(step))
+    assert steps == [453, 906, 1359, 1812, 30 * 64]
 
     def stop(q, step):
         raise KeyboardInterrupt
     with pytest.raises(KeyboardInterrupt):
-        _run(7, monitor=stop)
+        _run(7 * 64, monitor=stop)
+
+
+def test_chunks_end_inside_a_revolution_whatever_steps_per_rev():
+    """With 2^17 steps per revolution a chunk is half a revolution: Python regains control (and Ctrl-C
+    acts) twice per revolution, and the run is bitwise the one in a single chunk."""
+    from rotorlab.newmark_fast import CHUNK_STEPS
+    spr = 2 * CHUNK_STEPS
+    rotor = t3()
+    eom = equations_of_motion(rotor, 1000.0, 0.4)
+    q0 = rl.static_equilibrium(rotor, 0.4, 1000.0).q
+    plan = RecordPlan(n_steps=2 * spr, start=spr, decimate=4096, steps_per_rev=spr, first_rev=1, dofs=(4, 5))
+    seen = []
+    cut = newmark_fast(eom, q0, np.zeros(28), 0.0, 2 * np.pi / 1000.0 / spr, plan,
+                       monitor=lambda q, step: seen.append(step))
+    whole = newmark_fast(eom, q0, np.zeros(28), 0.0, 2 * np.pi / 1000.0 / spr, plan, chunk_steps=plan.n_steps)
+    assert seen == [CHUNK_STEPS * k for k in (1, 2, 3, 4)]
+    for name in ("q", "v", "q_record", "q_per_rev"):
+        assert np.array_equal(getattr(cut, name), getattr(whole, name))
 
 
 def test_ctrl_c_stops_a_long_run_between_chunks(monkeypatch):
