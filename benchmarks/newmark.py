@@ -125,7 +125,7 @@ def dense_newmark(q, v, a, M, C, K, f_static, uc, us, shaft, ring, n_balls, stif
 
 def setup():
     rotor = rl.paper_rotor("table3")
-    eom = rl.equations_of_motion(rotor, SPEED, H)
+    eom = rl.equations_of_motion(rotor, SPEED, H=H)
     eq = rl.static_equilibrium(rotor, H=H, speed=SPEED)
     return rotor, eom, eq.q.copy(), np.zeros(rotor.n_dof), 2 * np.pi / SPEED / SPR
 

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks
-from ._errors import ConvergenceError
+from ._errors import ConvergenceError, keyword_options
 from .loads import check_displacement, displacement_limit, driving_load  # noqa: F401 (re-exported)
 from .operating_point import resolve
 from .response import State
@@ -108,7 +108,8 @@ def _newton(residual, tangent, q, force_scale, length_scale, max_iter=100):
     return q, max_iter, norm
 
 
-def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: float = None,
+@keyword_options("model", "speed", example="static_equilibrium(rotor, 1000.0, H=0.5)")
+def static_equilibrium(rotor, speed: float = 0.0, *, H: float = 0.0, yaw_rate: float = None,
                        cage_angle: float = 0.0, maneuver_on_shaft: bool = False, maneuver=None) -> Equilibrium:
     """Static equilibrium of the rotor under gravity and the maneuver load.
 
@@ -117,10 +118,10 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
     rotor : Rotor or OperatingPoint
         Linear (table1) or nonlinear (table3) rotor, or a whole :class:`rotorlab.OperatingPoint`
         (then give only ``cage_angle``).
-    H : float
-        Maneuver load factor ``omega_y V / g`` (see :mod:`rotorlab.loads` for its sign).
     speed : float
         Spin speed, rad/s (>= 0): sets the maneuver's gyroscopic moment ``J_p Omega omega_y``.
+    H : float
+        Maneuver load factor ``omega_y V / g`` (see :mod:`rotorlab.loads` for its sign).
     yaw_rate : float, optional
         ``omega_y``, rad/s; default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`
         (:func:`rotorlab.maneuvers.load_case`).
@@ -148,7 +149,7 @@ def static_equilibrium(rotor, H: float = 0.0, speed: float = 0.0, yaw_rate: floa
     >>> eq.displacement("disc1", "x") < 0          # H > 0 pushes along -x
     True
     >>> op = rl.OperatingPoint.build(rl.paper_rotor("table3"), 1000.0, H=1.0)
-    >>> bool(np.array_equal(rl.static_equilibrium(op).q, rl.static_equilibrium(op.rotor, 1.0, 1000.0).q))
+    >>> bool(np.array_equal(rl.static_equilibrium(op).q, rl.static_equilibrium(op.rotor, 1000.0, H=1.0).q))
     True
     """
     point = resolve(rotor, speed, speed_default=0.0, H=H, yaw_rate=yaw_rate, maneuver=maneuver,

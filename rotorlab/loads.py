@@ -45,6 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._errors import keyword_options
 from . import _checks
 from .bearing import hertz_contact
 from .elements import XZ, YZ, _FLIP, _planar
@@ -79,27 +80,28 @@ def _yaw(yaw_rate, H=None):
     return 0.0 if H is not None and H == 0 else DEFAULT_YAW_RATE
 
 
-def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
-                  on_shaft: bool = False) -> np.ndarray:
+@keyword_options("model", "speed", example="maneuver_load(rotor, 1000.0, H=0.5)")
+def maneuver_load(rotor, speed: float = 0.0, *, H: float = 0.0, yaw_rate: float = None,
+                  maneuver_on_shaft: bool = False) -> np.ndarray:
     """Maneuver load vector ``F_h`` (N, N m) of a horizontal yaw with load factor ``H``.
 
     Parameters
     ----------
     rotor : Rotor
-    H : float
-        Load factor ``omega_y V / g`` (lateral acceleration in g); see the module's sign convention.
     speed : float
         Spin speed ``Omega``, rad/s (the gyroscopic moment ``J_p Omega omega_y``).
+    H : float
+        Load factor ``omega_y V / g`` (lateral acceleration in g); see the module's sign convention.
     yaw_rate : float, optional
         ``omega_y``, rad/s; default :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`.
-    on_shaft : bool
+    maneuver_on_shaft : bool
         Also load the shaft elements (consistent nodal loads). The paper does not.
 
     Examples
     --------
     >>> import rotorlab as rl
     >>> r = rl.paper_rotor("table3")
-    >>> round(float(maneuver_load(r, 0.4)[r.dofs.index("ring1", "x")]), 6)   # -m_b H g
+    >>> round(float(maneuver_load(r, H=0.4)[r.dofs.index("ring1", "x")]), 6)   # -m_b H g
     -7.84
     """
     H = _checks.finite("H", H)
@@ -113,7 +115,7 @@ def maneuver_load(rotor, H: float, speed: float = 0.0, yaw_rate: float = None,
         f[rotor.dofs.index(d.name, "theta_x")] -= d.polar_inertia * speed * w
     for r in rotor.rings:
         f[rotor.dofs.index(r.name, "x")] -= r.mass * a
-    if on_shaft:
+    if _checks.flag("maneuver_on_shaft", maneuver_on_shaft):
         f += _shaft_yaw_load(rotor, a, w, speed)
     return f
 
@@ -130,7 +132,8 @@ def _shaft_yaw_load(rotor, a, w, speed):
     return f
 
 
-def maneuver_matrices(rotor, yaw_rate: float = None, on_shaft: bool = False):
+@keyword_options("model", example="maneuver_matrices(rotor, yaw_rate=0.05)")
+def maneuver_matrices(rotor, *, yaw_rate: float = None, maneuver_on_shaft: bool = False):
     """Velocity and stiffness matrices ``(C_m, K_m)`` of the yawing base (the paper's ``C_b``, ``K_b``).
 
     ``K_m = -m omega_y^2`` on the ``x`` DOF of each disc and ring, ``(J_d - J_p)
@@ -156,7 +159,7 @@ def maneuver_matrices(rotor, yaw_rate: float = None, on_shaft: bool = False):
     for r in rotor.rings:
         i = rotor.dofs.index(r.name, "x")
         K_b[i, i] -= r.mass * w**2
-    if on_shaft:
+    if _checks.flag("maneuver_on_shaft", maneuver_on_shaft):
         K_b += _shaft_yaw_stiffness(rotor, w)
     return C_b, K_b
 
@@ -344,7 +347,8 @@ def check_displacement(eom, q, when: str = ""):
             f"the model does not hold there. The largest load is {driving_load(eom)}: reduce it.")
 
 
-def equations_of_motion(rotor, speed: float = None, H: float = 0.0, yaw_rate: float = None,
+@keyword_options("model", "speed", example="equations_of_motion(rotor, 1000.0, H=0.5)")
+def equations_of_motion(rotor, speed: float = None, *, H: float = 0.0, yaw_rate: float = None,
                         maneuver_on_shaft: bool = False, maneuver=None) -> EquationsOfMotion:
     """Assemble the matrices and loads of the rotor at spin speed ``speed`` and load factor ``H``.
 
@@ -381,7 +385,7 @@ def equations_at(point) -> EquationsOfMotion:
 
     The maneuver's load, ``C_b`` and ``K_b`` come from :func:`rotorlab.maneuver_terms`; with
     ``point.maneuver_on_shaft`` the level turn's consistent shaft terms
-    (:func:`maneuver_load`, :func:`maneuver_matrices` with ``on_shaft``) are added. With
+    (:func:`maneuver_load`, :func:`maneuver_matrices` with ``maneuver_on_shaft``) are added. With
     ``point.cage == "frozen"`` the balls stay at their angles of ``t = 0`` (cage speed 0).
 
     Examples

@@ -32,12 +32,14 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import linalg, optimize
 
+from ._errors import keyword_options
 from . import _checks
 from .equilibrium import static_equilibrium
 from .loads import equations_of_motion
 
 
-def contact_linearization(rotor, H: float = 0.0, speed: float = 0.0, n_angles: int = 8) -> np.ndarray:
+@keyword_options("model", "speed", example="contact_linearization(rotor, 1000.0, H=0.5)")
+def contact_linearization(rotor, speed: float = 0.0, *, H: float = 0.0, n_angles: int = 8) -> np.ndarray:
     """Tangent stiffness of the ball bearings about the static equilibrium, averaged over the cage angle.
 
     The contact stiffness changes as the balls pass (varying compliance); the
@@ -48,10 +50,10 @@ def contact_linearization(rotor, H: float = 0.0, speed: float = 0.0, n_angles: i
     Parameters
     ----------
     rotor : Rotor
-    H : float
-        Maneuver load factor (shifts the loaded position, and so the stiffness).
     speed : float
         Spin speed, rad/s (the maneuver's gyroscopic moment depends on it).
+    H : float
+        Maneuver load factor (shifts the loaded position, and so the stiffness).
     n_angles : int
         Cage angles averaged over (>= 1).
 
@@ -73,7 +75,7 @@ def contact_linearization(rotor, H: float = 0.0, speed: float = 0.0, n_angles: i
         return np.zeros((n, n))
     n_angles = _checks.integer("n_angles", n_angles, minimum=1)
     pitch = 2 * np.pi / min(b.n_balls for b in rotor.ball_bearings)
-    eom = equations_of_motion(rotor, speed, H)
+    eom = equations_of_motion(rotor, speed, H=H)
     K_c = np.zeros((n, n))
     for angle in np.arange(n_angles) * pitch / n_angles:
         eq = static_equilibrium(rotor, H=H, speed=speed, cage_angle=angle)

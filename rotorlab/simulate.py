@@ -15,6 +15,7 @@ Examples
 """
 from __future__ import annotations
 
+from ._errors import keyword_options
 from .operating_point import (DEFAULT_BETA, DEFAULT_CAGE, DEFAULT_GAMMA, DEFAULT_SOLVER,  # noqa: F401
                               DEFAULT_STEPS_PER_REV, MIN_STEPS_PER_REV, MIN_STEPS_PER_VC_PERIOD,
                               min_steps_per_rev, resolve)
@@ -25,7 +26,8 @@ from .response import State, TimeResponse
 from .runner import MAX_RECORD_BYTES, SOLVERS, simulate_at  # noqa: F401 (re-exported)
 from .transient import simulate_transient
 
-def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300, discard: int = 200,
+@keyword_options("model", "speed", example="simulate(rotor, 1000.0, H=0.5, revolutions=300)")
+def simulate(rotor, speed: float = None, *, H: float = 0.0, revolutions: int = 300, discard: int = 200,
              steps_per_rev: int = None, solver: str = DEFAULT_SOLVER, yaw_rate: float = None,
              initial_state: State = None, record=None, decimate: int = 1, beta: float = DEFAULT_BETA,
              gamma: float = DEFAULT_GAMMA, maneuver_on_shaft: bool = False, maneuver=None,
@@ -114,7 +116,8 @@ def simulate(rotor, speed: float = None, H: float = 0.0, revolutions: int = 300,
         if not point.maneuver.is_steady:
             return simulate_transient(point, revolutions=revolutions, discard=discard, initial_state=initial_state,
                                       record=record, decimate=decimate)
-        return simulate_at(point, revolutions, discard, initial_state, record, decimate)
+        return simulate_at(point, revolutions=revolutions, discard=discard, initial_state=initial_state, record=record,
+                           decimate=decimate)
 
     if not cache:
         return run()

@@ -15,6 +15,7 @@ from rotorlab import cache as cache_module
 from rotorlab import classify_rotor, elements, floquet, maneuvers, ode_reference
 from rotorlab._checks import angles
 from rotorlab.assembly import rayleigh_coefficients
+from rotorlab.modal import contact_linearization
 from rotorlab.newmark import oscillator_equations
 
 
@@ -55,7 +56,7 @@ BOUNDARY = {
     ],
     "operating_point / simulate": [
         ("simulate on an object that is not a model", lambda: rl.simulate(HalfModel(), 1000.0), "rotor"),
-        ("static_equilibrium on an object that is not a model", lambda: rl.static_equilibrium(HalfModel(), 0.0, 1000.0),
+        ("static_equilibrium on an object that is not a model", lambda: rl.static_equilibrium(HalfModel(), 1000.0),
          "rotor"),
         ("simulate yaw_rate as a string", lambda: rl.simulate(t3(), 1000.0, H=0.5, yaw_rate="0.05"), "yaw_rate"),
         ("simulate initial_state of the wrong type", lambda: rl.simulate(t3(), 1000.0, initial_state="rest"),
@@ -176,3 +177,31 @@ def test_store_for_resolves_every_legitimate_cache_option(tmp_path):
     assert cache_module.store_for(str(tmp_path)).root == tmp_path
     c = rl.Cache(tmp_path)
     assert cache_module.store_for(c) is c
+
+
+@pytest.mark.parametrize("call, example", [
+    (lambda: rl.simulate(t3(), 1000.0, 0.4), "simulate(rotor, 1000.0, H=0.5"),
+    (lambda: rl.static_equilibrium(t3(), 0.4, 1000.0), "static_equilibrium(rotor, 1000.0, H=0.5)"),
+    (lambda: rl.maneuver_load(t3(), 0.4, 1000.0), "maneuver_load(rotor, 1000.0, H=0.5)"),
+    (lambda: rl.equations_of_motion(t3(), 1000.0, 0.4), "equations_of_motion(rotor, 1000.0, H=0.5)"),
+    (lambda: rl.maneuver_matrices(t3(), 0.05), "maneuver_matrices(rotor, yaw_rate=0.05)"),
+    (lambda: contact_linearization(t3(), 0.4, 1000.0), "contact_linearization(rotor, 1000.0, H=0.5)"),
+])
+def test_an_old_positional_call_is_told_how_to_call_now(call, example):
+    """The options after the model and the speed are keyword-only, in one order everywhere."""
+    with pytest.raises(TypeError, match="by position and every option by keyword") as info:
+        call()
+    assert example in str(info.value)
+
+
+def test_the_new_order_is_the_same_everywhere():
+    """simulate, static_equilibrium, maneuver_load, equations_of_motion and contact_linearization:
+    (model, speed, *, H=...) -- the same equilibrium whichever way it is reached."""
+    rotor = t3()
+    a = rl.static_equilibrium(rotor, 1000.0, H=0.4)
+    b = rl.static_equilibrium(rl.OperatingPoint.build(rotor, 1000.0, H=0.4))
+    assert np.array_equal(a.q, b.q)
+    f = rl.maneuver_load(rotor, 1000.0, H=0.4)              # f_static = gravity + the maneuver load
+    turn, straight = rl.equations_of_motion(rotor, 1000.0, H=0.4), rl.equations_of_motion(rotor, 1000.0)
+    assert np.allclose(turn.f_static - straight.f_static, f, rtol=1e-12, atol=1e-12)
+    assert np.abs(f).max() > 1.0

@@ -40,7 +40,7 @@ def _centre(ex):
 
 
 def _static(speed, H, **overrides):
-    eq = rl.static_equilibrium(rl.paper_rotor("table3", **overrides), H, speed)
+    eq = rl.static_equilibrium(rl.paper_rotor("table3", **overrides), speed, H=H)
     return eq.displacement("disc1", "x"), eq.displacement("disc1", "y")
 
 

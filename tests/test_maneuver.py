@@ -19,8 +19,8 @@ def test_disc_and_ring_terms_equal_the_sympy_derivation():
     rotor = rl.paper_rotor("table3")
     H = 0.7
     V = rl.flight_speed(H, YAW, rotor.gravity)
-    F_h = maneuver_load(rotor, H, SPEED, YAW)
-    C_b, K_b = maneuver_matrices(rotor, YAW)
+    F_h = maneuver_load(rotor, SPEED, H=H, yaw_rate=YAW)
+    C_b, K_b = maneuver_matrices(rotor, yaw_rate=YAW)
     F_sym, C_sym, K_sym = md.disc_terms()
     for d in rotor.discs:
         idx = rotor.dofs.indices(d.name)
@@ -45,9 +45,9 @@ def test_shaft_terms_equal_the_galerkin_sympy_derivation():
     rotor = rl.paper_rotor("table3")
     H = 1.3
     V = rl.flight_speed(H, YAW, rotor.gravity)
-    extra_F = maneuver_load(rotor, H, SPEED, YAW, on_shaft=True) - maneuver_load(rotor, H, SPEED, YAW)
-    C1, K1 = maneuver_matrices(rotor, YAW, on_shaft=True)
-    C0, K0 = maneuver_matrices(rotor, YAW)
+    extra_F = maneuver_load(rotor, SPEED, H=H, yaw_rate=YAW, maneuver_on_shaft=True) - maneuver_load(rotor, SPEED, H=H, yaw_rate=YAW)
+    C1, K1 = maneuver_matrices(rotor, yaw_rate=YAW, maneuver_on_shaft=True)
+    C0, K0 = maneuver_matrices(rotor, yaw_rate=YAW)
     F_e, C_e, K_e = md.shaft_element_terms()
     F_expect = np.zeros(rotor.n_dof)
     K_expect = np.zeros((rotor.n_dof, rotor.n_dof))
@@ -69,12 +69,12 @@ def test_shaft_terms_equal_the_galerkin_sympy_derivation():
 def test_gyroscopic_moment_is_jp_omega_omega_y():
     rotor = rl.paper_rotor("table3")
     for speed, yaw in ((500.0, 0.05), (2000.0, -0.12), (1000.0, 0.3)):
-        F_h = maneuver_load(rotor, 0.0, speed, yaw)
+        F_h = maneuver_load(rotor, speed, H=0.0, yaw_rate=yaw)
         for d in rotor.discs:
             assert F_h[rotor.dofs.index(d.name, "theta_x")] == pytest.approx(-d.polar_inertia * speed * yaw,
                                                                                rel=1e-14)
             assert F_h[rotor.dofs.index(d.name, "theta_y")] == 0.0
-    moment = maneuver_load(rotor, 0.0, 1000.0, 0.05)[rotor.dofs.index("disc2", "theta_x")]
+    moment = maneuver_load(rotor, 1000.0, H=0.0, yaw_rate=0.05)[rotor.dofs.index("disc2", "theta_x")]
     assert moment == pytest.approx(-20.0)          # 0.4 kg m^2 x 1000 rad/s x 0.05 rad/s
 
 
@@ -91,7 +91,7 @@ def test_lateral_load_is_m_h_g_along_minus_x():
     rotor = rl.paper_rotor("table3")
     for H in (0.4, 1.0, -0.5):
         for yaw in (0.05, -0.2):
-            F_h = maneuver_load(rotor, H, 0.0, yaw)
+            F_h = maneuver_load(rotor, 0.0, H=H, yaw_rate=yaw)
             for part in rotor.discs + rotor.rings:
                 assert F_h[rotor.dofs.index(part.name, "x")] == pytest.approx(-part.mass * H * rotor.gravity)
                 assert F_h[rotor.dofs.index(part.name, "y")] == 0.0
@@ -219,6 +219,6 @@ def test_equilibrium_state_and_bad_input():
     with pytest.raises(ValueError, match="cage_angle"):
         rl.static_equilibrium(rotor, cage_angle=float("inf"))
     with pytest.raises(ValueError, match="yaw_rate"):
-        maneuver_load(rotor, 0.5, 0.0, float("nan"))
+        maneuver_load(rotor, 0.0, H=0.5, yaw_rate=float("nan"))
     assert rl.flight_speed(0.5, 0.05, 9.8) == pytest.approx(98.0)
     assert rl.flight_speed(0.0, 0.0, 9.8) == 0.0

@@ -145,8 +145,8 @@ def test_level_turn_terms_equal_the_loads_module(H, yaw):
     rotor = rl.paper_rotor("table3")
     terms = rl.maneuver_terms(rotor, rl.level_turn(H, yaw_rate=yaw, gravity=rotor.gravity), 1000.0)
     w = yaw if H != 0 else 0.0
-    C_b, K_b = maneuver_matrices(rotor, w)
-    assert np.allclose(terms.force, maneuver_load(rotor, H, 1000.0, w), rtol=1e-13, atol=1e-12)
+    C_b, K_b = maneuver_matrices(rotor, yaw_rate=w)
+    assert np.allclose(terms.force, maneuver_load(rotor, 1000.0, H=H, yaw_rate=w), rtol=1e-13, atol=1e-12)
     assert np.allclose(terms.stiffness, K_b, rtol=1e-13, atol=1e-15)
     assert np.array_equal(terms.damping, C_b)
 

@@ -21,7 +21,7 @@ REVS, SAMPLES = 1, 64
 
 
 def _on_attractor(speed, H):
-    r = rl.simulate(ROTOR, speed, H, revolutions=300, discard=200, steps_per_rev=256, record=["disc1"])
+    r = rl.simulate(ROTOR, speed, H=H, revolutions=300, discard=200, steps_per_rev=256, record=["disc1"])
     return r
 
 
@@ -33,11 +33,11 @@ def _radius(xy):
 def test_newmark_agrees_with_radau(speed, H):
     warm = _on_attractor(speed, H)
     assert classify_response(warm, "disc1").label == "vc-quasi-periodic"   # regular: the VC torus
-    eom = rl.equations_of_motion(ROTOR, speed, H)
+    eom = rl.equations_of_motion(ROTOR, speed, H=H)
     t, q, v, sol = integrate_revolutions(eom, warm.final_state, REVS, SAMPLES, "Radau", rtol=1e-7)
     dofs = [ROTOR.dofs.index("disc1", d) for d in ("x", "y")]
     ivp_xy = q[:, dofs]
-    nm = rl.simulate(ROTOR, speed, H, revolutions=REVS, discard=0, steps_per_rev=1024, decimate=1024 // SAMPLES,
+    nm = rl.simulate(ROTOR, speed, H=H, revolutions=REVS, discard=0, steps_per_rev=1024, decimate=1024 // SAMPLES,
                      initial_state=warm.final_state, record=["disc1"])
     nm_xy = np.stack([nm.displacement("disc1", d) for d in ("x", "y")], axis=1)
     assert nm_xy.shape[0] == ivp_xy.shape[0] - 1                    # Newmark's record stops one step short
@@ -54,12 +54,12 @@ def test_newmark_agrees_with_radau(speed, H):
 def test_newmark_converges_at_second_order_to_radau():
     speed, H = POINTS[0]
     warm = _on_attractor(speed, H)
-    eom = rl.equations_of_motion(ROTOR, speed, H)
+    eom = rl.equations_of_motion(ROTOR, speed, H=H)
     _, q, _, _ = integrate_revolutions(eom, warm.final_state, 1, 1, "Radau", rtol=1e-7)
     ref = q[-1]
     errs = []
     for spr in (256, 512, 1024):
-        nm = rl.simulate(ROTOR, speed, H, revolutions=1, discard=0, steps_per_rev=spr,
+        nm = rl.simulate(ROTOR, speed, H=H, revolutions=1, discard=0, steps_per_rev=spr,
                          initial_state=warm.final_state, record=["disc1"])
         errs.append(np.linalg.norm(nm.final_state.q - ref) / np.linalg.norm(ref))
     order = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
@@ -68,7 +68,7 @@ def test_newmark_converges_at_second_order_to_radau():
 
 def test_rhs_is_the_newmark_residual():
     """The ODE's acceleration is the one Newmark's equilibrium solves for: M a + C v + K q = f + f_c."""
-    eom = rl.equations_of_motion(ROTOR, 800.0, 1.0)
+    eom = rl.equations_of_motion(ROTOR, 800.0, H=1.0)
     rhs, jac = first_order_system(eom)
     rng = np.random.default_rng(1)
     n = ROTOR.n_dof

@@ -176,18 +176,18 @@ def test_H_is_validated_once_per_call(monkeypatch):
     rl.simulate(ROTOR, 1000.0, H=0.4, revolutions=2, discard=0)
     assert seen.count("H") == 1
     seen.clear()
-    rl.static_equilibrium(ROTOR, 0.4, 1000.0)
+    rl.static_equilibrium(ROTOR, 1000.0, H=0.4)
     assert seen.count("H") == 1
 
 
 def test_old_calls_and_the_point_give_bitwise_the_same_results():
     point = rl.OperatingPoint.build(ROTOR, 1000.0, H=1.0)
     assert point == rl.OperatingPoint(ROTOR, 1000.0, rl.level_turn(1.0, rl.DEFAULT_YAW_RATE, gravity=9.8))
-    old = rl.static_equilibrium(ROTOR, 1.0, 1000.0)            # the old argument order (rotor, H, speed)
+    old = rl.static_equilibrium(ROTOR, 1000.0, H=1.0)            # the old argument order (rotor, H, speed)
     for eq in (rl.static_equilibrium(point), rl.static_equilibrium(ROTOR, H=1.0, speed=1000.0),
                rl.static_equilibrium(point, cage_angle=0.0)):
         assert np.array_equal(eq.q, old.q) and eq.operating_point == point
-    a = rl.simulate(ROTOR, 1000.0, 1.0, revolutions=3, discard=1)
+    a = rl.simulate(ROTOR, 1000.0, H=1.0, revolutions=3, discard=1)
     b = rl.simulate(point, revolutions=3, discard=1)
     c = rl.simulate(ROTOR, 1000.0, maneuver=point.maneuver, revolutions=3, discard=1)
     assert np.array_equal(a.q_record, b.q_record) and np.array_equal(a.q_record, c.q_record)
@@ -205,9 +205,9 @@ def test_old_calls_and_the_point_give_bitwise_the_same_results():
 @pytest.mark.parametrize("on_shaft", [False, True])
 @pytest.mark.parametrize("H, yaw", [(0.0, None), (0.0, 0.05), (1.0, None), (-2.0, -0.1)])
 def test_the_general_terms_of_a_level_turn_equal_the_closed_forms_bitwise(H, yaw, on_shaft):
-    eom = rl.equations_of_motion(ROTOR, 1000.0, H, yaw, on_shaft)
-    C_b, K_b = rl.maneuver_matrices(ROTOR, 0.0 if H == 0 and yaw is None else yaw, on_shaft)
-    F_h = rl.maneuver_load(ROTOR, H, 1000.0, 0.0 if H == 0 and yaw is None else yaw, on_shaft)
+    eom = rl.equations_of_motion(ROTOR, 1000.0, H=H, yaw_rate=yaw, maneuver_on_shaft=on_shaft)
+    C_b, K_b = rl.maneuver_matrices(ROTOR, yaw_rate=0.0 if H == 0 and yaw is None else yaw, maneuver_on_shaft=on_shaft)
+    F_h = rl.maneuver_load(ROTOR, 1000.0, H=H, yaw_rate=0.0 if H == 0 and yaw is None else yaw, maneuver_on_shaft=on_shaft)
     assert np.array_equal(eom.f_static, ROTOR.gravity_vector() + F_h)
     assert np.array_equal(eom.K, ROTOR.K + K_b)
     assert np.array_equal(eom.C, ROTOR.damping_matrix(1000.0) + C_b)

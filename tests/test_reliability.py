@@ -269,8 +269,8 @@ def test_classify_motion_on_1e5_samples_in_linear_memory(kind, capsys):
 # ----------------------------------------------------------------- chunks, interrupts, processes
 def _run(chunk, n_revs=30, monitor=None):
     rotor = t3()
-    eom = equations_of_motion(rotor, 1000.0, 0.4)
-    q0 = rl.static_equilibrium(rotor, 0.4, 1000.0).q
+    eom = equations_of_motion(rotor, 1000.0, H=0.4)
+    q0 = rl.static_equilibrium(rotor, 1000.0, H=0.4).q
     plan = RecordPlan(n_steps=n_revs * 64, start=5 * 64 + 3, decimate=3, steps_per_rev=64, first_rev=5,
                       dofs=tuple(range(28)))
     return newmark_fast(eom, q0, np.zeros(28), 0.0, 2 * np.pi / 1000.0 / 64, plan, chunk_steps=chunk,
@@ -302,8 +302,8 @@ def test_chunks_end_inside_a_revolution_whatever_steps_per_rev():
     from rotorlab.newmark_fast import CHUNK_STEPS
     spr = 2 * CHUNK_STEPS
     rotor = t3()
-    eom = equations_of_motion(rotor, 1000.0, 0.4)
-    q0 = rl.static_equilibrium(rotor, 0.4, 1000.0).q
+    eom = equations_of_motion(rotor, 1000.0, H=0.4)
+    q0 = rl.static_equilibrium(rotor, 1000.0, H=0.4).q
     plan = RecordPlan(n_steps=2 * spr, start=spr, decimate=4096, steps_per_rev=spr, first_rev=1, dofs=(4, 5))
     seen = []
     cut = newmark_fast(eom, q0, np.zeros(28), 0.0, 2 * np.pi / 1000.0 / spr, plan,
