@@ -112,25 +112,66 @@ def canonical(obj):
     raise ValueError(f"cannot build a cache key from an object of type {type(obj).__name__}")
 
 
-#: Top-level modules that only read finished results, left out of :func:`code_fingerprint`.
-READS_FINISHED_RESULTS = frozenset({"paper.py"})
+#: The models and the computations whose results the cache keeps (the rotor and its parts, the
+#: Jeffcott rotor and the oracles; sweeps, runs, orbits, exponents, ODE checks): the fingerprint
+#: covers them and every module of rotorlab they import, directly or not.
+COMPUTING_ROOTS = ("elements", "bearing", "assembly", "presets", "maneuvers", "loads", "jeffcott", "oracles",
+                   "equilibrium", "runner", "transient", "simulate", "modal", "floquet", "ode_reference", "chaos",
+                   "classify_rotor", "sweeps")
+
+
+def _imports(path: Path) -> set:
+    """The top-level rotorlab modules that ``path`` imports (``from .x import``, ``from . import x``)."""
+    import ast
+
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.level == 1:
+            if node.module:
+                found.add(node.module.split(".")[0])
+            else:
+                found.update(alias.name for alias in node.names)
+    return found
+
+
+def computing_modules(directory: Path = None) -> list:
+    """The file names that :func:`code_fingerprint` covers: the import closure of :data:`COMPUTING_ROOTS`.
+
+    A module no computation imports (the paper's claims, the exercises' checker, a chapter's
+    teaching model, the identification's bookkeeping) never changes what a cached sweep holds,
+    so adding or editing one keeps the cache; an edit anywhere in the closure clears it.
+
+    Examples
+    --------
+    >>> names = computing_modules()
+    >>> "newmark_fast.py" in names and "bearing.py" in names, "paper.py" in names
+    (True, False)
+    """
+    directory = Path(__file__).parent if directory is None else Path(directory)
+    todo, seen = list(COMPUTING_ROOTS), set()
+    while todo:
+        name = todo.pop()
+        path = directory / f"{name}.py"
+        if name in seen or not path.is_file():
+            continue
+        seen.add(name)
+        todo.extend(_imports(path) - seen)
+    return sorted(f"{name}.py" for name in seen)
 
 
 @functools.lru_cache(maxsize=1)
 def code_fingerprint() -> str:
-    """SHA-256 of rotorlab's computing modules.
+    """SHA-256 of rotorlab's computing modules (:func:`computing_modules`).
 
-    The fingerprint covers the package's top-level modules, which compute. It leaves out the
-    :mod:`rotorlab.figures` sub-package (figures, tables, widgets) and :mod:`rotorlab.paper`
-    (the paper's claims and the rule comparing finished sweeps with them): neither changes what
-    a sweep computes.
+    It leaves out the :mod:`rotorlab.figures` sub-package (figures, tables, widgets) and every
+    top-level module that no computation imports, such as :mod:`rotorlab.paper` (the paper's
+    claims and the rule comparing finished sweeps with them): none changes what a sweep computes.
     """
+    directory = Path(__file__).parent
     h = hashlib.sha256()
-    for path in sorted(Path(__file__).parent.glob("*.py")):
-        if path.name in READS_FINISHED_RESULTS:
-            continue
-        h.update(path.name.encode())
-        h.update(path.read_bytes())
+    for name in computing_modules(directory):
+        h.update(name.encode())
+        h.update((directory / name).read_bytes())
     return h.hexdigest()
 
 

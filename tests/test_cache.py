@@ -152,11 +152,22 @@ def test_fingerprint_ignores_the_modules_that_only_read_sweeps(tmp_path, monkeyp
     monkeypatch.setattr(cache_module, "__file__", str(tmp_path / "cache.py"))
     try:
         before = fingerprint()
-        for name in ("paper.py", "figures/booktables.py", "figures/plotting.py", "figures/explorers_web.py"):
+        for name in ("paper.py", "exercises.py", "figures/booktables.py", "figures/plotting.py",
+                     "figures/explorers_web.py"):
             (tmp_path / name).write_text((tmp_path / name).read_text() + "\n# an edit\n")
+        (tmp_path / "a_new_chapter_model.py").write_text("from . import _checks\n")   # imported by no computation
         assert fingerprint() == before
-        (tmp_path / "sweeps.py").write_text((tmp_path / "sweeps.py").read_text() + "\n# an edit\n")
-        assert fingerprint() != before
+        for name in ("bearing.py", "assembly.py", "sweeps.py"):   # the model and the sweeps
+            edited = (tmp_path / name).read_text()
+            (tmp_path / name).write_text(edited + "\n# an edit\n")
+            assert fingerprint() != before
+            (tmp_path / name).write_text(edited)
+            assert fingerprint() == before
+        (tmp_path / "bearing.py").write_text((tmp_path / "bearing.py").read_text() + "\nfrom . import extra\n")
+        (tmp_path / "extra.py").write_text("x = 1\n")   # now in the closure: its edits count
+        with_extra = fingerprint()
+        (tmp_path / "extra.py").write_text("x = 2\n")
+        assert fingerprint() != with_extra
     finally:
         monkeypatch.undo()
         cache_module.code_fingerprint.cache_clear()
