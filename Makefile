@@ -14,7 +14,7 @@ export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache/$(KERNEL_SOURCES)
 export ROTORLAB_CACHE_DIR ?= $(CURDIR)/.rotorlab_cache
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: all setup test book verify verify-data lab bench clean browser-test
+.PHONY: all setup test book verify verify-data lab bench clean browser-test book-student student-config
 
 all: test book
 
@@ -34,6 +34,20 @@ test: $(STAMP)
 ## make book: build the HTML book into _build/html, failing on any warning
 book: $(STAMP)
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
+
+## make book-student: the student edition, the book without the solutions (sphinx-exercise's
+## hide_solutions), into _build/student (its HTML in _build/student/_build/html). Its config,
+## _build/_config_student.yml, is _config.yml plus hide_solutions and the main build's jupyter-cache;
+## STUDENT_EXECUTE=cache reuses the outputs of a cached build (`make book-student STUDENT_EXECUTE=cache`).
+STUDENT_CONFIG ?= _build/_config_student.yml
+STUDENT_EXECUTE ?=
+
+student-config:
+	mkdir -p $(dir $(STUDENT_CONFIG))
+	$(PY) -c 'import sys, yaml; c = yaml.safe_load(open("_config.yml")); c["sphinx"]["config"]["hide_solutions"] = True; c["execute"]["cache"] = sys.argv[2]; c["execute"].update({"execute_notebooks": sys.argv[1]} if sys.argv[1] else {}); yaml.safe_dump(c, open(sys.argv[3], "w"), sort_keys=False, allow_unicode=True)' "$(STUDENT_EXECUTE)" "$(CURDIR)/_build/.jupyter_cache" $(STUDENT_CONFIG)
+
+book-student: $(STAMP) student-config
+	$(VENV)/bin/jupyter-book build . --config $(STUDENT_CONFIG) --path-output _build/student -W -n --keep-going
 
 ## make verify: rotorlab against ROSS 2.3.0, in its own pinned environment (.venv-verify)
 VVENV := .venv-verify

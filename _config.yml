@@ -29,10 +29,21 @@ html:
   home_page_in_navbar: true
 
 # Download buttons (.ipynb source and PDF print) are on by default in sphinx-book-theme.
-# Live launch buttons need a public repository and a BinderHub; until then, run the
-# notebooks locally with `make lab`.
+# Launch buttons (sphinx-book-theme 1.3) appear on the notebook pages when a launch service URL
+# below is set AND repository.url names a GitHub/GitLab repository; with a service URL but an empty
+# repository.url the theme fails, and without a repository key at all jupyter-book falls back to
+# its own repository (executablebooks/jupyter-book). So both stay empty until the book is public:
+# then set repository.url (e.g. https://github.com/OWNER/rotorlab) and binderhub_url
+# (https://mybinder.org, which builds binder/) or jupyterhub_url (a hub with nbgitpuller).
+# Until then, run the notebooks locally with `make lab`.
+repository:
+  url: ""                 # https://github.com/OWNER/rotorlab once public
+  path_to_book: ""        # the chapters' paths (book/...) are relative to the repository root
+  branch: main
 launch_buttons:
   notebook_interface: jupyterlab
+  binderhub_url: ""       # https://mybinder.org once repository.url is set
+  jupyterhub_url: ""      # e.g. https://hub.example.edu (needs nbgitpuller on the hub)
 
 sphinx:
   extra_extensions:

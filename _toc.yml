@@ -5,6 +5,7 @@ parts:
   - caption: Getting started
     numbered: true
     chapters:
+      - file: book/how_to_use
       - file: book/jeffcott
   - caption: Model
     numbered: true
