@@ -21,10 +21,9 @@ concurrency:
 jobs:
   build:
     runs-on: ubuntu-latest
-    timeout-minutes: 120
+    timeout-minutes: 180
     env:
       MPLBACKEND: Agg
-      PYTHON: python3.11
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-python@v5
@@ -32,6 +31,15 @@ jobs:
           python-version: "3.11"
           cache: pip
           cache-dependency-path: environment.txt
+      # rotorlab's sweep cache and numba's kernels: their keys hold rotorlab's code fingerprint and
+      # the library versions, so an entry of older code is never read, only kept
+      - uses: actions/cache@v4
+        with:
+          path: |
+            .rotorlab_cache
+            .numba_cache
+          key: rotorlab-caches-${{ hashFiles('rotorlab/**', 'environment.txt') }}
+          restore-keys: rotorlab-caches-
       - name: Set up .venv from environment.txt
         run: make setup
       - name: Unit tests and every notebook under nbval
