@@ -17,7 +17,10 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-JUPYTER_BOOK = Path(sys.executable).with_name("jupyter-book")
+# jupyter-book 1.x's own dependencies, on every build: sphinx-jupyterbook-latex calls docutils'
+# traverse(), and its command line subclasses click's BaseCommand
+pytestmark = [pytest.mark.filterwarnings("ignore:nodes.Node.traverse:PendingDeprecationWarning"),
+              pytest.mark.filterwarnings("ignore:'BaseCommand' is deprecated:DeprecationWarning")]
 SOLUTION_TEXT = "The worked answer is forty-two"
 EXERCISE_TEXT = "Compute the answer to everything"
 
@@ -75,11 +78,20 @@ def _tiny_book(tmp_path: Path, *, hide_solutions: bool = False, repository_url: 
     return tmp_path
 
 
-def _build(path: Path, *extra: str) -> str:
-    """Build the tiny book warning-free (-W -n) and return its page's HTML."""
-    done = subprocess.run([str(JUPYTER_BOOK), "build", str(path), "-W", "-n", "--keep-going", "-q", *extra],
-                          capture_output=True, text=True, cwd=path)
-    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+def _run_build(path: Path) -> tuple[int, str]:
+    """Build the tiny book in this process (after the first build, a build takes a second or two),
+    warnings as errors (-W -n, as `make book`); return the exit code and the log."""
+    from click.testing import CliRunner
+    from jupyter_book.cli.main import build
+
+    result = CliRunner().invoke(build, [str(path), "-W", "-n", "--keep-going", "-q"])
+    return result.exit_code, result.output + (repr(result.exception) if result.exception else "")
+
+
+def _build(path: Path) -> str:
+    """Build the tiny book warning-free and return its page's HTML."""
+    code, log = _run_build(path)
+    assert code == 0, log[-3000:]
     return (path / "_build" / "html" / "page.html").read_text()
 
 
@@ -91,6 +103,16 @@ def _launch_links(html: str) -> list[str]:
 def default_page(tmp_path_factory):
     """The tiny book built with the book's own settings: solutions shown, today's launch settings."""
     return _build(_tiny_book(tmp_path_factory.mktemp("default")))
+
+
+def test_a_warning_fails_the_tiny_build(tmp_path):
+    """The harness is strict like `make book`: a page with a dangling reference does not build."""
+    book = _tiny_book(tmp_path)
+    notebook = json.loads((book / "page.ipynb").read_text())
+    notebook["cells"][0]["source"] += "\n\nSee {ref}`no-such-label`."
+    (book / "page.ipynb").write_text(json.dumps(notebook))
+    code, log = _run_build(book)
+    assert code != 0 and "no-such-label" in log
 
 
 # --- the student edition ----------------------------------------------------------------------------
@@ -113,7 +135,7 @@ def test_make_book_student_writes_the_book_config_with_hide_solutions(tmp_path):
     """The Makefile's student config is the book's config plus hide_solutions, nothing else changed."""
     out = tmp_path / "_config_student.yml"
     done = subprocess.run(["make", "-s", "-C", str(ROOT), "student-config", f"STUDENT_CONFIG={out}",
-                           f"PY={sys.executable}", f"STAMP={ROOT / 'Makefile'}"],
+                           f"PY={sys.executable}"],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     student = yaml.safe_load(out.read_text())
