@@ -42,9 +42,26 @@ book: $(STAMP)
 STUDENT_CONFIG ?= _build/_config_student.yml
 STUDENT_EXECUTE ?=
 
+# _config.yml plus hide_solutions and the jupyter-cache path; the local extensions' paths are
+# rewritten relative to the new file, since jupyter-book reads them relative to its config file.
+define STUDENT_CONFIG_PY
+import os, sys, yaml
+execute, cache, out = sys.argv[1:]
+config = yaml.safe_load(open("_config.yml"))
+config["sphinx"]["config"]["hide_solutions"] = True
+config["execute"]["cache"] = cache
+if execute:
+    config["execute"]["execute_notebooks"] = execute
+here = os.path.dirname(os.path.abspath(out))
+for name, path in config["sphinx"].get("local_extensions", {}).items():
+    config["sphinx"]["local_extensions"][name] = os.path.relpath(os.path.abspath(path), here)
+yaml.safe_dump(config, open(out, "w"), sort_keys=False, allow_unicode=True)
+endef
+export STUDENT_CONFIG_PY
+
 student-config:
 	mkdir -p $(dir $(STUDENT_CONFIG))
-	$(PY) -c 'import sys, yaml; c = yaml.safe_load(open("_config.yml")); c["sphinx"]["config"]["hide_solutions"] = True; c["execute"]["cache"] = sys.argv[2]; c["execute"].update({"execute_notebooks": sys.argv[1]} if sys.argv[1] else {}); yaml.safe_dump(c, open(sys.argv[3], "w"), sort_keys=False, allow_unicode=True)' "$(STUDENT_EXECUTE)" "$(CURDIR)/_build/.jupyter_cache" $(STUDENT_CONFIG)
+	$(PY) -c "$$STUDENT_CONFIG_PY" "$(STUDENT_EXECUTE)" "$(CURDIR)/_build/.jupyter_cache" $(STUDENT_CONFIG)
 
 book-student: $(STAMP) student-config
 	$(VENV)/bin/jupyter-book build . --config $(STUDENT_CONFIG) --path-output _build/student -W -n --keep-going

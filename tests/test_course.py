@@ -142,6 +142,10 @@ def test_make_book_student_writes_the_book_config_with_hide_solutions(tmp_path):
     book = _book_config()
     assert student["sphinx"]["config"].pop("hide_solutions") is True
     assert student["execute"].pop("cache") == str(ROOT / "_build" / ".jupyter_cache")
+    # jupyter-book resolves the local extensions' paths from the config file's folder
+    for name, path in student["sphinx"].pop("local_extensions").items():
+        assert (out.parent / path).resolve() == (ROOT / book["sphinx"]["local_extensions"][name]).resolve()
+    book["sphinx"].pop("local_extensions")
     assert student == book
 
 
