@@ -14,7 +14,7 @@ export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache/$(KERNEL_SOURCES)
 export ROTORLAB_CACHE_DIR ?= $(CURDIR)/.rotorlab_cache
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: all setup test book verify verify-data lab bench clean browser-test
+.PHONY: all setup test book verify verify-data lab bench clean browser-test identify
 
 all: test book
 
@@ -70,6 +70,11 @@ browser-test: $(STAMP)
 ## make bench: the solver benchmark (see benchmarks/newmark.py)
 bench: $(STAMP)
 	$(PY) benchmarks/newmark.py
+
+## make identify: fit the settings the paper did not state on its own claims; writes
+## book/data/identification.json (commit it), which book/identification.ipynb reads (one core, cached)
+identify: $(STAMP)
+	$(PY) scripts/identify.py
 
 clean:
 	rm -rf _build .numba_cache .rotorlab_cache $(VVENV)

@@ -27,6 +27,7 @@ parts:
       - file: book/study1_global
       - file: book/study2_load_factor
       - file: book/study3_bearing_parameters
+      - file: book/identification
   - caption: Appendix
     chapters:
       - file: book/performance
