@@ -27,7 +27,7 @@ the :class:`rotorlab.Bifurcation` in :func:`rotorlab.paper.compare`, so that the
 the stored sweeps with the claims of the day, without running anything.
 
 The sweeps run through :func:`rotorlab.bifurcation` with Study 1's and Study 2's settings, in the
-cache; their cold cost is :attr:`rotorlab.Bifurcation.compute_seconds`, stored per value.
+cache; their cold cost is the sweeps' ``compute_seconds`` (:class:`rotorlab.Bifurcation`), stored per value.
 
 Examples
 --------
