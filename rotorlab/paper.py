@@ -121,6 +121,16 @@ FEWEST_INSIDE = 3
 DISCRETE = ("n_balls",)
 #: The share of a verdict that has no share of its own (point, absent and trend claims).
 CREDIT = {"agrees": 1.0, "partly": 0.5, "disagrees": 0.0}
+#: The paper's first critical speed (rad/s, Fig. 7's text), for its statements in multiples of it.
+FIRST_CRITICAL = 625.0
+#: Fig. 10's "mainly low-frequency": the share of a speed's power at orders up to 1.
+LOW_POWER = 0.5
+#: Fig. 13's "approximately elliptical": the share of the x and of the y power in the line at f_r.
+ELLIPSE_POWER = 0.9
+#: Fig. 19's "approximately circular": the least ratio of the orbit's minor to its major axis.
+ROUND_RATIO = 0.8
+#: The figures whose claims chose the book's calibrated clearance (5 µm): judged in-sample there.
+CALIBRATED_ON = frozenset({"Fig. 7"})
 #: The parameters the paper sweeps (and ``"H"``).
 PARAMETERS = ("speed", "contact_stiffness", "clearance", "n_balls", "H")
 
@@ -156,7 +166,11 @@ class Claim:
     also : tuple of str
         Kinds that a mixed claim allows besides ``kinds`` ("accompanied by multiple periods").
     note : str
-        How a slip of the paper was read.
+        How a slip of the paper was read, or how an ambiguous statement was made testable
+        (shown beside the paper's words in the audit).
+    inference : bool
+        True when the claim is the book's inference from the paper, not a sentence of it
+        (F8-gap: "not single-periodic between its two single-periodic ranges").
     """
 
     key: str
@@ -174,6 +188,7 @@ class Claim:
     high_closed: bool = True
     also: tuple = ()
     note: str = ""
+    inference: bool = False
 
     def __post_init__(self):
         _checks.choice("how", self.how, HOWS)
@@ -198,8 +213,8 @@ def _region(key, source, H, parameter, low, high, kind, words, printed, **kw):
                  kw.pop("how", "region"), words, tuple(printed), **kw)
 
 
-def _trend(key, source, H, parameter, words, printed=()):
-    return Claim(key, source, H, parameter, None, None, (), "trend", words, tuple(printed))
+def _trend(key, source, H, parameter, words, printed=(), note=""):
+    return Claim(key, source, H, parameter, None, None, (), "trend", words, tuple(printed), note=note)
 
 
 def _table4():
@@ -230,19 +245,27 @@ def _table4():
     return out
 
 
+#: The paper's names of the kinds in its Tables 5-7.
+TABLE_NAMES = {"period-1": "single periodic", "period-2": "double periodic", "quasi-periodic": "quasi periodic"}
+#: The units the audit shows a swept parameter in: (factor from SI, unit), as the paper's tables use them.
+UNITS = {"speed": (1.0, "rad/s"), "contact_stiffness": (1e-9, "10⁹ N/m^1.5"), "clearance": (1e6, "µm"),
+         "n_balls": (1.0, "balls"), "H": (1.0, "")}
+
+
 def _periodic_table(number, parameter, H0, H1, table, unit, printed):
     """Rows of one of Tables 5-7: {H: {kind: [(low, high), ...] or []}}."""
     out = []
+    name = UNITS[parameter][1]
     for H, kinds in table.items():
         for kind, spans in kinds.items():
             tag = {"period-1": "p1", "period-2": "p2", "quasi-periodic": "qp"}[kind]
             if not spans:
                 out.append(_region(f"T{number}-H{H:g}-{tag}-none", f"Table {number}", H, parameter, None, None, kind,
-                                   f"no {kind} region", ("None",), how="absent"))
+                                   f"no {TABLE_NAMES[kind]} region", ("None",), how="absent"))
             for i, (lo, hi) in enumerate(spans):
+                span = f"{lo * unit:g}" + (f"-{hi * unit:g}" if hi != lo else "")
                 out.append(_region(f"T{number}-H{H:g}-{tag}-{i + 1}", f"Table {number}", H, parameter, lo, hi, kind,
-                                   f"{kind} at {lo * unit:g}" + (f"-{hi * unit:g}" if hi != lo else ""),
-                                   printed[H, kind, i]))
+                                   f"{TABLE_NAMES[kind]} region {span} {name}", printed[H, kind, i]))
     return out
 
 
@@ -276,7 +299,8 @@ def _claims():
                 ("500", "675")),
         _region("F8-gap", "Fig. 8", 0.4, s, 675, 825, "period-1",
                 "not single-periodic between its two single-periodic ranges (675-825 rad/s)", ("675", "825"),
-                how="absent", low_closed=False, high_closed=False),
+                how="absent", low_closed=False, high_closed=False, inference=True,
+                note="the book's inference from the two single-periodic ranges; the paper does not say it"),
         _region("F8-p1-high", "Fig. 8", 0.4, s, 825, 1025, "period-1", "single-periodic at 825-1025 rad/s",
                 ("825", "1025")),
         _region("F8-qp-onset", "Fig. 8", 0.4, s, 1300, 1450, "quasi-periodic",
@@ -291,21 +315,41 @@ def _claims():
                 ("2000",)),
         _region("F8-qp-above", "Fig. 8", 0.4, s, 2250, None, "quasi-periodic", "quasi-periodic above 2250 rad/s",
                 ("\\omega > 2250",), low_closed=False),
+        _trend("F8-stable-high", "Figs. 7-8", 0.4, s, "with the maneuver the rotor is relatively stable at high "
+               "speed, with a small amplitude (Fig. 8 against Fig. 7)", ("relatively stable at high speed",
+                                                                        "small amplitude"),
+               note=f"high speed read as above {3 * FIRST_CRITICAL:g} rad/s (three times the paper's first critical "
+                    "speed); stable: more periodic speeds with the maneuver; small: a smaller orbit at 90 % of them"),
     ]
     # Figs. 9 and 10, trends over H = 0, 0.4, 1, 1.5 at 1000-2000 rad/s (section 4.2).
     c += [
         _trend("F9-amplitude", "Fig. 9", None, s, "the amplitude becomes smaller as H grows"),
         _trend("F9-stable", "Fig. 9", None, s, "the motion becomes more stable as H grows"),
-        _trend("F9-qp-onset", "Fig. 9", None, s, "the quasi-periodic bifurcation point moves to higher speeds"),
+        _trend("F9-qp-onset", "Fig. 9", None, s, "the quasi-periodic bifurcation point moves to higher speeds",
+               note="the first speed with a band (quasi-periodic or chaotic), not any line besides 1/2: a period-3 "
+                    "(1/3) line is no onset"),
         _trend("F9-qp-share", "Fig. 9", None, s, "the share of quasi-periodic speeds in 1000-2000 rad/s falls"),
         _trend("F9-p1-share", "Fig. 9", None, s, "the share of single-periodic speeds rises"),
         _trend("F9-H0-mostly-qp", "Fig. 9", 0.0, s, "without a maneuver the motion is mostly quasi-periodic"),
         _trend("F9-H15-mostly-p1", "Fig. 9", 1.5, s, "at H = 1.5 the motion is mostly single-periodic", ("1.5",)),
-        _trend("F9-resonance", "Fig. 9", None, s, "the primary resonance moves to a higher speed"),
+        _trend("F9-resonance", "Fig. 9", None, s, "the primary resonance moves to a higher speed",
+               note="the largest orbit below 1000 rad/s at H = 0, 0.4, 1, 1.5; a rise within one grid step is no rise"),
         _trend("F10-lines-H0", "Fig. 10", 0.0, s, "at H = 0 lines at 0.33, 0.48, 0.5 and 0.56 f_r",
                ("0.33f_r", "0.48f_r", "0.5f_r", "0.56f_r")),
-        _trend("F10-half", "Fig. 10", 0.0, s, "from twice the first critical speed a 1/2 sub-harmonic line"),
+        _trend("F10-half", "Fig. 10", 0.0, s, "at H = 0, a 1/2 sub-harmonic line at twice the first critical speed",
+               ("\\omega = 2\\omega_c", "1/2 subharmonic vibration"),
+               note=f"a point claim at 2 × {FIRST_CRITICAL:g} = {2 * FIRST_CRITICAL:g} rad/s: a sub-harmonic line "
+                    "within the line tolerance of 0.5"),
         _trend("F10-low-content", "Fig. 10", None, s, "the low-frequency content falls as H grows"),
+        _trend("F9-multi-share", "Fig. 9", None, s, "the share of multi-periodic speeds rises as H grows",
+               note="counted like the single-periodic share: an undecided speed counts against the claim"),
+        _trend("F10-mainly-low", "Fig. 10", None, s, "the whole system is mainly low-frequency vibration",
+               ("mainly low-frequency vibration",),
+               note=f"low: at or below f_r; a speed is mainly low-frequency when at least {LOW_POWER:.0%} of its "
+                    "x power (the mean left out) lies at orders up to 1"),
+        _trend("F10-freq-rises", "Fig. 10", None, s, "the overall frequency of the system rises as H grows",
+               ("the overall system frequency will increase",),
+               note="overall frequency: the power-weighted mean order of the x spectrum, its median over the speeds"),
     ]
     c += _table4()
     # Tables 5-7 and the text of Figs. 11-19 (sections 4.3-4.5).
@@ -318,18 +362,32 @@ def _claims():
         (0.0, "period-1", 0): ("[0.1e9,0.5e9]",), (0.0, "period-1", 1): ("[1.8e9,2.6e9]",),
         (0.0, "period-1", 2): ("[3e9,4.3e9]",), (0.0, "period-2", 0): ("[1e9,1.1e9]",),
         (0.0, "period-2", 1): ("[2.7e9,2.9e9]",), (0.0, "quasi-periodic", 0): ("[0.6e9,0.9e9]",),
-        (0.0, "quasi-periodic", 1): ("1.7e9]",), (0.0, "quasi-periodic", 2): ("[4.4e9,8e9]",),
+        (0.0, "quasi-periodic", 1): ("[1.09,1.7e9]", "[1.e9,1.7e9]"), (0.0, "quasi-periodic", 2): ("[4.4e9,8e9]",),
         (1.0, "period-1", 0): ("[0.1e9,0.4e9]",), (1.0, "period-1", 1): ("[1.6e9,4e9]",),
         (1.0, "period-2", 0): ("[0.5e9,1.5e9]",), (1.0, "quasi-periodic", 0): ("[4.1e9,8e9]",)})
     c = [x if x.key != "T5-H0-qp-2" else Claim(**{**x.__dict__, "low": 1.2e9, "note":
-         "lower end printed '1.09' (text) and '1.e9' (table); read as 1.2e9, the value after the period-2 "
-         "interval ending at 1.1e9"}) for x in c]
+         "printed [1.09, 1.7e9] in the text and [1.e9, 1.7e9] in the table; read as [1.2, 1.7]·10⁹ N/m^1.5, "
+         "the value after the double periodic region ending at 1.1·10⁹"}) for x in c]
     c += [
         _trend("F11-p1-grows", "Fig. 11", 1.0, k, "the maneuver enlarges the single-periodic region"),
         _trend("F11-qp-shrinks", "Fig. 11", 1.0, k, "the maneuver shrinks the quasi-periodic region"),
-        _trend("F11-complex", "Fig. 11", 0.0, k, "the response grows more complex, finally chaotic, as K_b grows"),
-        _trend("F12-fewer-lines", "Fig. 12", 1.0, k, "fewer frequency-division components with the maneuver"),
-        _trend("F13-x-smaller", "Fig. 13", 1.0, k, "the x excursion of the orbit is smaller with the maneuver"),
+        _trend("F11-complex", "Fig. 11", 0.0, k, "the response grows more complex as K_b grows"),
+        _region("F11-chaotic", "Fig. 11", 0.0, k, 4.4e9, 8e9, "chaotic", "chaotic motion at large stiffness, "
+                "4.4-8 10⁹ N/m^1.5", ("when the bearing stiffness is large, the system shows chaotic motion",),
+                note="large read as Table 5's last quasi periodic region at H = 0, [4.4e9, 8e9]; chaotic as "
+                     "rotorlab's chaotic (a positive Lyapunov exponent)"),
+        _trend("F11-x-falls-p1", "Fig. 11", 1.0, k, "with the maneuver the displacement falls as K_b grows, in the "
+               "single periodic region", ("decreases with the increase of bearing stiffness in the single periodic "
+                                          "region",),
+               note="displacement: the orbit radius of disc 1; judged on neighbouring grid values both period-1"),
+        _trend("F12-fewer-lines", "Fig. 12", 1.0, k, "fewer frequency-division components with the maneuver",
+               note="frequency-division components: sub-harmonic lines (not f_r, its harmonics or VC lines)"),
+        _trend("F13-x-smaller", "Fig. 13", 1.0, k, "the x excursion of the orbit is smaller with the maneuver",
+               note="x displacement: the RMS of disc 1's x motion (its spectrum, the mean left out), value by value"),
+        _trend("F13-elliptical", "Fig. 13", 1.0, k, "with the maneuver the orbit is approximately elliptical",
+               ("approximately elliptical",),
+               note=f"an orbit is an ellipse when its x and y motions are each one line at f_r: here at least "
+                    f"{ELLIPSE_POWER:.0%} of each one's power"),
     ]
     d = "clearance"
     c += _periodic_table(6, d, 0.0, 2.0, {
@@ -340,14 +398,24 @@ def _claims():
         (0.0, "period-2", 0): ("[0.06e-5,0.18e-5]",), (0.0, "quasi-periodic", 0): ("[0.39e-5,2e-5]",),
         (2.0, "period-1", 0): ("[0,1.17e-5]",), (2.0, "quasi-periodic", 0): ("[1.5e-5,2e-5]",)})
     c = [x if x.key != "T6-H0-p1-1" else Claim(**{**x.__dict__, "note":
-         "printed [0, 0.3e-5], which contains the period-2 interval; read as [0, 0.03e-5] (a dropped zero)"})
+         "printed [0, 0.3e-5] m = 0-3 µm, which contains the double periodic region 0.6-1.8 µm; read as 0-0.3 µm "
+         "([0, 0.03e-5], a dropped zero)"})
          for x in c]
     c += [
         _trend("F14-p1-grows", "Fig. 14", 2.0, d, "the maneuver enlarges the single-periodic region"),
         _trend("F14-qp-shrinks", "Fig. 14", 2.0, d, "the maneuver shrinks the quasi-periodic region"),
-        _trend("F15-fewer-lines", "Fig. 15", 2.0, d, "more frequency components without the maneuver"),
+        _trend("F14-fewer-types", "Fig. 14", 2.0, d, "the maneuver reduces the bifurcation types (Table 6)",
+               ("effectively reducing the bifurcation type",),
+               note="types: period-1, a period of two or more, a band; one counts when it fills two neighbouring "
+                    "grid values"),
+        _trend("F15-fewer-lines", "Fig. 15", 2.0, d, "more frequency components without the maneuver",
+               note="frequency components: sub-harmonic lines (not f_r, its harmonics or VC lines)"),
         _trend("F15-complex", "Fig. 15", 0.0, d, "the response grows more complex as the clearance grows"),
         _trend("F16-orbit-smaller", "Fig. 16", 2.0, d, "the orbit with the maneuver is always the smaller"),
+        _trend("F16-p1-to-qp", "Fig. 16", None, d, "as the clearance grows the motion goes from single periodic to "
+               "quasi periodic", ("changes from single periodic to quasi periodic",),
+               note="at each load: mostly period-1 in the lowest quarter of the clearances, mostly a band in the "
+                    "highest"),
     ]
     n = "n_balls"
     c += _periodic_table(7, n, 0.0, 1.5, {
@@ -359,10 +427,38 @@ def _claims():
         (1.5, "quasi-periodic", 0): ("[4, 5]",)})
     c += [
         _trend("F17-p1-grows", "Fig. 17", 1.5, n, "the maneuver enlarges the single-periodic region"),
-        _trend("F17-simpler", "Fig. 17", 0.0, n, "with many balls the motion is single-periodic"),
-        _trend("F18-lines", "Fig. 18", 0.0, n, "few balls give more frequency components"),
-        _trend("F19-y-smaller", "Fig. 19", 1.5, n, "the y excursion is smaller with the maneuver"),
-        _trend("F19-round", "Fig. 19", 1.5, n, "the orbit is nearly circular with many balls"),
+        _region("F17-simpler", "Fig. 17", 0.0, n, 15, 30, "period-1", "single periodic with many balls, 15-30",
+                ("when the number of balls is taken at a larger value",),
+                note="many read as 15-30, where both rows of Table 7 say single periodic"),
+        _region("F17-simpler-H1.5", "Fig. 17", 1.5, n, 15, 30, "period-1",
+                "single periodic with many balls, 15-30", ("when the number of balls is taken at a larger value",),
+                note="many read as 15-30, where both rows of Table 7 say single periodic"),
+        _trend("F18-lines", "Fig. 18", None, n, "few balls give more frequency-division components",
+               ("when the number of balls is small, the system has more frequency division components",),
+               note="frequency-division components: sub-harmonic lines (not f_r, its harmonics or VC lines), per "
+                    "value; few: the lower half of the range, against the upper half, at each load"),
+        _trend("F19-y-smaller", "Fig. 19", 1.5, n, "the y excursion is smaller with the maneuver",
+               note="y displacement: the RMS of disc 1's y motion (its spectrum, the mean left out), value by value"),
+        _trend("F19-round", "Fig. 19", None, n, "the orbit is nearly circular with many balls",
+               ("approximately circular when the number of balls is larger",),
+               note=f"round: the minor axis of the orbit (its principal axes) at least {ROUND_RATIO:g} of the major, "
+                    "in runs at 20, 25 and 30 balls, both loads"),
+        _trend("F19-regular", "Fig. 19", 1.5, n, "the maneuver makes the orbit more regular",
+               ("the maneuver load makes the axis motion trajectory more regular",),
+               note="regular: a periodic motion (period-p or a VC torus); more of them with the maneuver"),
+    ]
+    # Conclusion (1): the maneuver flight at H = 0.4 (Fig. 8), from the first critical speed to three times it.
+    wc = FIRST_CRITICAL
+    c += [
+        _region("C1-periodic", "Conclusions", 0.4, s, wc, 2 * wc, ("period-1", "multi-period"),
+                f"only single- and multi-periodic motion between ω_c and 2ω_c ({wc:g}-{2 * wc:g} rad/s)",
+                ("between one critical speed and two times critical speed", "only single-periodic motion and "
+                 "multi-periodic motion"), note=f"ω_c = {wc:g} rad/s (Fig. 7); the maneuver flight read as Fig. 8's "
+                                                "H = 0.4"),
+        _region("C1-rich", "Conclusions", 0.4, s, 2 * wc, 3 * wc, ("period-1", "multi-period", "quasi-periodic"),
+                f"single-, multi- and quasi-periodic motion between 2ω_c and 3ω_c ({2 * wc:g}-{3 * wc:g} rad/s)",
+                ("between two times critical speed and three times critical speed",), how="mixed",
+                note=f"ω_c = {wc:g} rad/s (Fig. 7); the maneuver flight read as Fig. 8's H = 0.4"),
     ]
     return tuple(c)
 
@@ -827,3 +923,331 @@ def figure_verdict(verdicts) -> dict:
     mean = float(np.mean(shares))
     verdict = "agrees" if mean >= AGREE_SHARE else "partly" if mean >= PARTLY_SHARE else "disagrees"
     return {"verdict": verdict, "mean": mean, "counts": counts}
+
+
+# --- trend claims: checks across sweeps ------------------------------------------------------------
+
+def _trend_verdict(claim, verdict, reason, n_values, share=None):
+    return Verdict(claim, verdict, reason, {"share": CREDIT[verdict] if share is None else share,
+                                            "n_values": int(n_values)})
+
+
+def _share_verdict(claim, hits, reason):
+    """A trend judged value by value: the share of ``hits`` graded like a region claim's core."""
+    hits = np.asarray(hits, bool)
+    if hits.size == 0:
+        return Verdict(claim, "under-resolved", reason + "; no value to judge", {"share": None, "n_values": 0})
+    s = float(hits.mean())
+    return _trend_verdict(claim, _grade(s, hits.size), f"{reason}: {int(hits.sum())} of {hits.size} "
+                          f"({100 * s:.0f} %)", hits.size, s)
+
+
+def _rises(xs, tol):
+    """``"agrees"`` when ``xs`` never falls by more than ``tol`` and rises by more than ``tol`` from first to last;
+    ``"partly"`` when it only rises from first to last; else ``"disagrees"``."""
+    xs = np.asarray(xs, float)
+    if xs[-1] > xs[0] + tol and np.all(np.diff(xs) >= -tol):
+        return "agrees"
+    return "partly" if xs[-1] > xs[0] else "disagrees"
+
+
+def _words(bif):
+    return [paper_word(m) for m in bif.motion]
+
+
+def _power(bif, direction="x", part=None):
+    """Power per order of each value (the mean, orders up to 0.05, left out): ``(orders, power)``."""
+    p = part or bif.parts[0]
+    keep = bif.orders > 0.05
+    return bif.orders[keep], np.asarray(bif.spectra[p][direction])[:, keep] ** 2
+
+
+def rms(bif, direction: str = "x") -> np.ndarray:
+    """RMS (m) of the first part's motion in ``direction`` about its mean, per value, from the sweep's spectra.
+
+    An amplitude spectrum of lines ``A_k`` gives ``sqrt(sum A_k**2 / 2)``; the mean (orders up to
+    0.05) is left out.
+    """
+    return np.sqrt(_power(bif, direction)[1].sum(axis=1) / 2)
+
+
+def _step_at(values):
+    v = np.sort(np.asarray(values, float))
+    return float(np.min(np.diff(v))) if v.size > 1 else 0.0
+
+
+def _onset_band(bif):
+    w = _words(bif)
+    for v, x in zip(bif.values, w):
+        if MATCHES["quasi-periodic"](x):
+            return float(v)
+    return None
+
+
+def _check_qp_onset(claim, sweeps):
+    loads = sorted(sweeps)
+    step = _step_at(sweeps[loads[0]].values)
+    top = float(np.max(sweeps[loads[0]].values)) + step
+    found = [_onset_band(sweeps[H]) for H in loads]
+    xs = [top if f is None else f for f in found]
+    text = " → ".join("none" if f is None else f"{f:.0f}" for f in found)
+    return _trend_verdict(claim, _rises(xs, step), f"first speed with a band (quasi-periodic or chaotic) at H = "
+                          + ", ".join(f"{H:g}" for H in loads) + f": {text} rad/s (grid step {step:g}; a 1/3 line "
+                          "is no onset)", sum(len(b.values) for b in sweeps.values()))
+
+
+def _check_resonance(claim, sweeps):
+    loads = sorted(sweeps)
+    peaks, steps = [], []
+    for H in loads:
+        b = sweeps[H]
+        low = np.asarray(b.values) < 1000.0
+        peaks.append(float(np.asarray(b.values)[low][np.argmax(np.asarray(b.radius[b.parts[0]])[low])]))
+        steps.append(_step_at(b.values))
+    tol = max(steps)
+    return _trend_verdict(claim, _rises(peaks, tol), "largest orbit below 1000 rad/s at H = "
+                          + ", ".join(f"{H:g}" for H in loads) + ": " + " → ".join(f"{p:.0f}" for p in peaks)
+                          + f" rad/s (tolerance one grid step, {tol:g} rad/s)", len(loads))
+
+
+def _check_half(claim, sweeps):
+    b = sweeps[0.0]
+    values = np.asarray(b.values, float)
+    x = 2 * FIRST_CRITICAL
+    tol = line_tolerance(b)
+    has = np.array([any(abs(o - 0.5) <= tol for o in sub_lines(b, i)) for i in range(values.size)])
+    step = _step(np.sort(values), x)
+    near = int(np.argmin(np.abs(values - x)))
+    if abs(values[near] - x) > step / 2 + 1e-9:
+        return Verdict(claim, "under-resolved", f"no speed within half a grid step of {x:g} rad/s",
+                       {"share": None, "n_values": 0})
+    around = np.flatnonzero(np.abs(values - x) <= step + 1e-9)
+    verdict = "agrees" if has[near] else "partly" if has[around].any() else "disagrees"
+    above = values >= x
+    return _trend_verdict(claim, verdict, f"a 1/2 line at {values[near]:g} rad/s: {'yes' if has[near] else 'no'}; "
+                          "within one step: " + ", ".join(f"{values[i]:g} {'yes' if has[i] else 'no'}" for i in around
+                                                          if i != near)
+                          + f" (at H = 0 a 1/2 line at {int(has[above].sum())} of {int(above.sum())} speeds from "
+                          f"{x:g} rad/s)", around.size)
+
+
+def _n_sub(bif):
+    return np.array([len(sub_lines(bif, i)) for i in range(len(bif.values))])
+
+
+def _check_fewer_lines(claim, sweeps):
+    H0, H1 = sorted(sweeps)
+    n0, n1 = _n_sub(sweeps[H0]).mean(), _n_sub(sweeps[H1]).mean()
+    return _trend_verdict(claim, "agrees" if n1 < n0 else "disagrees",
+                          f"sub-harmonic lines per value (f_r, harmonics and VC lines left out): {n0:.2f} at H = "
+                          f"{H0:g}, {n1:.2f} at H = {H1:g}", len(sweeps[H0].values) + len(sweeps[H1].values))
+
+
+def _check_few_balls(claim, sweeps):
+    ok, parts = [], []
+    for H in sorted(sweeps):
+        n = _n_sub(sweeps[H])
+        half = n.size // 2
+        low, high = n[:half].mean(), n[-half:].mean()
+        ok.append(low > high)
+        parts.append(f"H = {H:g}: {low:.2f} (fewest balls) against {high:.2f} (most)")
+    verdict = "agrees" if all(ok) else "partly" if any(ok) else "disagrees"
+    return _trend_verdict(claim, verdict, "sub-harmonic lines per value, lower against upper half of the ball "
+                          "numbers: " + "; ".join(parts), sum(len(b.values) for b in sweeps.values()))
+
+
+def _displacement_check(direction):
+    def check(claim, sweeps):
+        H0, H1 = sorted(sweeps)
+        r0, r1 = rms(sweeps[H0], direction), rms(sweeps[H1], direction)
+        return _share_verdict(claim, r1 < r0, f"{direction} RMS smaller at H = {H1:g} than at H = {H0:g} (median "
+                              f"{1e6 * np.median(r0):.1f} → {1e6 * np.median(r1):.1f} µm)")
+    return check
+
+
+def _periodic(word):
+    return word.startswith("period-")
+
+
+def _check_stable_high(claim, sweeps):
+    H0, H1 = sorted(sweeps)
+    b0, b1 = sweeps[H0], sweeps[H1]
+    high = np.asarray(b0.values) > 3 * FIRST_CRITICAL
+    r0, r1 = np.asarray(b0.radius[b0.parts[0]])[high], np.asarray(b1.radius[b1.parts[0]])[high]
+    small = float(np.mean(r1 < r0))
+    p0 = sum(_periodic(w) for w, h in zip(_words(b0), high) if h)
+    p1 = sum(_periodic(w) for w, h in zip(_words(b1), high) if h)
+    ok = [small >= AGREE_SHARE, p1 > p0]
+    verdict = "agrees" if all(ok) else "partly" if any(ok) else "disagrees"
+    return _trend_verdict(claim, verdict, f"above {3 * FIRST_CRITICAL:g} rad/s ({int(high.sum())} speeds): periodic "
+                          f"{p0} at H = {H0:g}, {p1} at H = {H1:g}; orbit smaller with the maneuver at "
+                          f"{100 * small:.0f} % of them", int(high.sum()))
+
+
+def _counts(bif, match):
+    return sum(1 for w in _words(bif) if match(w))
+
+
+def _undecided(w):
+    return not (_periodic(w) or MATCHES["quasi-periodic"](w))
+
+
+def _check_multi_share(claim, sweeps):
+    loads = sorted(sweeps)
+    multi = [_counts(sweeps[H], MATCHES["multi-period"]) for H in loads]
+    und = [_counts(sweeps[H], _undecided) for H in loads]
+    best = [m + u for m, u in zip(multi, und)]          # the worst case: undecided speeds count against
+    ends = best[0] < multi[-1]
+    steps = all(b <= m for b, m in zip(best[:-1], multi[1:]))
+    verdict = "agrees" if ends and steps else "partly" if ends else "disagrees"
+    return _trend_verdict(claim, verdict, "multi-periodic speeds at H = " + ", ".join(f"{H:g}" for H in loads) + ": "
+                          + " → ".join(str(m) for m in multi) + " (undecided: " + ", ".join(str(u) for u in und)
+                          + ")", sum(len(sweeps[H].values) for H in loads))
+
+
+def _check_mainly_low(claim, sweeps):
+    hits = []
+    for H in sorted(sweeps):
+        o, P = _power(sweeps[H])
+        tol = line_tolerance(sweeps[H])
+        hits += list(P[:, o <= 1 + tol].sum(axis=1) >= LOW_POWER * P.sum(axis=1))
+    return _share_verdict(claim, hits, f"speeds (all loads) with at least {LOW_POWER:.0%} of the x power at or "
+                          "below f_r")
+
+
+def _check_freq_rises(claim, sweeps):
+    loads = sorted(sweeps)
+    means = []
+    for H in loads:
+        o, P = _power(sweeps[H])
+        means.append(float(np.median((P * o).sum(axis=1) / P.sum(axis=1))))
+    xs = np.asarray(means)
+    verdict = "agrees" if np.all(np.diff(xs) >= 0) and xs[-1] > xs[0] else "partly" if xs[-1] > xs[0] else "disagrees"
+    return _trend_verdict(claim, verdict, "median power-weighted mean order of the x spectrum at H = "
+                          + ", ".join(f"{H:g}" for H in loads) + ": " + " → ".join(f"{m:.2f}" for m in means),
+                          sum(len(sweeps[H].values) for H in loads))
+
+
+def _check_falls_p1(claim, sweeps):
+    b = sweeps[claim.H]
+    w = _words(b)
+    r = np.asarray(b.radius[b.parts[0]])
+    hits = [r[i + 1] < r[i] for i in range(len(w) - 1) if w[i] == w[i + 1] == "period-1"]
+    return _share_verdict(claim, hits, f"neighbouring period-1 values at H = {claim.H:g} where the orbit shrinks "
+                          "as the stiffness grows")
+
+
+def _check_elliptical(claim, sweeps):
+    b = sweeps[claim.H]
+    tol = line_tolerance(b)
+    hits = np.ones(len(b.values), bool)
+    for d in ("x", "y"):
+        o, P = _power(b, d)
+        hits &= P[:, np.abs(o - 1) <= tol].sum(axis=1) >= ELLIPSE_POWER * P.sum(axis=1)
+    return _share_verdict(claim, hits, f"values at H = {claim.H:g} whose x and y motions each put at least "
+                          f"{ELLIPSE_POWER:.0%} of their power in the line at f_r (an ellipse)")
+
+
+def _types(bif):
+    cls = [change_class(w) for w in _words(bif)]
+    return sorted({a for a, b in zip(cls[:-1], cls[1:]) if a is not None and a == b})
+
+
+def _check_fewer_types(claim, sweeps):
+    H0, H1 = sorted(sweeps)
+    t0, t1 = _types(sweeps[H0]), _types(sweeps[H1])
+    return _trend_verdict(claim, "agrees" if len(t1) < len(t0) else "disagrees",
+                          f"types filling two neighbouring values: H = {H0:g}: {', '.join(t0) or 'none'}; "
+                          f"H = {H1:g}: {', '.join(t1) or 'none'}", len(sweeps[H0].values) + len(sweeps[H1].values))
+
+
+def _check_p1_to_qp(claim, sweeps):
+    ok, parts = [], []
+    for H in sorted(sweeps):
+        w = _words(sweeps[H])
+        q = max(1, len(w) // 4)
+        p1 = np.mean([x == "period-1" for x in w[:q]])
+        band = np.mean([MATCHES["quasi-periodic"](x) for x in w[-q:]])
+        ok.append(p1 >= 0.5 and band >= 0.5)
+        parts.append(f"H = {H:g}: period-1 {100 * p1:.0f} % of the lowest quarter, a band {100 * band:.0f} % of "
+                     "the highest")
+    verdict = "agrees" if all(ok) else "partly" if any(ok) else "disagrees"
+    return _trend_verdict(claim, verdict, "; ".join(parts), sum(len(b.values) for b in sweeps.values()))
+
+
+def _check_regular(claim, sweeps):
+    H0, H1 = sorted(sweeps)
+    p0, p1 = _counts(sweeps[H0], _periodic), _counts(sweeps[H1], _periodic)
+    n = len(sweeps[H0].values)
+    return _trend_verdict(claim, "agrees" if p1 > p0 else "disagrees",
+                          f"periodic values (period-p or a VC torus): {p0} of {n} at H = {H0:g}, {p1} of "
+                          f"{len(sweeps[H1].values)} at H = {H1:g}", n + len(sweeps[H1].values))
+
+
+def axis_ratio(x, y) -> float:
+    """Ratio of the minor to the major principal axis of an orbit ``(x, y)`` (1 for a circle, 0 for a line).
+
+    >>> t = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+    >>> round(axis_ratio(np.cos(t), 0.5 * np.sin(t)), 6), round(axis_ratio(np.cos(t), np.cos(t)), 6)
+    (0.5, 0.0)
+    """
+    xy = np.vstack([np.asarray(x, float), np.asarray(y, float)])
+    lam = np.linalg.eigvalsh(np.cov(xy))
+    return float(np.sqrt(max(lam[0], 0.0) / lam[1])) if lam[1] > 0 else 1.0
+
+
+def _check_round(claim, orbits):
+    hits, parts = [], []
+    for (n, H), (x, y) in sorted(orbits.items()):
+        r = axis_ratio(x, y)
+        hits.append(r >= ROUND_RATIO)
+        parts.append(f"{n:g} balls, H = {H:g}: {r:.2f}")
+    return _share_verdict(claim, hits, f"axis ratio (minor/major; round from {ROUND_RATIO:g}) " + ", ".join(parts)
+                          + "; runs round")
+
+
+#: The trend claims that :func:`check_trend` decides, and what each takes: ``"sweeps"`` (``{H: Bifurcation}``
+#: of one study) or ``"orbits"`` (``{(value, H): (x, y)}``). The other trend claims keep the checks of
+#: :mod:`rotorlab.figures.booktables`.
+TREND_CHECKS = {
+    "F8-stable-high": _check_stable_high, "F9-qp-onset": _check_qp_onset, "F9-resonance": _check_resonance,
+    "F9-multi-share": _check_multi_share, "F10-half": _check_half, "F10-mainly-low": _check_mainly_low,
+    "F10-freq-rises": _check_freq_rises, "F11-x-falls-p1": _check_falls_p1, "F12-fewer-lines": _check_fewer_lines,
+    "F13-x-smaller": _displacement_check("x"), "F13-elliptical": _check_elliptical,
+    "F14-fewer-types": _check_fewer_types, "F15-fewer-lines": _check_fewer_lines, "F16-p1-to-qp": _check_p1_to_qp,
+    "F18-lines": _check_few_balls, "F19-y-smaller": _displacement_check("y"), "F19-round": _check_round,
+    "F19-regular": _check_regular,
+}
+
+
+def check_trend(claim: Claim, sweeps: dict) -> Verdict:
+    """Judge a trend claim of :data:`TREND_CHECKS` on sweeps ``{H: Bifurcation}`` (for ``"F19-round"``:
+    orbits ``{(n_balls, H): (x, y)}``).
+
+    Each check tests the paper's sentence (its claim's ``note`` says how it was read): trends over
+    ``H`` rise or fall at every step (within one grid step where the quantity is a grid value) to
+    agree, from first to last only for partly; value-by-value checks grade their share like a
+    region claim's core (:data:`AGREE_SHARE`, :data:`PARTLY_SHARE`). Returns a :class:`Verdict`
+    with ``found["share"]`` and ``found["n_values"]``.
+
+    Raises
+    ------
+    ValueError
+        For a claim that is not a trend claim of :data:`TREND_CHECKS`, or empty ``sweeps``.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> from rotorlab import MotionClass
+    >>> def sweep(periods):
+    ...     return SimpleNamespace(values=np.arange(len(periods), dtype=float), parts=["disc1"],
+    ...                            motion=[MotionClass("periodic", period=p) for p in periods])
+    >>> check_trend(claim("F19-regular"), {0.0: sweep([1, 1]), 1.5: sweep([1, 1])}).verdict
+    'disagrees'
+    """
+    if not isinstance(claim, Claim) or claim.key not in TREND_CHECKS:
+        raise ValueError(f"claim must be one of the trend claims {sorted(TREND_CHECKS)}, got "
+                         f"{getattr(claim, 'key', claim)!r}")
+    if not sweeps:
+        raise ValueError("sweeps must hold at least one sweep (or orbit), got none")
+    return TREND_CHECKS[claim.key](claim, sweeps)

@@ -129,6 +129,55 @@ def study5_extra_sweeps():
     return alt, stated
 
 
+#: The audit's sweeps of Studies 3 and 5 at Table 3's 50 µm: the stiffness at the paper's printed
+#: resolution, 0.1e9, with 1.05e9 added so that Table 5's [1, 1.1] holds three values; all the ball numbers.
+#: (The clearance study sweeps the clearance itself: it is the same sweep at either clearance.)
+STATED_STUDIES = {"contact_stiffness": np.round(np.r_[np.arange(0.1e9, 8.001e9, 0.1e9), 1.05e9], 3),
+                  "n_balls": STUDIES["n_balls"]["values"]}
+#: The audit's resonance sweeps: 500-1000 rad/s at Study 1's 25 rad/s, for the two loads Study 1 lacks.
+RESONANCE_SPEEDS = np.arange(500.0, 1001.0, 25.0)
+RESONANCE_LOADS = (1.0, 1.5)
+#: The audit's orbit runs for Fig. 19's "approximately circular with many balls": ball numbers, loads.
+ROUND_BALLS = (20, 25, 30)
+
+
+def study3_stated_sweeps():
+    """Studies 3 and 5 at 50 µm for the audit: ``{(name, H): Bifurcation}`` over :data:`STATED_STUDIES`
+    at 1325 rad/s (Lyapunov exponents on, as at 5 µm), and wall times (s)."""
+
+    rotor = paper_rotor("table3", clearance=STATED)
+    sweeps, seconds = {}, {}
+    for name, values in STATED_STUDIES.items():
+        for H in STUDIES[name]["loads"]:
+            sweeps[name, H] = _timed(seconds, (name, H), lambda: bifurcation(
+                rotor, name, values, speed=STUDY3_SPEED, H=H, **STUDY3_SWEEP))
+    return sweeps, seconds
+
+
+def resonance_sweeps():
+    """Speed sweeps ``{(clearance, H): Bifurcation}`` over :data:`RESONANCE_SPEEDS` at H = 1 and 1.5, both
+    clearances, without Lyapunov exponents (only the orbit size is read), and wall times (s).
+    With Study 1's H = 0 and 0.4 they give the primary resonance at the paper's four loads (Fig. 9)."""
+
+    sweeps, seconds = {}, {}
+    for c in (STATED, SMALL):
+        rotor = paper_rotor("table3", clearance=c)
+        for H in RESONANCE_LOADS:
+            sweeps[c, H] = _timed(seconds, (c, H), lambda: bifurcation(
+                rotor, "speed", RESONANCE_SPEEDS, H=H, **{**STUDY1_SWEEP, "lyapunov": False}))
+    return sweeps, seconds
+
+
+def round_orbit_runs(clearance: float = SMALL, speed: float = STUDY3_SPEED) -> dict:
+    """Cached runs (``simulate(..., cache=True)``, 300 revolutions, 200 discarded) of disc 1 at the ball
+    numbers :data:`ROUND_BALLS`, without and with the ball study's maneuver:
+    ``{(n_balls, H): TimeResponse}``."""
+
+    return {(n, H): simulate(paper_rotor("table3", clearance=clearance, n_balls=n), speed, H=H,
+                             revolutions=300, discard=200, record=["disc1"], cache=True)
+            for n in ROUND_BALLS for H in STUDIES["n_balls"]["loads"]}
+
+
 # --- Markdown building blocks --------------------------------------------------------------------
 
 def tab_set(items) -> str:
@@ -366,7 +415,8 @@ def _numbers(values, f):
 #: The labels Study 2 gives the claims of Figs. 9 and 10.
 FIG9_LABELS = {"F9-amplitude": "A1", "F9-stable": "A2", "F9-qp-onset": "A3", "F9-qp-share": "A4",
                "F9-p1-share": "A5", "F9-H0-mostly-qp": "A6", "F9-H15-mostly-p1": "A7", "F9-resonance": "A8",
-               "F10-lines-H0": "B1", "F10-half": "B2", "F10-low-content": "B3"}
+               "F10-lines-H0": "B1", "F10-half": "B2", "F10-low-content": "B3", "F9-multi-share": "A9",
+               "F10-mainly-low": "B4", "F10-freq-rises": "B5"}
 
 
 def load_factor_claims(bifs: dict) -> list:
