@@ -132,7 +132,7 @@ def study5_extra_sweeps():
 #: The audit's sweeps of Studies 3 and 5 at Table 3's 50 µm: the stiffness at the paper's printed
 #: resolution, 0.1e9, with 1.05e9 added so that Table 5's [1, 1.1] holds three values; all the ball numbers.
 #: (The clearance study sweeps the clearance itself: it is the same sweep at either clearance.)
-STATED_STUDIES = {"contact_stiffness": np.round(np.r_[np.arange(0.1e9, 8.001e9, 0.1e9), 1.05e9], 3),
+STATED_STUDIES = {"contact_stiffness": np.union1d(np.round(np.arange(0.1e9, 8.001e9, 0.1e9), 3), [1.05e9]),
                   "n_balls": STUDIES["n_balls"]["values"]}
 #: The audit's resonance sweeps: 500-1000 rad/s at Study 1's 25 rad/s, for the two loads Study 1 lacks.
 RESONANCE_SPEEDS = np.arange(500.0, 1001.0, 25.0)
@@ -176,6 +176,22 @@ def round_orbit_runs(clearance: float = SMALL, speed: float = STUDY3_SPEED) -> d
     return {(n, H): simulate(paper_rotor("table3", clearance=clearance, n_balls=n), speed, H=H,
                              revolutions=300, discard=200, record=["disc1"], cache=True)
             for n in ROUND_BALLS for H in STUDIES["n_balls"]["loads"]}
+
+
+def longer_runs(clearance: float, H: float, speeds, revolutions: int = 1200, discard: int = 1100,
+                lyapunov_revolutions: int = 400) -> dict:
+    """Study 1's undecided speeds again, each a longer cached run from the static equilibrium
+    (``simulate(..., cache=True)``) and a Lyapunov estimate four times as long (its standard error
+    about half): ``{speed: MotionClass}`` of disc 1. A fresh start may settle on another
+    attractor than the sweep's continuation did."""
+
+    rotor = paper_rotor("table3", clearance=clearance)
+    out = {}
+    for w in speeds:
+        resp = simulate(rotor, float(w), H=H, revolutions=revolutions, discard=discard, record=["disc1"], cache=True)
+        out[float(w)] = classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=lyapunov_revolutions,
+                                          cache=True)
+    return out
 
 
 # --- Markdown building blocks --------------------------------------------------------------------
