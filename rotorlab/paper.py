@@ -342,6 +342,7 @@ def _claims():
                     "within the line tolerance of 0.5"),
         _trend("F10-low-content", "Fig. 10", None, s, "the low-frequency content falls as H grows"),
         _trend("F9-multi-share", "Fig. 9", None, s, "the share of multi-periodic speeds rises as H grows",
+               ("the proportion of single-periodic motion and multi-periodic motion increased",),
                note="counted like the single-periodic share: an undecided speed counts against the claim"),
         _trend("F10-mainly-low", "Fig. 10", None, s, "the whole system is mainly low-frequency vibration",
                ("mainly low-frequency vibration",),
@@ -943,21 +944,27 @@ def _share_verdict(claim, hits, reason):
 
 
 def _rises(xs, tol):
-    """``"agrees"`` when ``xs`` never falls by more than ``tol`` and rises by more than ``tol`` from first to last;
-    ``"partly"`` when it only rises from first to last; else ``"disagrees"``."""
+    """``"agrees"`` when ``xs`` rises by more than ``tol`` from first to last and never falls by more than
+    ``tol``; ``"partly"`` when it rises by more than ``tol`` from first to last only; else ``"disagrees"``
+    (a rise within the tolerance is no rise)."""
     xs = np.asarray(xs, float)
-    if xs[-1] > xs[0] + tol and np.all(np.diff(xs) >= -tol):
-        return "agrees"
-    return "partly" if xs[-1] > xs[0] else "disagrees"
+    if xs[-1] <= xs[0] + tol:
+        return "disagrees"
+    return "agrees" if np.all(np.diff(xs) >= -tol) else "partly"
 
 
 def _words(bif):
     return [paper_word(m) for m in bif.motion]
 
 
+def _part0(bif):
+    """The sweep's first part (the one its ``motion`` and ``radius`` describe first)."""
+    return bif.parts[0] if hasattr(bif, "parts") else next(iter(bif.radius))
+
+
 def _power(bif, direction="x", part=None):
     """Power per order of each value (the mean, orders up to 0.05, left out): ``(orders, power)``."""
-    p = part or bif.parts[0]
+    p = part or _part0(bif)
     keep = bif.orders > 0.05
     return bif.orders[keep], np.asarray(bif.spectra[p][direction])[:, keep] ** 2
 
@@ -1002,7 +1009,7 @@ def _check_resonance(claim, sweeps):
     for H in loads:
         b = sweeps[H]
         low = np.asarray(b.values) < 1000.0
-        peaks.append(float(np.asarray(b.values)[low][np.argmax(np.asarray(b.radius[b.parts[0]])[low])]))
+        peaks.append(float(np.asarray(b.values)[low][np.argmax(np.asarray(b.radius[_part0(b)])[low])]))
         steps.append(_step_at(b.values))
     tol = max(steps)
     return _trend_verdict(claim, _rises(peaks, tol), "largest orbit below 1000 rad/s at H = "
@@ -1073,7 +1080,7 @@ def _check_stable_high(claim, sweeps):
     H0, H1 = sorted(sweeps)
     b0, b1 = sweeps[H0], sweeps[H1]
     high = np.asarray(b0.values) > 3 * FIRST_CRITICAL
-    r0, r1 = np.asarray(b0.radius[b0.parts[0]])[high], np.asarray(b1.radius[b1.parts[0]])[high]
+    r0, r1 = np.asarray(b0.radius[_part0(b0)])[high], np.asarray(b1.radius[_part0(b1)])[high]
     small = float(np.mean(r1 < r0))
     p0 = sum(_periodic(w) for w, h in zip(_words(b0), high) if h)
     p1 = sum(_periodic(w) for w, h in zip(_words(b1), high) if h)
@@ -1131,7 +1138,7 @@ def _check_freq_rises(claim, sweeps):
 def _check_falls_p1(claim, sweeps):
     b = sweeps[claim.H]
     w = _words(b)
-    r = np.asarray(b.radius[b.parts[0]])
+    r = np.asarray(b.radius[_part0(b)])
     hits = [r[i + 1] < r[i] for i in range(len(w) - 1) if w[i] == w[i + 1] == "period-1"]
     return _share_verdict(claim, hits, f"neighbouring period-1 values at H = {claim.H:g} where the orbit shrinks "
                           "as the stiffness grows")

@@ -64,7 +64,8 @@ def test_tables_5_to_7_lie_in_the_paper_sweep_ranges_and_are_ordered():
 
 def test_every_result_figure_and_table_has_claims():
     sources = {c.source for c in paper.CLAIMS}
-    assert sources == {f"Fig. {n}" for n in range(7, 20)} | {f"Table {n}" for n in range(4, 8)}
+    assert sources == ({f"Fig. {n}" for n in range(7, 20)} | {f"Table {n}" for n in range(4, 8)}
+                       | {"Figs. 7-8", "Conclusions"})
 
 
 def test_bad_keys_and_kinds_are_refused():
@@ -409,3 +410,280 @@ def test_mixed_reason_names_every_kind_it_counts():
     counts = head[head.rindex("(") + 1:head.rindex(")")].split(", ")
     counts = [int(part.split("×")[1]) if "×" in part else int(part.split()[0]) for part in counts]
     assert sum(counts) == n_ref                       # the counts in brackets cover every value read
+
+
+# --- issue 20, sections 3-5: the claims added, and the checks that test the paper's sentences ------
+
+def test_new_claims_encode_the_paper_words():
+    # "when the bearing stiffness is large, the system shows chaotic motion": Table 5's last band at H = 0
+    c = paper.claim("F11-chaotic")
+    assert (c.source, c.H, c.parameter, c.kinds, c.how) == ("Fig. 11", 0.0, "contact_stiffness", ("chaotic",), "region")
+    assert (c.low, c.high) == (paper.claim("T5-H0-qp-3").low, paper.claim("T5-H0-qp-3").high) == (4.4e9, 8e9)
+    # "single periodic motion when the number of balls is taken at a larger value": where both rows of Table 7 agree
+    for key, H in (("F17-simpler", 0.0), ("F17-simpler-H1.5", 1.5)):
+        c = paper.claim(key)
+        assert (c.source, c.H, c.kinds, c.low, c.high) == ("Fig. 17", H, ("period-1",), 15.0, 30.0)
+        assert all(t.low <= 15 and t.high == 30 for t in paper.claims(source="Table 7") if t.key in
+                   ("T7-H0-p1-2", "T7-H1.5-p1-2"))
+    # conclusion (1): between omega_c and 2 omega_c, and between 2 and 3 omega_c, omega_c = 625 rad/s (Fig. 7)
+    assert paper.FIRST_CRITICAL == paper.claim("F7-resonance").low == 625.0
+    c1, c2 = paper.claim("C1-periodic"), paper.claim("C1-rich")
+    assert (c1.source, c1.H, c1.low, c1.high, set(c1.kinds), c1.how) == (
+        "Conclusions", 0.4, 625.0, 1250.0, {"period-1", "multi-period"}, "region")
+    assert (c2.low, c2.high, set(c2.kinds), c2.how) == (1250.0, 1875.0, {"period-1", "multi-period",
+                                                                          "quasi-periodic"}, "mixed")
+    # the statements of section 4 of issue 20, each a trend claim of the figure the paper states it for
+    where = {"F8-stable-high": ("Figs. 7-8", 0.4), "F9-multi-share": ("Fig. 9", None),
+             "F10-mainly-low": ("Fig. 10", None), "F10-freq-rises": ("Fig. 10", None),
+             "F11-x-falls-p1": ("Fig. 11", 1.0), "F13-elliptical": ("Fig. 13", 1.0),
+             "F14-fewer-types": ("Fig. 14", 2.0), "F16-p1-to-qp": ("Fig. 16", None),
+             "F19-regular": ("Fig. 19", 1.5), "F19-round": ("Fig. 19", None), "F18-lines": ("Fig. 18", None)}
+    for key, (source, H) in where.items():
+        c = paper.claim(key)
+        assert (c.source, c.H, c.how) == (source, H, "trend") and c.printed and c.note, key
+    assert set(paper.TREND_CHECKS) <= {c.key for c in paper.claims(how="trend")}
+
+
+def test_inference_and_readings_are_marked():
+    assert [c.key for c in paper.CLAIMS if c.inference] == ["F8-gap"]
+    assert paper.CALIBRATED_ON == {"Fig. 7"}
+    t5 = paper.claim("T5-H0-qp-2")
+    assert set(t5.printed) == {"[1.09,1.7e9]", "[1.e9,1.7e9]"} and "1.2" in t5.note and "10⁹ N/m^1.5" in t5.words
+    t6 = paper.claim("T6-H0-p1-1")
+    assert t6.printed == ("[0,0.3e-5]",) and "0-0.3 µm" in t6.note and t6.words.endswith("µm")
+    assert (t6.low, t6.high) == (0.0, 0.3e-6)
+
+
+ORDERS = np.round(np.arange(0.0, 5.001, 0.01), 2)
+
+
+def spectral(values, kinds, x=None, y=None, lines=None, radius=None, parameter="speed"):
+    """A stand-in sweep with amplitude spectra: ``x``, ``y`` map orders to amplitudes (same at every value)
+    or are lists of such maps, one per value."""
+    b = sweep(values, kinds, parameter, lines=lines, radius=radius)
+    n = len(values)
+
+    def array(spec):
+        spec = spec if isinstance(spec, list) else [spec or {1.0: 1.0}] * n
+        out = np.zeros((n, ORDERS.size))
+        for i, s in enumerate(spec):
+            for o, a in s.items():
+                out[i, np.argmin(np.abs(ORDERS - o))] = a
+        return out
+
+    b.parts, b.orders = ["disc1"], ORDERS
+    b.spectra = {"disc1": {"x": array(x), "y": array(y)}}
+    return b
+
+
+BALLS = np.arange(4.0, 31.0)
+KS = np.round(np.arange(0.1e9, 8.001e9, 0.1e9), 3)
+
+
+def test_fewer_lines_counts_sub_harmonic_lines_only():
+    c = paper.claim("F12-fewer-lines")
+    n = KS.size
+    sub = {0.0: sweep(KS, ["period-2"] * n, "contact_stiffness", lines=[(0.5,)] * n),
+           1.0: sweep(KS, ["period-1"] * n, "contact_stiffness")}
+    assert paper.check_trend(c, sub).verdict == "agrees"
+    # without the maneuver the only extra line is a harmonic (2 f_r), or a VC line (|3 - f_vc/f_r| = 0.1734)
+    for extra in ((2.0,), (round(3 - 2.8266, 4),)):
+        more = {0.0: sweep(KS, ["period-1"] * n, "contact_stiffness", lines=[extra] * n),
+                1.0: sweep(KS, ["period-1"] * n, "contact_stiffness")}
+        assert paper.check_trend(c, more).verdict == "disagrees", extra
+
+
+def test_few_balls_give_more_lines():
+    c = paper.claim("F18-lines")
+    n = BALLS.size
+
+    def load(few):
+        return sweep(BALLS, ["chaotic"] * n, "n_balls", lines=[(0.3, 0.6) if (v < 17) == few else () for v in BALLS])
+
+    assert paper.check_trend(c, {0.0: load(True), 1.5: load(True)}).verdict == "agrees"
+    assert paper.check_trend(c, {0.0: load(True), 1.5: load(False)}).verdict == "partly"
+    assert paper.check_trend(c, {0.0: load(False), 1.5: load(False)}).verdict == "disagrees"
+
+
+def test_half_line_is_judged_at_twice_the_critical_speed_at_H0_only():
+    c = paper.claim("F10-half")
+    speeds = np.arange(1000.0, 2001.0, 12.5)
+
+    def at(speed_lines):
+        return sweep(speeds, ["period-2"] * speeds.size, lines=[speed_lines.get(v, ()) for v in speeds])
+
+    assert paper.check_trend(c, {0.0: at({1250.0: (0.5,)})}).verdict == "agrees"
+    assert paper.check_trend(c, {0.0: at({1262.5: (0.5,)})}).verdict == "partly"
+    assert paper.check_trend(c, {0.0: at({1250.0: (0.33,)})}).verdict == "disagrees"
+    # half lines at every speed of another load do not count
+    with pytest.raises(KeyError):
+        paper.check_trend(c, {0.4: at({v: (0.5,) for v in speeds})})
+
+
+def test_x_and_y_displacements_are_told_apart():
+    n = KS.size
+    big, small = {1.0: 2.0}, {1.0: 1.0}
+    x_smaller = {0.0: spectral(KS, ["period-1"] * n, x=big, y=small, parameter="contact_stiffness"),
+                 1.0: spectral(KS, ["period-1"] * n, x=small, y=big, parameter="contact_stiffness")}
+    # the orbit radius is the same with and without: only the direction decides
+    assert paper.check_trend(paper.claim("F13-x-smaller"), x_smaller).verdict == "agrees"
+    assert paper.check_trend(paper.claim("F19-y-smaller"), x_smaller).verdict == "disagrees"
+    y_smaller = {0.0: x_smaller[1.0], 1.5: x_smaller[0.0]}
+    assert paper.check_trend(paper.claim("F19-y-smaller"), y_smaller).verdict == "agrees"
+    assert paper.check_trend(paper.claim("F13-x-smaller"), {0.0: y_smaller[0.0], 1.0: y_smaller[1.5]}).verdict == \
+        "disagrees"
+    # rms: one line of amplitude A is a sine of RMS A / sqrt(2)
+    assert np.allclose(paper.rms(x_smaller[0.0], "x"), 2.0 / np.sqrt(2))
+
+
+def test_chaotic_at_large_stiffness_and_single_periodic_with_many_balls():
+    c = paper.claim("F11-chaotic")
+    chaotic = at(KS, "chaotic", lambda v: v >= 4.4e9, parameter="contact_stiffness")
+    banded = at(KS, "quasi-periodic", lambda v: v >= 4.4e9, parameter="contact_stiffness")
+    assert paper.compare(chaotic, c).verdict == "agrees"
+    assert paper.compare(banded, c).verdict == "disagrees"           # a band is not chaos here
+    c = paper.claim("F17-simpler")
+    assert paper.compare(at(BALLS, "period-1", lambda v: v >= 13, "chaotic", "n_balls"), c).verdict == "agrees"
+    assert paper.compare(at(BALLS, "period-1", lambda v: v >= 25, "chaotic", "n_balls"), c).verdict == "disagrees"
+
+
+def resonant(peak, speeds=np.arange(500.0, 1001.0, 25.0)):
+    return sweep(speeds, ["period-1"] * speeds.size, radius=1.0 / (1.0 + ((speeds - peak) / 50.0) ** 2))
+
+
+def test_resonance_rises_over_the_four_loads_within_a_grid_step():
+    c = paper.claim("F9-resonance")
+
+    def judge(peaks):
+        return paper.check_trend(c, {H: resonant(p) for H, p in zip((0.0, 0.4, 1.0, 1.5), peaks)}).verdict
+
+    assert judge((600, 625, 650, 700)) == "agrees"
+    assert judge((600, 650, 625, 700)) == "agrees"          # a fall of one grid step is within the tolerance
+    assert judge((600, 700, 550, 650)) == "partly"          # it rises from first to last only
+    assert judge((600, 600, 600, 600)) == "disagrees"
+    assert judge((600, 600, 600, 625)) == "disagrees"       # one grid step is no rise
+
+
+def test_qp_onset_is_the_first_band_not_a_third_line():
+    c = paper.claim("F9-qp-onset")
+    speeds = np.arange(1000.0, 2001.0, 12.5)
+
+    def load(p3_from, qp_from):
+        kinds = ["quasi-periodic" if v >= qp_from else "period-3" if v >= p3_from else "period-1" for v in speeds]
+        return sweep(speeds, kinds, lines=[(0.33,) if k == "period-3" else () for k in kinds])
+
+    # period-3 (a 1/3 line) from 1100 rad/s at H = 0 moves no onset: the band starts at 1500, then at 1300
+    assert paper.check_trend(c, {0.0: load(1100, 1500), 1.5: load(3000, 1300)}).verdict == "disagrees"
+    assert paper.check_trend(c, {0.0: load(1100, 1300), 1.5: load(3000, 1500)}).verdict == "agrees"
+    assert paper.check_trend(c, {0.0: load(3000, 1300), 1.5: load(3000, 3000)}).verdict == "agrees"   # no band
+
+
+def test_round_orbits_need_an_axis_ratio():
+    t = np.linspace(0, 2 * np.pi, 256, endpoint=False)
+    c = paper.claim("F19-round")
+    circles = {(n, H): (np.cos(t), np.sin(t)) for n in (20, 30) for H in (0.0, 1.5)}
+    flat = {k: (x, 0.5 * y) for k, (x, y) in circles.items()}
+    assert paper.check_trend(c, circles).verdict == "agrees"
+    assert paper.check_trend(c, flat).verdict == "disagrees"
+    # a circle drawn slanted is still round, a slanted line is not
+    assert paper.axis_ratio(np.cos(t) + np.sin(t), np.cos(t) - np.sin(t)) == pytest.approx(1.0)
+    assert paper.axis_ratio(np.cos(t), np.cos(t)) == pytest.approx(0.0, abs=1e-7)
+
+
+def test_stable_and_small_at_high_speed():
+    c = paper.claim("F8-stable-high")
+    speeds = np.arange(500.0, 2501.0, 25.0)
+    wild = sweep(speeds, ["chaotic"] * speeds.size, radius=np.full(speeds.size, 2.0))
+    calm = sweep(speeds, ["period-1"] * speeds.size, radius=np.full(speeds.size, 1.0))
+    calm_big = sweep(speeds, ["period-1"] * speeds.size, radius=np.full(speeds.size, 3.0))
+    assert paper.check_trend(c, {0.0: wild, 0.4: calm}).verdict == "agrees"
+    assert paper.check_trend(c, {0.0: wild, 0.4: calm_big}).verdict == "partly"
+    assert paper.check_trend(c, {0.0: calm, 0.4: wild}).verdict == "disagrees"
+
+
+def test_multi_periodic_share_rises():
+    c = paper.claim("F9-multi-share")
+    speeds = np.arange(1000.0, 2001.0, 12.5)
+
+    def load(n_multi):
+        return sweep(speeds, ["period-2" if i < n_multi else "period-1" for i in range(speeds.size)])
+
+    assert paper.check_trend(c, {0.0: load(5), 0.4: load(10), 1.0: load(20), 1.5: load(30)}).verdict == "agrees"
+    assert paper.check_trend(c, {0.0: load(30), 0.4: load(20), 1.0: load(10), 1.5: load(5)}).verdict == "disagrees"
+
+
+def test_low_frequency_and_its_rise():
+    speeds = np.arange(1000.0, 2001.0, 50.0)
+    n = speeds.size
+
+    def load(spec):
+        return spectral(speeds, ["period-1"] * n, x=spec, y=spec)
+
+    low = {H: load({0.5: 1.0, 1.0: 1.0}) for H in (0.0, 1.5)}
+    high = {H: load({1.0: 0.5, 3.0: 1.0}) for H in (0.0, 1.5)}
+    assert paper.check_trend(paper.claim("F10-mainly-low"), low).verdict == "agrees"
+    assert paper.check_trend(paper.claim("F10-mainly-low"), high).verdict == "disagrees"
+    rising = {0.0: load({0.5: 1.0, 1.0: 1.0}), 0.4: load({0.5: 0.5, 1.0: 1.0}), 1.5: load({1.0: 1.0})}
+    c = paper.claim("F10-freq-rises")
+    assert paper.check_trend(c, rising).verdict == "agrees"
+    assert paper.check_trend(c, {H: rising[h] for H, h in zip((0.0, 0.4, 1.5), (1.5, 0.4, 0.0))}).verdict == \
+        "disagrees"
+
+
+def test_displacement_falls_with_stiffness_where_single_periodic():
+    c = paper.claim("F11-x-falls-p1")
+    kinds = ["period-1"] * KS.size
+    falling = {1.0: sweep(KS, kinds, "contact_stiffness", radius=1.0 / KS)}
+    rising = {1.0: sweep(KS, kinds, "contact_stiffness", radius=KS)}
+    assert paper.check_trend(c, falling).verdict == "agrees"
+    assert paper.check_trend(c, rising).verdict == "disagrees"
+    # values that are not period-1 are not judged
+    none = {1.0: sweep(KS, ["chaotic"] * KS.size, "contact_stiffness", radius=KS)}
+    assert paper.check_trend(c, none).verdict == "under-resolved"
+
+
+def test_elliptical_orbit_is_one_line_at_f_r():
+    c = paper.claim("F13-elliptical")
+    n = KS.size
+    ellipse = {1.0: spectral(KS, ["period-1"] * n, x={1.0: 2.0}, y={1.0: 1.0, 2.0: 0.1}, parameter="contact_stiffness")}
+    two = {1.0: spectral(KS, ["period-2"] * n, x={0.5: 1.0, 1.0: 1.0}, y={1.0: 1.0}, parameter="contact_stiffness")}
+    assert paper.check_trend(c, ellipse).verdict == "agrees"
+    assert paper.check_trend(c, two).verdict == "disagrees"
+
+
+def test_fewer_bifurcation_types_and_single_to_quasi_periodic():
+    cs = np.round(np.arange(0.0, 2.001e-5, 0.5e-6), 12)
+    n = cs.size
+
+    def load(kinds):
+        return sweep(cs, kinds, "clearance")
+
+    three = load(["period-1"] * 10 + ["period-2"] * 10 + ["quasi-periodic"] * (n - 20))
+    two = load(["period-1"] * 20 + ["quasi-periodic"] * (n - 20))
+    c = paper.claim("F14-fewer-types")
+    assert paper.check_trend(c, {0.0: three, 2.0: two}).verdict == "agrees"
+    assert paper.check_trend(c, {0.0: two, 2.0: two}).verdict == "disagrees"
+    assert paper.check_trend(c, {0.0: two, 2.0: three}).verdict == "disagrees"
+    c = paper.claim("F16-p1-to-qp")
+    backwards = load(["quasi-periodic"] * 20 + ["period-1"] * (n - 20))
+    assert paper.check_trend(c, {0.0: three, 2.0: two}).verdict == "agrees"
+    assert paper.check_trend(c, {0.0: three, 2.0: backwards}).verdict == "partly"
+    assert paper.check_trend(c, {0.0: backwards, 2.0: backwards}).verdict == "disagrees"
+
+
+def test_more_regular_with_the_maneuver():
+    c = paper.claim("F19-regular")
+    n = BALLS.size
+    irregular = sweep(BALLS, ["chaotic"] * n, "n_balls")
+    regular = sweep(BALLS, ["period-1"] * n, "n_balls")
+    assert paper.check_trend(c, {0.0: irregular, 1.5: regular}).verdict == "agrees"
+    assert paper.check_trend(c, {0.0: regular, 1.5: irregular}).verdict == "disagrees"
+
+
+def test_check_trend_refuses_what_it_cannot_judge():
+    with pytest.raises(ValueError, match="trend claims"):
+        paper.check_trend(paper.claim("F7-p1"), {0.0: doubled(1050, 1150)})
+    with pytest.raises(ValueError, match="trend claims"):
+        paper.check_trend("F19-regular", {0.0: doubled(1050, 1150)})
+    with pytest.raises(ValueError, match="sweeps"):
+        paper.check_trend(paper.claim("F19-regular"), {})
