@@ -9,8 +9,12 @@ sweep, the count of each motion label, the values that needed a longer run
 Usage (for the "before" counts, import an older rotorlab first: the editable install's
 finder comes before ``PYTHONPATH``, so remove it from ``sys.meta_path``)::
 
-    python benchmarks/verdict_counts.py OUT.json [--studies 1,2,3] [--n-jobs 1]
+    python benchmarks/verdict_counts.py OUT.json [--studies 1,2,3,a] [--n-jobs 1]
     python benchmarks/verdict_counts.py --compare BEFORE.json AFTER.json [AFTER2.json ...]
+
+``--studies a`` adds the sweeps only the audit appendix runs (book/audit.ipynb: Studies 3 and 5 at
+50 µm, and the resonance sweeps at H = 1 and 1.5), with the settings of
+:mod:`rotorlab.figures.booktables`, which defines them.
 
 ``--compare`` prints a Markdown table: per sweep, each label's count before -> after, the
 values whose label changed, those that ran longer, those that ended unsettled.
@@ -59,6 +63,20 @@ def study3():
             yield (f"S3 {name}, 1325 rad/s, H = {H:g}", (rotor, name, values), dict(speed=1325.0, H=H, lyapunov=True))
 
 
+def audit():
+    from rotorlab.figures import booktables as bt
+
+    for name, values in bt.STATED_STUDIES.items():
+        for H in bt.STUDIES[name]["loads"]:
+            yield (f"A {name}, 50 um, {bt.STUDY3_SPEED:g} rad/s, H = {H:g}",
+                   (rl.paper_rotor("table3", clearance=bt.STATED), name, values),
+                   dict(speed=bt.STUDY3_SPEED, H=H, lyapunov=True))
+    for clearance in (bt.STATED, bt.SMALL):
+        for H in bt.RESONANCE_LOADS:
+            yield (f"A resonance, clearance {clearance * 1e6:g} um, H = {H:g}",
+                   (rl.paper_rotor("table3", clearance=clearance), "speed", bt.RESONANCE_SPEEDS), dict(H=H))
+
+
 LABELS = ("period-1", "period-2", "vc-quasi-periodic", "vc-quasi-periodic, period-2", "quasi-periodic",
           "chaotic", "indeterminate", "unsettled")
 
@@ -91,7 +109,7 @@ def main():
     args = ap.parse_args()
     if args.compare:
         return compare(args.compare[0], args.compare[1:])
-    makers = {"1": study1, "2": study2, "3": study3}
+    makers = {"1": study1, "2": study2, "3": study3, "a": audit}
     out = {}
     for key in args.studies.split(","):
         for name, (rotor, parameter, values), kw in makers[key]():
