@@ -70,7 +70,20 @@ interval widened by a step matched) is kept as ``compare(..., rule="legacy")``, 
 the audit can print the old totals beside the new ones.
 
 Trend claims (``how="trend"``: "the amplitude becomes smaller as H grows") compare several
-sweeps; the book computes them (:mod:`rotorlab.figures.booktables`), and :func:`compare` refuses them.
+sweeps, and :func:`compare` refuses them. :func:`check_trend` decides those of
+:data:`TREND_CHECKS`, each by the quantity the paper's sentence names (the x displacement for
+Fig. 13, the y displacement for Fig. 19, sub-harmonic lines only for Figs. 12, 15 and 18, the
+first band as Fig. 9's quasi-periodic onset, the resonance at all four loads within a grid step,
+an orbit's axis ratio for Fig. 19's "approximately circular", ...); the others keep the checks of
+:mod:`rotorlab.figures.booktables`. A claim's ``note`` says how an ambiguous entry was read or a
+sentence made testable (with its tolerance: :data:`LOW_POWER`, :data:`ELLIPSE_POWER`,
+:data:`ROUND_RATIO`).
+
+Besides the figures and tables, ``source`` is ``"Figs. 7-8"`` for a claim that compares the two
+(the audit shows it with Fig. 8) and ``"Conclusions"`` for the paper's conclusion (1), in
+multiples of its first critical speed :data:`FIRST_CRITICAL`. ``inference=True`` marks a claim
+that is the book's inference rather than the paper's sentence (F8-gap). :data:`CALIBRATED_ON`
+names the figures the book's clearance was fitted on: judged there, they are in-sample.
 
 Examples
 --------
@@ -80,6 +93,8 @@ Examples
 ('Fig. 7', 0.0, 1050.0, 1150.0, ('multi-period',))
 >>> len(paper.claims(source="Table 4"))
 38
+>>> [c.key for c in paper.CLAIMS if c.inference]
+['F8-gap']
 """
 from __future__ import annotations
 
