@@ -236,8 +236,8 @@ if BEFORE:
     LIVE_EXPLORERS = [e if e[1] not in ("jeffcott", "other_maneuvers") else {
         "jeffcott": ("model", "jeffcott", "from rotorlab.figures.explorers_jeffcott import JeffcottExplorer",
                      'JeffcottExplorer(speed=750.0, clearance=2e-5, damping_ratio=0.02, cage="frozen")'),
-        "other_maneuvers": ("model", "other_maneuvers", "from rotorlab.figures.explorers_maneuver import ManeuverExplorer",
-                            'ManeuverExplorer(kind="pull_up", H=1.0, rate=0.05, speed=1000.0)')}[e[1]]
+        "other_maneuvers": ("model", "other_maneuvers", "from rotorlab.figures.explorers_maneuver import GeneralManeuverExplorer",
+                            'GeneralManeuverExplorer(kind="pull_up", H=1.0, rate=0.05, speed=1000.0)')}[e[1]]
         for e in LIVE_EXPLORERS]
 if os.environ.get("ROTORLAB_LIVE_ONLY"):        # a comma-separated list of chapters, to debug a few
     LIVE_EXPLORERS = [e for e in LIVE_EXPLORERS if e[1] in os.environ["ROTORLAB_LIVE_ONLY"].split(",")]

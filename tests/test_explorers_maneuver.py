@@ -1,11 +1,11 @@
 import pytest
 
 import rotorlab as rl
-from rotorlab.figures.explorers_maneuver import ManeuverExplorer
+from rotorlab.figures.explorers_maneuver import GeneralManeuverExplorer
 
 
 def test_explorer_matches_static_equilibrium_and_checks_its_range():
-    ex = ManeuverExplorer()
+    ex = GeneralManeuverExplorer()
     ex.update(kind="level_turn", H=2.0, rate=0.05, speed=1000.0)
     rotor = rl.paper_rotor("table3")
     eq = rl.static_equilibrium(rotor, H=2.0, speed=1000.0)

@@ -20,7 +20,7 @@ import pytest
 import rotorlab as rl
 from rotorlab.bearing import BallBearing
 from rotorlab.equilibrium import static_equilibrium
-from rotorlab.figures.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer, ball_loads
+from rotorlab.figures.explorers_model import BearingExplorer, LevelTurnExplorer, NewmarkExplorer, ball_loads
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -121,7 +121,7 @@ def test_bearing_explorer_rejects_out_of_range_values(bearing_explorer):
 @pytest.fixture(scope="module")
 def maneuver_explorer():
     # a short run keeps the test fast; the book uses 200 revolutions
-    return ManeuverExplorer(H=0.0, yaw_rate=0.05, speed=1500.0, revolutions=12, discard=6)
+    return LevelTurnExplorer(H=0.0, yaw_rate=0.05, speed=1500.0, revolutions=12, discard=6)
 
 
 def test_lines_are_the_static_equilibrium(maneuver_explorer):
@@ -161,7 +161,7 @@ def test_maneuver_explorer_rejects_out_of_range_values(maneuver_explorer):
     with pytest.raises(ValueError, match="yaw_rate"):
         maneuver_explorer.update(yaw_rate=0.0)
     with pytest.raises(ValueError, match="H must"):
-        ManeuverExplorer(H=5.0)
+        LevelTurnExplorer(H=5.0)
 
 
 # ------------------------------------------------------------------ Newmark
@@ -212,3 +212,50 @@ def test_newmark_explorer_rejects_out_of_range_values(newmark_explorer):
         newmark_explorer.update(gamma=0.4)
     with pytest.raises(ValueError, match="steps_per_period"):
         NewmarkExplorer(steps_per_period=1)
+
+
+# ------------------------------------------------------ the book's web explorers (their state functions)
+def test_level_turn_explorer_names_the_class_of_the_motion_it_draws(maneuver_explorer):
+    ex = maneuver_explorer
+    ex.update(H=1.0, yaw_rate=0.05)
+    assert ex.motion.label == rl.classify_response(ex.response, "disc1").label
+    assert ex.ax_orbit.get_title().endswith(ex.motion.label)
+
+
+def test_web_maneuver_state_names_its_class_and_the_meaning_of_h_zero():
+    from rotorlab.figures.explorers_states import maneuver_state, maneuvers_state
+
+    state = maneuver_state(0.0, 0.05, revolutions=12, discard=6)
+    resp = rl.simulate(rl.paper_rotor("table3"), 1500.0, H=0.0, yaw_rate=0.05, revolutions=12, discard=6,
+                       initial_state=static_equilibrium(rl.paper_rotor("table3"), H=0.0, speed=1500.0,
+                                                        yaw_rate=0.05).state, record=["disc1"])
+    assert f"motion: {rl.classify_response(resp, 'disc1').label}" in state["texts"]["heading"]
+    assert "yaw on the spot" in state["texts"]["heading"]
+    # the two explorers' H = 0 differ, and both say so: the level-turn one keeps the gyroscopic moment
+    spot = static_equilibrium(rl.paper_rotor("table3"), H=0.0, speed=1000.0, yaw_rate=0.05)
+    straight = static_equilibrium(rl.paper_rotor("table3"), speed=1000.0, maneuver=rl.level_turn(0.0, 0.05))
+    assert not np.allclose(spot.contact_forces["bearing1"], straight.contact_forces["bearing1"], atol=1.0)
+    other = maneuvers_state("level_turn", 0.0, 0.05, 1000.0)
+    np.testing.assert_allclose(other["series"]["load_y"]["top"][0], straight.contact_forces["bearing1"][1])
+    assert "yaw on the spot" in other["texts"]["heading"] and "no motion class" in other["texts"]["heading"]
+
+
+def test_web_newmark_grid_reaches_the_step_where_beta_one_tenth_explodes():
+    from rotorlab.figures.explorers_states import SPECS, newmark_state
+
+    steps = SPECS["newmark"]().axes[2].values
+    critical = 2 * np.pi * np.sqrt(0.25 - 0.1)          # steps per period at Omega_crit = 1/sqrt(gamma/2 - beta)
+    assert min(steps) < critical < 3 and 3 in steps
+    assert np.max(np.abs(newmark_state(0.1, 0.5, 2)["series"]["computed"]["y"])) > 1e3
+    assert np.max(np.abs(newmark_state(0.1, 0.5, 3)["series"]["computed"]["y"])) < 1.5
+
+
+def test_web_bearing_stiffness_is_shown_in_mn_per_m():
+    from rotorlab.figures.explorers_states import SPECS, bearing_state
+
+    state = bearing_state(5e-5, 9, 6e-5)
+    b = BallBearing(1, "ring1", 9, 5e9, 5e-5, 0.0201, 0.0439)
+    k = b.tangent_stiffness(0.0, -6e-5)[1, 1]
+    assert state["texts"]["stiffness"] == f"k_yy = {k / 1e6:.0f} MN/m"
+    panel = next(p for p in SPECS["bearing"]().panels if p.name == "stiffness")
+    assert panel.y_tick_scale == 1e6 and "MN/m" in panel.y_label

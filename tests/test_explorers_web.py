@@ -14,7 +14,7 @@ import pytest
 
 from rotorlab.figures import explorers_maneuver
 from rotorlab.figures.explorers_jeffcott import JeffcottExplorer
-from rotorlab.figures.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer
+from rotorlab.figures.explorers_model import BearingExplorer, LevelTurnExplorer, NewmarkExplorer
 from rotorlab.figures.explorers_study import StudyExplorer
 from rotorlab.figures.explorers_web import STATIC_NOTE, web_explorer
 from rotorlab.figures.widgets import ModalExplorer
@@ -80,7 +80,7 @@ def test_modal_states_match_the_explorer(cache_dir):
 def test_maneuver_states_match_the_explorer(cache_dir):
     grid = {"H": [0.0, 2.0], "yaw_rate": [0.05]}
     ex = web_explorer("maneuver", grid=grid, cache=cache_dir, H=0.0, yaw_rate=0.05)
-    direct = ManeuverExplorer(H=2.0, yaw_rate=0.05)
+    direct = LevelTurnExplorer(H=2.0, yaw_rate=0.05)
     state = ex.state_data(H=2.0, yaw_rate=0.05)
     np.testing.assert_allclose(state["series"]["shaft_x"]["y"], direct.x_line.get_ydata(), rtol=1e-9)
     np.testing.assert_allclose(state["series"]["shaft_y"]["y"], direct.y_line.get_ydata(), rtol=1e-9)
@@ -169,7 +169,7 @@ def test_maneuvers_states_match_the_explorer(cache_dir):
     grid = {"kind": ["level_turn", "pull_up", "roll"], "H": [0.0, 2.0], "rate": [0.05], "speed": [1000.0]}
     ex = web_explorer("maneuvers", grid=grid, cache=cache_dir, kind="pull_up", H=2.0, rate=0.05, speed=1000.0)
     assert ex.n_states == 3 * 2
-    direct = explorers_maneuver.ManeuverExplorer(kind="pull_up", H=2.0, rate=0.05, speed=1000.0)
+    direct = explorers_maneuver.GeneralManeuverExplorer(kind="pull_up", H=2.0, rate=0.05, speed=1000.0)
     for kind, H in (("pull_up", 2.0), ("level_turn", 0.0), ("roll", 2.0)):
         direct.update(kind=kind, H=H)
         state = ex.state_data(kind=kind, H=H)

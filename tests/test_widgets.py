@@ -107,3 +107,17 @@ def test_constructor_validates_its_arguments():
         ModalExplorer(support_stiffness=10.0)
     with pytest.raises(ValueError, match="n_speeds"):
         ModalExplorer(n_speeds=1)
+
+
+def test_mode_shape_axes_are_symmetric_and_the_same_for_every_mode(explorer):
+    # a rigid bounce (all nodes in phase, one sign) must not fill the axis like a bending mode:
+    # every shape panel has the same symmetric range, and the normalised shapes stay inside it
+    explorer.update(support_stiffness=1e6, speed=0.0)
+    limits = {ax.get_ylim() for ax in explorer.ax_shapes}
+    assert limits == {(-1.15, 1.15)}
+    assert all(np.max(np.abs(y)) <= 1.15 for y in _shape_ydata(explorer))
+    # the web explorer's shape panels share that range
+    from rotorlab.figures.explorers_states import SPECS
+
+    spec = SPECS["modal"]()
+    assert {p.y_range for p in spec.panels if p.name.startswith("shape")} == {(-1.15, 1.15)}

@@ -4,7 +4,7 @@ deflection of the shaft and the bearing loads (:func:`rotorlab.static_equilibriu
 
 Examples
 --------
->>> ex = ManeuverExplorer()
+>>> ex = GeneralManeuverExplorer()
 >>> ex.update(kind="pull_up", H=2.0)
 >>> round(ex.equilibrium.contact_forces["bearing1"][1], 3)      # (1 + H) times the weight it carries
 465.5
@@ -22,11 +22,14 @@ from .widgets import Explorer
 KINDS = {"level turn": "level_turn", "pull-up": "pull_up", "roll": "roll"}
 
 
-class ManeuverExplorer(Explorer):
+class GeneralManeuverExplorer(Explorer):
     """Maneuver type, load factor, rate and spin speed -> shaft deflection and bearing loads.
 
     ``rate`` is the yaw rate of a level turn, the pitch rate of a pull-up or the roll rate
-    (rad/s); ``H`` is ignored by a roll (a roll about the shaft axis has no load).
+    (rad/s); ``H`` is ignored by a roll (a roll about the shaft axis has no load). ``H = 0`` is
+    straight flight whatever the rate, unlike the level-turn explorer of the maneuver chapter
+    (:class:`rotorlab.figures.explorers_model.LevelTurnExplorer`), whose ``H = 0`` keeps the yaw
+    rate. The explorer draws the static equilibrium only: no vibration, so no motion class.
     """
 
     def __init__(self, kind: str = "level_turn", H: float = 1.0, rate: float = 0.05,
@@ -62,7 +65,7 @@ class ManeuverExplorer(Explorer):
             w = [q[self.rotor.dofs.index(f"node{i + 1}", d)] * 1e6 for i in range(len(z))]
             ax.plot(z, w, style, label=d)
         ax.axhline(0.0, color="0.7", lw=0.8)
-        ax.set(xlabel="z (m)", ylabel="static displacement (µm)", title=f"{kind.replace('_', ' ')}")
+        ax.set(xlabel="z (m)", ylabel="static displacement (µm)", title=f"{kind.replace('_', ' ')}: static equilibrium ({'straight flight' if H == 0 and kind != 'roll' else 'loaded'})")
         ax.legend()
         names = list(self.equilibrium.contact_forces)
         f = np.array([self.equilibrium.contact_forces[n] for n in names])

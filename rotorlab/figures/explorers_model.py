@@ -6,7 +6,7 @@ redrawn whenever a slider moves, and a PNG of the initial figure for the static 
 * :class:`BearingExplorer` - clearance, ball number, contact stiffness, shaft offset
   and cage angle -> the load on each ball (polar bars) and the bearing's force and
   tangent stiffness against the shaft's displacement.
-* :class:`ManeuverExplorer` - load factor ``H`` and yaw rate ``omega_y`` -> the
+* :class:`LevelTurnExplorer` - load factor ``H`` and yaw rate ``omega_y`` -> the
   shaft's static deflected line in ``x`` and ``y`` and the orbit of disc 1.
 * :class:`NewmarkExplorer` - ``beta``, ``gamma`` and steps per period -> the
   Newmark solution of an undamped oscillator against its closed form ``cos(omega t)``.
@@ -26,6 +26,7 @@ import ipywidgets as widgets
 from .. import _checks
 from ..operating_point import DEFAULT_BETA, DEFAULT_GAMMA
 from ..bearing import BallBearing
+from ..classify_rotor import classify_response
 from ..equilibrium import static_equilibrium
 from ..loads import flight_speed
 from ..newmark import RecordPlan, oscillator_equations
@@ -185,7 +186,7 @@ class BearingExplorer(Explorer):
                                 f"δ₀ = {clearance * UM:.0f} µm, {n_balls} balls", fontsize=9)
 
 
-class ManeuverExplorer(Explorer):
+class LevelTurnExplorer(Explorer):
     """Load factor and yaw rate -> the static deflection and the orbit of disc 1.
 
     The rotor is ``paper_rotor("table3")`` spinning at ``speed``. Left: the static
@@ -197,7 +198,10 @@ class ManeuverExplorer(Explorer):
     Parameters
     ----------
     H : float
-        Load factor ``omega_y V / g``, in ``[0, 3]``.
+        Load factor ``omega_y V / g``, in ``[0, 3]``. ``H = 0`` keeps the yaw rate: a yaw on the
+        spot (``V = 0``), gyroscopic moment and no side load; the Other-maneuvers explorer
+        (:class:`rotorlab.figures.explorers_maneuver.GeneralManeuverExplorer`) makes ``H = 0``
+        straight flight.
     yaw_rate : float
         ``omega_y``, rad/s, in ``[0.01, 0.5]``.
     speed : float
@@ -210,12 +214,14 @@ class ManeuverExplorer(Explorer):
     ----------
     equilibrium : Equilibrium
     response : TimeResponse
+    motion : Motion
+        The class of the drawn motion (:func:`rotorlab.classify_response` of disc 1).
     x_line, y_line, orbit_line
         The artists drawn (the tests read their data).
 
     Examples
     --------
-    >>> ex = ManeuverExplorer(revolutions=20, discard=10)
+    >>> ex = LevelTurnExplorer(revolutions=20, discard=10)
     >>> x0 = ex.equilibrium.displacement("disc1", "x")
     >>> ex.update(H=2.0)
     >>> bool(ex.equilibrium.displacement("disc1", "x") < x0)      # H > 0 pushes along -x
@@ -269,7 +275,8 @@ class ManeuverExplorer(Explorer):
         self.ax_x.tick_params(labelbottom=False)
         self.ax_y.set_xlabel("z (m)", fontsize=9)
         V = flight_speed(H, yaw_rate, rotor.gravity)
-        self.ax_x.set_title(f"H = {H:.2f}, ω_y = {yaw_rate:.2f} rad/s: flight speed V = Hg/ω_y = {V:.0f} m/s",
+        spot = " (H = 0: a yaw on the spot)" if H == 0 else ""
+        self.ax_x.set_title(f"H = {H:.2f}, ω_y = {yaw_rate:.2f} rad/s: flight speed V = Hg/ω_y = {V:.0f} m/s{spot}",
                             fontsize=9)
 
         ax = self.ax_orbit
@@ -286,8 +293,9 @@ class ManeuverExplorer(Explorer):
         ax.grid(alpha=0.3)
         ax.tick_params(labelsize=8)
         ax.legend(fontsize=7, loc="upper right")
-        ax.set_title(f"disc 1 at Ω = {self.speed:.0f} rad/s, revolutions {self.discard}-{self.revolutions}",
-                     fontsize=9)
+        self.motion = classify_response(self.response, "disc1")
+        ax.set_title(f"disc 1 at Ω = {self.speed:.0f} rad/s, revolutions {self.discard}-{self.revolutions}: "
+                     f"{self.motion.label}", fontsize=9)
 
 
 class NewmarkExplorer(Explorer):

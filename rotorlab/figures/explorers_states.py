@@ -118,6 +118,8 @@ class Panel:
     x_range: tuple = None
     match_aspect: bool = False
     title: str = None        # a key of the state's texts, else a fixed title
+    y_range: tuple = None    # a fixed vertical range (the modal shapes: symmetric, the same for every mode)
+    y_tick_scale: float = None   # tick labels show y / y_tick_scale (e.g. 1e6: N/m read as MN/m)
 
 
 @dataclass
@@ -214,7 +216,7 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
     texts = {"heading": f"k_c = {contact_stiffness:.2e} N/m^1.5, δ₀ = {clearance * UM:.0f} µm, {n_balls} balls, "
                         f"offset {offset * UM:.0f} µm down",
              "balls": f"{n_loaded} of {n_balls} balls loaded, largest {float(np.max(loads)):.0f} N",
-             "force": f"bearing force {force[1]:.0f} N up", "stiffness": f"k_yy = {k_now:.3e} N/m"}
+             "force": f"bearing force {force[1]:.0f} N up", "stiffness": f"k_yy = {k_now / 1e6:.0f} MN/m"}
     return {"series": series, "texts": texts}
 
 
@@ -240,8 +242,12 @@ def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, poin
     series["equilibrium"] = {"x": np.array([eq.displacement("disc1", "x")]) * UM,
                              "y": np.array([eq.displacement("disc1", "y")]) * UM}
     V = flight_speed(H, yaw_rate, rotor.gravity)
+    motion = classify_response(resp, "disc1")
+    # H = 0 keeps the yaw rate here (a yaw on the spot); the Other-maneuvers explorer's H = 0 is straight flight
     texts = {"heading": f"H = {H:.2f}, ω_y = {yaw_rate:.2f} rad/s: flight speed V = Hg/ω_y = {V:.0f} m/s; "
-                        f"disc 1 at Ω = {speed:.0f} rad/s, revolutions {discard}-{revolutions}"}
+                        f"disc 1 at Ω = {speed:.0f} rad/s, revolutions {discard}-{revolutions}; "
+                        f"motion: {motion.label}. H = 0 keeps the yaw: a yaw on the spot (V = 0, the gyroscopic "
+                        f"moment J_p Ω ω_y, no side load), not the straight flight of the Other-maneuvers explorer"}
     return {"series": series, "texts": texts}
 
 
@@ -364,7 +370,9 @@ def maneuvers_state(kind, H, rate, speed):
     series["load_y"] = {"x": pos + 0.2, "top": f[:, 1]}
     loads = ", ".join(f"{n} ({round(f[k, 0])}, {round(f[k, 1])}) N" for k, n in enumerate(names))
     texts = {"heading": f"{kind.replace('_', ' ')}, H = {H:.2f}, rate {rate:.3g} rad/s, Ω = {speed:.0f} rad/s "
-                        f"(a roll ignores H; H = 0 is straight flight, whatever the rate); "
+                        f"(a roll ignores H; H = 0 is straight flight, whatever the rate, unlike the level-turn "
+                        f"explorer of the maneuver chapter, where H = 0 is a yaw on the spot); static equilibrium "
+                        f"only, no vibration computed, so no motion class; "
                         f"forces on the shaft (F_x, F_y): {loads}",
              "loads": "F_x (blue), F_y (orange)"}
     return {"series": series, "texts": texts}
@@ -389,7 +397,8 @@ def modal_spec(support_stiffness=2.5e6, speed=2000 * 2 * np.pi / 60, grid=None):
                  speed, "{:.0f}", step=10.0)]
     panels = [Panel("campbell", "speed Ω (rad/s)", "damped natural frequency (Hz)", width=860, height=320,
                     title="Campbell diagram (FW red, BW blue, dashed 1x)")] + \
-             [Panel(f"shape{k}", "z (m)", "normalised amplitude", width=430, height=220, title=f"shape{k}")
+             [Panel(f"shape{k}", "z (m)", "normalised amplitude", width=430, height=220, title=f"shape{k}",
+                    y_range=(-1.15, 1.15))
               for k in range(4)]
     glyphs = [Glyph("campbell", "campbell_fw", "line", {"x": "x", "y": "y"}, {"color": FW_COLOR, "line_width": 2}),
               Glyph("campbell", "campbell_bw", "line", {"x": "x", "y": "y"}, {"color": BW_COLOR, "line_width": 2}),
@@ -417,8 +426,8 @@ def bearing_spec(clearance=5e-5, n_balls=9, offset=6e-5, contact_stiffness=5e9, 
                     x_range=(-2.1, 2.1)),
               Panel("force", "downward shaft displacement (µm)", "force F_y (N)", width=520, height=200,
                     title="force"),
-              Panel("stiffness", "downward shaft displacement (µm)", "stiffness k_yy (N/m)", width=520, height=200,
-                    title="stiffness")]
+              Panel("stiffness", "downward shaft displacement (µm)", "stiffness k_yy (MN/m)", width=520, height=200,
+                    title="stiffness", y_tick_scale=1e6)]
     glyphs = [Glyph("balls", "spokes", "line", {"x": "x", "y": "y"}, {"color": "#ff7f0e", "line_width": 4}),
               Glyph("balls", "balls", "scatter", {"x": "x", "y": "y"},
                     {"size": 9, "fill_color": "white", "line_color": "black"})]
@@ -458,7 +467,7 @@ def newmark_spec(beta=DEFAULT_BETA, gamma=DEFAULT_GAMMA, steps_per_period=20, gr
                                                        + [1 / 6], beta)), beta, "{:.3f}"),
             Axis("gamma", "γ", grid.get("gamma", _with([0.5, 0.55, 0.6, 0.75, 1.0], gamma)), gamma, "{:.2f}"),
             Axis("steps_per_period", "steps per period",
-                 grid.get("steps_per_period", sorted({4, 6, 8, 12, 16, 20, 32, 50, 100, 200, int(steps_per_period)})),
+                 grid.get("steps_per_period", sorted({2, 3, 4, 6, 8, 12, 16, 20, 32, 50, 100, 200, int(steps_per_period)})),
                  steps_per_period, "{:d}")]
     panels = [Panel("u", "t (s)", "u", width=430, height=300, title="last two periods: exact (grey), Newmark (red)"),
               Panel("error", "t (s)", "error |u_n - cos ωt_n|", width=430, height=300, y_log=True,

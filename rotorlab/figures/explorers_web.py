@@ -200,7 +200,14 @@ class WebExplorer:
                 kw["x_range"] = Range1d(*p.x_range)
                 if p.match_aspect:
                     kw["y_range"] = Range1d(*p.x_range)
+            if p.y_range is not None:
+                kw["y_range"] = Range1d(*p.y_range)
             f = figure(**kw)
+            if p.y_tick_scale:
+                from bokeh.models import CustomJSTickFormatter
+
+                f.yaxis.formatter = CustomJSTickFormatter(
+                    args=dict(scale=p.y_tick_scale), code="return String(Math.round(tick / scale * 1000) / 1000);")
             text = state["texts"].get(p.title, p.title) if p.title else ""
             f.title.text = text or ""
             f.title.text_font_size = "9pt"

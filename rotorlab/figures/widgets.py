@@ -274,6 +274,7 @@ class ModalExplorer(Explorer):
         for k, ax in enumerate(self.ax_shapes):
             ax.clear()
             plot_mode_shape(shown, k, ax=ax)
+            ax.set_ylim(-1.15, 1.15)        # symmetric and fixed: a rigid bounce must not look like bending
             ax.set_title(f"mode {k + 1}: {f[k]:.1f} Hz {self.modes.whirl[k]}", fontsize=9)
             ax.tick_params(labelsize=7)
             ax.xaxis.label.set_size(8)
