@@ -30,6 +30,7 @@ parts:
   - caption: Appendix
     chapters:
       - file: book/performance
+      - file: book/classification
       - file: book/audit
   - caption: Back matter
     chapters:
