@@ -246,8 +246,9 @@ def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, poin
     # H = 0 keeps the yaw rate here (a yaw on the spot); the Other-maneuvers explorer's H = 0 is straight flight
     texts = {"heading": f"H = {H:.2f}, ω_y = {yaw_rate:.2f} rad/s: flight speed V = Hg/ω_y = {V:.0f} m/s; "
                         f"disc 1 at Ω = {speed:.0f} rad/s, revolutions {discard}-{revolutions}; "
-                        f"motion: {motion.label}. H = 0 keeps the yaw: a yaw on the spot (V = 0, the gyroscopic "
-                        f"moment J_p Ω ω_y, no side load), not the straight flight of the Other-maneuvers explorer"}
+                        f"motion: {motion.label}"
+                        + (". H = 0 keeps the yaw here: a yaw on the spot (V = 0, the gyroscopic moment J_p Ω ω_y, "
+                           "no side load), not the straight flight of the Other-maneuvers explorer" if H == 0 else "")}
     return {"series": series, "texts": texts}
 
 
