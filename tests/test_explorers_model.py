@@ -248,6 +248,11 @@ def test_web_newmark_grid_reaches_the_step_where_beta_one_tenth_explodes():
     assert min(steps) < critical < 3 and 3 in steps
     assert np.max(np.abs(newmark_state(0.1, 0.5, 2)["series"]["computed"]["y"])) > 1e3
     assert np.max(np.abs(newmark_state(0.1, 0.5, 3)["series"]["computed"]["y"])) < 1.5
+    # the most unstable corner of the grid still fits the page's float32 arrays (no overflow warning)
+    worst = newmark_state(min(SPECS["newmark"]().axes[0].values), 1.0, 2)
+    for series in worst["series"].values():
+        for column in series.values():
+            assert np.all(np.isfinite(np.asarray(column, dtype=np.float32)))
 
 
 def test_web_bearing_stiffness_is_shown_in_mn_per_m():

@@ -281,7 +281,7 @@ def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
     bound = max(1.2, min(float(np.max(np.abs(u[last]))) * 1.1, 1e12))
     series = {"exact": {"x": fine, "y": np.cos(omega * fine)},
               "computed": {"x": t[last], "y": np.clip(u[last], -bound, bound)},
-              "error": {"x": t_env, "y": np.maximum(env, 1e-17)}}
+              "error": {"x": t_env, "y": np.clip(env, 1e-17, 1e30)}}     # float32 in the page: no overflow
     texts = {"heading": f"β = {beta:.3f}, γ = {gamma:.2f}, ωΔt = {omega * dt:.3f}: after {n_periods} periods "
                         f"amplitude {amplitude:.4g}, phase lag {math.degrees(phase):.1f}°; "
                         f"largest error {error.max():.2e}"}
