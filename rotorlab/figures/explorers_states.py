@@ -221,7 +221,7 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
 
 
 def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, points_per_rev=32):
-    """Static deflection and the orbit of disc 1 (as :class:`rotorlab.figures.explorers_model.ManeuverExplorer`)."""
+    """Static deflection and the orbit of disc 1 (as :class:`rotorlab.figures.explorers_model.LevelTurnExplorer`)."""
 
     rotor = paper_rotor("table3")
     eq = static_equilibrium(rotor, H=H, speed=speed, yaw_rate=yaw_rate)
@@ -352,7 +352,7 @@ def _table3_rotor():
 
 def maneuvers_state(kind, H, rate, speed):
     """Static deflection and bearing loads under a maneuver (as
-    :class:`rotorlab.figures.explorers_maneuver.ManeuverExplorer`)."""
+    :class:`rotorlab.figures.explorers_maneuver.GeneralManeuverExplorer`)."""
 
     rotor = _table3_rotor()
     g = rotor.gravity
