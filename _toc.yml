@@ -32,6 +32,7 @@ parts:
   - caption: Appendix
     chapters:
       - file: book/performance
+      - file: book/classification
       - file: book/audit
   - caption: Back matter
     chapters:
