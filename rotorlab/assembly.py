@@ -37,6 +37,7 @@ from scipy import linalg
 from . import _checks
 from .bearing import BallBearing
 from .elements import BearingRing, Disc, LinearBearing, ShaftElement
+from .fluid_film import FluidFilmBearing
 from . import loads
 
 NODE_DIRECTIONS = ("x", "y", "theta_x", "theta_y")
@@ -161,6 +162,10 @@ class Rotor:
     shaft_weight : bool
         Include the shaft's own weight (the paper does not).
     name : str
+    fluid_film_bearings : tuple of FluidFilmBearing
+        Fluid-film bearings to ground, whose stiffness and damping depend on the speed: they are
+        not in ``K`` and ``C`` but in :meth:`stiffness_matrix` and :meth:`damping_matrix` at a speed.
+        The ``"supports"`` damping basis does not count them (give ``damping_basis``).
 
     Attributes
     ----------
@@ -194,6 +199,7 @@ class Rotor:
     gravity: float = 9.8
     shaft_weight: bool = False
     name: str = "rotor"
+    fluid_film_bearings: tuple = ()
     # derived in __post_init__ (not arguments, not compared: the fields above decide them)
     dofs: DofMap = field(init=False, repr=False, compare=False)
     M: np.ndarray = field(init=False, repr=False, compare=False)
@@ -254,13 +260,15 @@ class Rotor:
                       enumerate(sorted(self.discs, key=lambda d: d.node), 1))
         rings = tuple(replace(r, name=r.name or f"ring{k}") for k, r in
                       enumerate(sorted(self.rings, key=lambda r: r.node), 1))
-        bearings = sorted(list(self.linear_bearings) + list(self.ball_bearings), key=lambda b: b.node)
+        bearings = sorted(list(self.linear_bearings) + list(self.ball_bearings) + list(self.fluid_film_bearings),
+                          key=lambda b: b.node)
         named = {id(b): b.name or f"bearing{k}" for k, b in enumerate(bearings, 1)}
         lin = tuple(replace(b, name=named[id(b)]) for b in self.linear_bearings)
         ball = tuple(replace(b, name=named[id(b)]) for b in self.ball_bearings)
-        for part in list(discs) + list(rings) + list(lin) + list(ball):
+        film = tuple(replace(b, name=named[id(b)]) for b in self.fluid_film_bearings)
+        for part in list(discs) + list(rings) + list(lin) + list(ball) + list(film):
             _checks.node(f"{part.name}.node", part.node, n_nodes)
-        at = [b.node for b in list(lin) + list(ball)]
+        at = [b.node for b in list(lin) + list(ball) + list(film)]
         if len(set(at)) != len(at):
             raise ValueError(f"bearings must sit at distinct nodes (bearing_nodes), got nodes {sorted(at)}")
         ring_names = [r.name for r in rings]
@@ -270,8 +278,8 @@ class Rotor:
             if isinstance(b, LinearBearing) and b.ring is not None and b.ring not in ring_names:
                 raise ValueError(f"{b.name}.ring must be None or one of {ring_names}, got {b.ring!r}")
         part_nodes = {d.name: d.node for d in discs}
-        part_nodes.update({b.name: b.node for b in list(lin) + list(ball)})
-        self._set(discs=discs, rings=rings, linear_bearings=lin, ball_bearings=ball,
+        part_nodes.update({b.name: b.node for b in list(lin) + list(ball) + list(film)})
+        self._set(discs=discs, rings=rings, linear_bearings=lin, ball_bearings=ball, fluid_film_bearings=film,
                   dofs=DofMap(n_nodes, part_nodes, ring_names))
         self._set(**self._assemble())
 
@@ -283,12 +291,13 @@ class Rotor:
         "rings": ("mass", "support_stiffness", "support_damping"),
         "ball_bearings": ("contact_stiffness", "clearance", "inner_race_radius", "outer_race_radius",
                           "n_balls"),
+        "fluid_film_bearings": (),
     }
 
     def _check_parts(self):
         """Types of the parts, and every physical parameter within its plausible range."""
         kinds = {"elements": ShaftElement, "discs": Disc, "linear_bearings": LinearBearing,
-                 "rings": BearingRing, "ball_bearings": BallBearing}
+                 "rings": BearingRing, "ball_bearings": BallBearing, "fluid_film_bearings": FluidFilmBearing}
         for group, cls in kinds.items():
             parts = getattr(self, group)
             if not isinstance(parts, (list, tuple)):
@@ -462,14 +471,50 @@ class Rotor:
 
     # ---------------------------------------------------------- speed parts
     def damping_matrix(self, speed: float) -> np.ndarray:
-        """``C - Omega G``: the velocity matrix of the linear rotor at spin speed ``speed`` (rad/s)."""
+        """``C - Omega G``: the velocity matrix of the linear rotor at spin speed ``speed`` (rad/s),
+        plus the fluid-film bearings' damping at that speed (:meth:`fluid_film_matrices`)."""
+        if self.fluid_film_bearings:
+            return self.C - speed * self.G + self.fluid_film_matrices(speed)[1]
         return self.C - speed * self.G
+
+    def stiffness_matrix(self, speed: float) -> np.ndarray:
+        """``K`` plus the fluid-film bearings' stiffness at spin speed ``speed`` (rad/s); ``K`` without them.
+
+        Examples
+        --------
+        >>> import rotorlab as rl
+        >>> r = rl.paper_rotor("table1")
+        >>> bool((r.stiffness_matrix(100.0) == r.K).all())
+        True
+        """
+        if self.fluid_film_bearings:
+            return self.K + self.fluid_film_matrices(speed)[0]
+        return self.K
+
+    def fluid_film_matrices(self, speed: float):
+        """Global ``(K_f, C_f)`` of the fluid-film bearings at spin speed ``speed`` (rad/s, > 0).
+
+        Each bearing's 2 x 2 coefficients (:meth:`FluidFilmBearing.coefficients`) sit on the
+        ``x, y`` DOFs of its node; ``K_f`` is not symmetric. Zero for a rotor without them.
+        """
+        n = self.n_dof
+        K_f, C_f = np.zeros((n, n)), np.zeros((n, n))
+        for b in self.fluid_film_bearings:
+            idx = [self.dofs.index(b.name, "x"), self.dofs.index(b.name, "y")]
+            k, c = b.coefficients(speed)
+            K_f[np.ix_(idx, idx)] += k
+            C_f[np.ix_(idx, idx)] += c
+        return K_f, C_f
 
     # ---------------------------------------------------------- the model contract
     def equations_at(self, point):
         """The equations of motion at an :class:`rotorlab.OperatingPoint` (:func:`rotorlab.loads.equations_at`);
-        part of the solvers' contract, :class:`rotorlab.model.Model`."""
-        return loads.equations_at(point)
+        part of the solvers' contract, :class:`rotorlab.model.Model`. Fluid-film bearings enter
+        linearised at the point's speed (their damping through :meth:`damping_matrix`)."""
+        eom = loads.equations_at(point)
+        if self.fluid_film_bearings:
+            eom = replace(eom, K=eom.K + self.fluid_film_matrices(point.speed)[0])
+        return eom
 
     def check_displacement(self, eom, q, when: str = "") -> None:
         """The race-gap check (:func:`rotorlab.loads.check_displacement`); part of :class:`rotorlab.model.Model`."""

@@ -82,13 +82,19 @@ def contact_linearization(rotor, H: float = 0.0, speed: float = 0.0, n_angles: i
 
 
 def _linear_matrices(rotor, H=0.0, speed=0.0):
+    if getattr(rotor, "fluid_film_bearings", ()):      # speed-dependent film coefficients
+        return rotor.M, _linear_matrices_without_film(rotor, H, speed) + rotor.fluid_film_matrices(speed)[0]
+    return rotor.M, _linear_matrices_without_film(rotor, H, speed)
+
+
+def _linear_matrices_without_film(rotor, H=0.0, speed=0.0):
     if not rotor.ball_bearings:
-        return rotor.M, rotor.K
+        return rotor.K
     # without a maneuver the loaded position does not depend on speed
     key = ("contact_linearization", float(H), float(speed) if H else 0.0)
     if key not in rotor._cache:
         rotor._cache[key] = rotor.K + contact_linearization(rotor, H=H, speed=key[2])
-    return rotor.M, rotor._cache[key]
+    return rotor._cache[key]
 
 
 @dataclass
@@ -430,13 +436,14 @@ def unbalance_response(rotor, speeds, eccentricity: float = None) -> UnbalanceRe
     speeds = _checks.finite_array("speeds", speeds, ndim=1)
     if np.any(speeds <= 0):
         raise ValueError("speeds must be > 0 rad/s")
-    M, K = _linear_matrices(rotor)
+    M, K = rotor.M, _linear_matrices_without_film(rotor)
     if eccentricity is not None:
         rotor = rotor.with_parameter("eccentricity", _checks.non_negative("eccentricity", eccentricity, "m"))
     elif all(d.eccentricity == 0 for d in rotor.discs):
         rotor = rotor.with_parameter("eccentricity", 2e-5)
     Q = np.empty((len(speeds), rotor.n_dof), dtype=complex)
     for i, w in enumerate(speeds):
-        D = K - w**2 * M + 1j * w * rotor.damping_matrix(w)
+        K_w = K + rotor.fluid_film_matrices(w)[0] if getattr(rotor, "fluid_film_bearings", ()) else K
+        D = K_w - w**2 * M + 1j * w * rotor.damping_matrix(w)
         Q[i] = linalg.solve(D, unbalance_force_amplitudes(rotor, w))
     return UnbalanceResponse(speeds, Q, rotor)
