@@ -4,6 +4,7 @@ The package follows the book's table of contents:
 
 - :mod:`rotorlab.beam_derivation`, :mod:`rotorlab.elements` - the Rayleigh-beam element, discs, supports
 - :mod:`rotorlab.bearing` - the Hertzian ball bearing
+- :mod:`rotorlab.fluid_film` - short journal bearings (Ocvirk): speed-dependent, cross-coupled supports
 - :mod:`rotorlab.assembly` - the global matrices and the DOF map
 - :mod:`rotorlab.presets` - the paper's rotors
 - :mod:`rotorlab.maneuver_derivation`, :mod:`rotorlab.maneuvers`, :mod:`rotorlab.loads` - maneuvers, unbalance, gravity and maneuver loads
@@ -15,6 +16,8 @@ The package follows the book's table of contents:
   solver registry), runs through a time-varying maneuver, and ``simulate``, which dispatches between them
 - :mod:`rotorlab.response` - the time response and the state to continue from
 - :mod:`rotorlab.modal` - modal analysis, Campbell diagram, critical speeds, unbalance response
+- :mod:`rotorlab.design_margins`, :mod:`rotorlab.balancing` - API 684 amplification factors and separation
+  margins; influence-coefficient balancing
 - :mod:`rotorlab.classify`, :mod:`rotorlab.classify_rotor`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
 - :mod:`rotorlab.oracles` - the forced oscillators (Ueda, Duffing, two-tone) the classifiers are checked on
 - :mod:`rotorlab.jeffcott` - the Jeffcott rotor, linear and on the ball bearing (the on-ramp)
@@ -56,3 +59,6 @@ from .spectrum import (DirectionalSpectrum, Spectrum, amplitude_spectrum, direct
 from .regions import Region, RegionTable
 from .sweeps import Bifurcation, bifurcation
 from .cache import Cache
+from .fluid_film import FluidFilmBearing, ShortJournalBearing, on_fluid_film_bearings
+from .design_margins import amplification_factor, half_power_band, required_separation_margin, separation_margin
+from .balancing import correction_masses, influence_coefficients

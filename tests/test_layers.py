@@ -29,11 +29,11 @@ FIGURES = sorted((PACKAGE / "figures").glob("*.py"))
 LAYERS = {
     "model": ["_checks", "_errors", "_version", "cache", "beam_derivation", "elements", "bearing", "assembly",
               "presets", "maneuver_derivation", "maneuvers", "operating_point", "loads", "response",
-              "model", "jeffcott"],
+              "model", "jeffcott", "fluid_film"],
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
                 "floquet", "ode_reference"],
     "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper",
-                    "exercises"],
+                    "exercises", "design_margins", "balancing"],
     "figures": ["figures.*", "rotorlab"],
 }
 #: Upward imports that are allowed, each inside a ``plot`` method only: the result objects'
