@@ -21,6 +21,12 @@ parts:
       - file: book/newmark
       - file: book/reading_motion
       - file: book/floquet
+  - caption: "Rotordynamics: the core"
+    numbered: true
+    chapters:
+      - file: book/fluid_film
+      - file: book/critical_speeds_design
+      - file: book/balancing
   - caption: Studies
     numbered: true
     chapters:

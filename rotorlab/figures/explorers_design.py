@@ -238,7 +238,7 @@ class BalancingExplorer(Explorer):
 
     UNBALANCE = (3e-4, 2e-4)      # kg m in disc 1 and disc 2
 
-    def __init__(self, balancing_speed: float = 400.0, planes: int = 2, phase: float = 120.0, n_speeds: int = 300):
+    def __init__(self, balancing_speed: float = 400.0, planes: int = 2, phase: float = 120.0, n_speeds: int = 241):
         _checks.in_range("balancing_speed", balancing_speed, 150.0, 1200.0)
         _checks.choice("planes", planes, {1, 2})
         _checks.in_range("phase", phase, 0.0, 360.0)
