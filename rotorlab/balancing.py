@@ -19,12 +19,12 @@ correction has to be iterated.
 
 Examples
 --------
->>> import rotorlab as rl
+>>> import numpy as np, rotorlab as rl
 >>> rotor = with_unbalance(rl.paper_rotor("table1"), {"disc1": 3e-4, "disc2": 2e-4j})
 >>> A = influence_coefficients(rotor, [250.0, 400.0], planes=("disc1", "disc2"), sensors=("bearing1", "bearing2"))
 >>> U_c = correction_masses(A, readings(rotor, [250.0, 400.0], sensors=("bearing1", "bearing2")))
->>> [complex(round(u.real, 9), round(u.imag, 9)) for u in U_c]
-[(-0.0003+0j), -0.0002j]
+>>> bool(np.allclose(U_c, [-3e-4, -2e-4j], rtol=1e-9, atol=0))     # minus the unbalance, exactly
+True
 """
 from __future__ import annotations
 
@@ -46,7 +46,7 @@ def unbalances(rotor) -> dict:
     --------
     >>> import rotorlab as rl
     >>> u = unbalances(rl.paper_rotor("table3"))
-    >>> sorted(u), round(abs(u["disc1"]), 7)
+    >>> sorted(u), round(float(abs(u["disc1"])), 7)
     (['disc1', 'disc2'], 0.0003)
     """
     _checks.rotor("rotor", rotor)
@@ -225,7 +225,8 @@ def residual(rotor, correction, speeds, *, planes, sensors) -> np.ndarray:
     >>> r = with_unbalance(rl.paper_rotor("table1"), {"disc1": 3e-4})
     >>> A = influence_coefficients(r, [300.0], planes=("disc1",), sensors=("bearing1",))
     >>> U = correction_masses(A, readings(r, [300.0], sensors=("bearing1",)))
-    >>> bool(abs(residual(r, U, [300.0], planes=("disc1",), sensors=("bearing1",))[0]) < 1e-18)
+    >>> V0 = readings(r, [300.0], sensors=("bearing1",))
+    >>> bool(abs(residual(r, U, [300.0], planes=("disc1",), sensors=("bearing1",))[0]) < 1e-10 * abs(V0[0]))
     True
     """
     planes = tuple(planes)

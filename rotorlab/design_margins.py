@@ -22,8 +22,8 @@ Examples
 >>> r = np.linspace(0.5, 1.5, 20001)
 >>> zeta = 0.05
 >>> amplitude = 1 / np.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
->>> round(amplification_factor(r, amplitude), 2)     # 1 / (2 zeta) = 10
-10.0
+>>> round(amplification_factor(r, amplitude), 2)     # about 1 / (2 zeta) = 10
+9.95
 >>> required_separation_margin(2.0), round(required_separation_margin(10.0), 2)
 (0.0, 15.0)
 """

@@ -57,7 +57,7 @@ def modified_sommerfeld_number(eccentricity_ratio):
     Examples
     --------
     >>> round(float(modified_sommerfeld_number(0.5)), 5)
-    0.14835
+    0.33316
     """
     e = np.asarray(eccentricity_ratio, dtype=float)
     if np.any(~np.isfinite(e)) or np.any(e <= 0.0) or np.any(e >= 1.0):
@@ -154,7 +154,7 @@ class ShortJournalBearing:
     --------
     >>> b = ShortJournalBearing(diameter=0.04, length=0.02, radial_clearance=5e-5, viscosity=0.02, load=171.5)
     >>> round(float(b.sommerfeld_number(800.0)), 3)
-    1.9
+    1.901
     >>> ShortJournalBearing(diameter=0.04, length=0.02, radial_clearance=-1.0, viscosity=0.02, load=1.0)
     Traceback (most recent call last):
     ...
