@@ -11,7 +11,7 @@ and its compressor standard (API 617) put numbers on both:
 - the **separation margin** of a critical speed from the operating range, in percent of the
   nearer bound of that range (:func:`separation_margin`);
 - the **required margin** as a function of ``AF`` (:func:`required_separation_margin`), in the form
-  of API 617, 7th edition (2002), section 2.6.2.10, which API 684, 2nd edition (2005) explains: no
+  of API 617, 7th edition (2002), on lateral analysis, which API 684, 2nd edition (2005) explains: no
   margin for ``AF < 2.5`` (a critically damped peak), otherwise
   ``SM = min(16, 17 (1 - 1 / (AF - 1.5)))`` % below the minimum operating speed and
   ``SM = min(26, 10 + 17 (1 - 1 / (AF - 1.5)))`` % above the maximum continuous speed.
@@ -141,7 +141,7 @@ def amplification_factor(frequency, amplitude, *, near: float = None) -> float:
 
 
 def required_separation_margin(af: float, *, side: str = "below") -> float:
-    """The separation margin, percent, that API 617 (7th ed., 2.6.2.10) asks of a critical speed.
+    """The separation margin, percent, that API 617 (7th ed.) asks of a critical speed.
 
     Parameters
     ----------

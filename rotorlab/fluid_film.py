@@ -12,7 +12,7 @@ and its derivatives are closed forms of the eccentricity ratio ``epsilon = e / c
   (:func:`modified_sommerfeld_number`, inverted by :meth:`ShortJournalBearing.eccentricity_ratio`);
 - the attitude angle ``tan(phi) = pi sqrt(1 - eps^2) / (4 eps)`` between load and eccentricity;
 - eight linearised coefficients ``K = (W / c) a(eps)``, ``C = (W / (c Omega)) b(eps)``
-  (:func:`dimensionless_coefficients`), in the form of Friswell et al. (2010), section 5.5.
+  (:func:`dimensionless_coefficients`), in the form of Friswell et al. (2010), chapter 5.
 
 The frame is rotorlab's: ``x`` horizontal, ``y`` up, the load along ``-y``, the spin from ``+x``
 towards ``+y``. ``K`` is not symmetric: the cross-coupled stiffness ``K_xy != K_yx`` feeds energy
@@ -96,7 +96,7 @@ def dimensionless_coefficients(eccentricity_ratio):
     - ``b_xy = b_yx = -8 h0 (pi^2 (1 + 2 eps^2) - 16 eps^2)``
     - ``b_yy = 2 pi h0 (pi^2 (1 - eps^2)^2 + 48 eps^2) / (eps sqrt(1 - eps^2))``
 
-    (Friswell et al. 2010, section 5.5; the tests check them against a numerical integral of
+    (Friswell et al. 2010, chapter 5; the tests check them against a numerical integral of
     the short-bearing pressure, differentiated by finite differences.)
 
     Parameters
