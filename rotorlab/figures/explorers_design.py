@@ -221,8 +221,8 @@ class BalancingExplorer(Explorer):
     ----------
     balancing_speed : float
         rad/s, in ``[150, 1200]``.
-    planes : {1, 2}
-        One plane (disc 2) or two (both discs).
+    planes : int
+        1: one plane (disc 2); 2: two planes (both discs).
     phase : float
         Angle of disc 2's unbalance from disc 1's, degrees, in ``[0, 360]``.
     n_speeds : int
