@@ -18,6 +18,8 @@ The package follows the book's table of contents:
 - :mod:`rotorlab.classify`, :mod:`rotorlab.classify_rotor`, :mod:`rotorlab.chaos`, :mod:`rotorlab.spectrum` - reading nonlinear motion
 - :mod:`rotorlab.oracles` - the forced oscillators (Ueda, Duffing, two-tone) the classifiers are checked on
 - :mod:`rotorlab.jeffcott` - the Jeffcott rotor, linear and on the ball bearing (the on-ramp)
+- :mod:`rotorlab.rigid_rotor` - the gyroscopic rigid rotor on two supports, its Campbell diagram in closed form
+- :mod:`rotorlab.runup` - run-up through a critical speed at a constant angular acceleration
 - :mod:`rotorlab.floquet` - periodic orbits by shooting, Floquet multipliers, Lyapunov spectrum
 - :mod:`rotorlab.sweeps`, :mod:`rotorlab.regions`, :mod:`rotorlab.cache` - bifurcation sweeps, region tables, the cache
 - :mod:`rotorlab.paper` - the paper's reported results as data, and the rule that compares a sweep with them
@@ -44,6 +46,7 @@ from .simulate import min_steps_per_rev, simulate
 from .operating_point import OperatingPoint
 from .model import Model
 from .jeffcott import JeffcottRotor, jeffcott_bearing, paper_jeffcott
+from .rigid_rotor import RigidRotor
 
 from .modal import (CampbellResult, ModalResult, UnbalanceResponse, campbell, critical_speeds, modal,
                     unbalance_response)
@@ -56,3 +59,4 @@ from .spectrum import (DirectionalSpectrum, Spectrum, amplitude_spectrum, direct
 from .regions import Region, RegionTable
 from .sweeps import Bifurcation, bifurcation
 from .cache import Cache
+from .runup import RunUp, runup

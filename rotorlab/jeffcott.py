@@ -137,6 +137,11 @@ class JeffcottRotor:
     support_stiffness, support_damping : float
         The ring's support to ground, N/m (> 0) and N s/m (>= 0).
     name : str
+    rotating_damping : float, optional
+        ``c_r``, N s/m (>= 0; keyword only, default 0): a damper that turns with the shaft (internal
+        friction of the shaft, friction in shrink fits). Seen from the fixed frame it adds ``c_r`` to
+        the damping and the circulatory stiffness ``Omega c_r [[0, 1], [-1, 0]]``; the shaft's
+        ``damping_ratio`` damper stays the non-rotating ``c_n`` (:meth:`stability_threshold`).
     """
 
     mass: float
@@ -151,6 +156,7 @@ class JeffcottRotor:
     support_stiffness: float = 2.5e7
     support_damping: float = 1050.0
     name: str = "jeffcott"
+    rotating_damping: float = field(default=0.0, kw_only=True)
     dofs: JeffcottDofs = field(init=False, repr=False, compare=False)
 
     #: Steps per revolution of an operating point of this model that does not say.
@@ -171,6 +177,7 @@ class JeffcottRotor:
         _checks.positive("ring_mass", self.ring_mass, "kg")
         _checks.positive("support_stiffness", self.support_stiffness, "N/m")
         _checks.non_negative("support_damping", self.support_damping, "N s/m")
+        _checks.non_negative("rotating_damping", self.rotating_damping, "N s/m")
         parts = ("disc",) if self.bearing is None else ("disc", "journal", "ring")
         object.__setattr__(self, "dofs", JeffcottDofs(parts))
 
@@ -214,6 +221,55 @@ class JeffcottRotor:
         return tuple(2.0 * self.damping_ratio * math.sqrt(k * self.mass)
                      for k in (self.stiffness, self.stiffness_y))
 
+    def stability_threshold(self) -> float:
+        """Onset speed of the instability that rotating damping drives, rad/s: ``omega_n (1 + c_n / c_r)``.
+
+        The isotropic linear rotor (``bearing=None``): with ``z = x + i y`` the free motion obeys
+        ``m z'' + (c_n + c_r) z' + (k - i Omega c_r) z = 0``; the forward root crosses the imaginary
+        axis at ``omega = omega_n`` when ``(c_n + c_r) omega_n = Omega c_r``. ``inf`` without
+        rotating damping (the rotor is then stable at every speed).
+
+        Examples
+        --------
+        >>> r = JeffcottRotor(mass=1.0, stiffness=1e4, damping_ratio=0.01, rotating_damping=1.0)
+        >>> r.stability_threshold()                      # c_n = 2 zeta sqrt(k m) = 2 N s/m
+        300.0
+        """
+        self._linear_isotropic("stability_threshold")
+        if self.rotating_damping == 0.0:
+            return math.inf
+        c_n = self.shaft_damping()[0]
+        return self.natural_frequencies()[0] * (1.0 + c_n / self.rotating_damping)
+
+    def eigenvalues(self, speed: float) -> np.ndarray:
+        """Eigenvalues ``lambda`` (1/s) of the linear rotor's free motion at ``speed``, from :meth:`equations`.
+
+        All ``2 n_dof`` eigenvalues of the first-order form of ``M q'' + C q' + K q = 0``, the least
+        stable first (descending real part). A positive real part is a growing mode (with rotating
+        damping, above :meth:`stability_threshold`).
+
+        Examples
+        --------
+        >>> r = JeffcottRotor(mass=1.0, stiffness=1e4, damping_ratio=0.01, rotating_damping=1.0)
+        >>> lam = r.eigenvalues(300.0)[0]                # the forward root, on the imaginary axis
+        >>> round(abs(float(lam.real)), 9), round(abs(float(lam.imag)), 6)
+        (0.0, 100.0)
+        """
+        self._linear_isotropic("eigenvalues", isotropic=False)
+        eom = self.equations(_checks.non_negative("speed", speed, "rad/s"), cage="frozen")
+        n = self.n_dof
+        Minv = np.linalg.inv(eom.M)
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ eom.K, -Minv @ eom.C]])
+        lam = np.linalg.eigvals(A)
+        return lam[np.argsort(-lam.real, kind="stable")]
+
+    def _linear_isotropic(self, what, isotropic=True):
+        if self.bearing is not None:
+            raise ValueError(f"{what} needs the linear rotor (bearing=None), got a rotor on a ball bearing")
+        if isotropic and self.stiffness_y != self.stiffness:
+            raise ValueError(f"{what} needs an isotropic rotor (stiffness_y == stiffness), got "
+                             f"{self.stiffness_y:g} and {self.stiffness:g} N/m")
+
     # ------------------------------------------------------------ linear oracles
     def unbalance_response(self, speed):
         """Complex amplitudes ``(X, Y)`` of the steady unbalance orbit of the linear rotor, m.
@@ -234,6 +290,9 @@ class JeffcottRotor:
         speed = np.asarray(speed, dtype=float)
         if np.any(~np.isfinite(speed)) or np.any(speed < 0):
             raise ValueError(f"speed must be finite and >= 0 rad/s, got {speed!r}")
+        if self.rotating_damping > 0 and self.stiffness_y != self.stiffness:
+            raise ValueError("rotating_damping must be 0 for the closed-form unbalance response of an anisotropic "
+                             "rotor (its synchronous orbit is then not a circle, and c_r acts on it)")
         wx, wy = self.natural_frequencies()
         z, e = self.damping_ratio, self.eccentricity
         rx, ry = speed / wx, speed / wy
@@ -277,8 +336,11 @@ class JeffcottRotor:
         _checks.choice("cage", cage, CAGES)
         n = self.n_dof
         cx, cy = self.shaft_damping()
-        spring = np.diag([self.stiffness, self.stiffness_y])
-        damper = np.diag([cx, cy])
+        c_r = self.rotating_damping
+        # the rotating damper, seen from the fixed frame: c_r on the velocity and the circulatory
+        # force c_r Omega (-y, x) on the displacement (a skew-symmetric stiffness)
+        spring = np.diag([self.stiffness, self.stiffness_y]) + c_r * speed * np.array([[0.0, 1.0], [-1.0, 0.0]])
+        damper = np.diag([cx + c_r, cy + c_r])
         masses = [self.mass] if self.bearing is None else [self.mass, self.journal_mass, self.ring_mass]
         M = np.diag(np.repeat(masses, 2))
         K = np.zeros((n, n))

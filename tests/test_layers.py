@@ -29,9 +29,9 @@ FIGURES = sorted((PACKAGE / "figures").glob("*.py"))
 LAYERS = {
     "model": ["_checks", "_errors", "_version", "cache", "beam_derivation", "elements", "bearing", "assembly",
               "presets", "maneuver_derivation", "maneuvers", "operating_point", "loads", "response",
-              "model", "jeffcott"],
+              "model", "jeffcott", "rigid_rotor"],
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
-                "floquet", "ode_reference"],
+                "floquet", "ode_reference", "runup"],
     "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper",
                     "exercises"],
     "figures": ["figures.*", "rotorlab"],
