@@ -21,6 +21,13 @@ parts:
       - file: book/newmark
       - file: book/reading_motion
       - file: book/floquet
+  - caption: "Rotordynamics: the core"
+    numbered: true
+    chapters:
+      - file: book/rigid_rotor
+      - file: book/internal_damping
+      - file: book/runup
+      - file: book/directional_spectra
   - caption: Studies
     numbered: true
     chapters:
