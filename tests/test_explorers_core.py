@@ -30,11 +30,12 @@ def test_internal_damping_explorer_run_grows_above_the_threshold():
 
 
 def test_runup_explorer_peak_falls_with_acceleration():
-    ex = RunupExplorer(acceleration=5.0)
+    ex = RunupExplorer(acceleration=100.0)
     slow = ex.peak
-    ex.update(acceleration=100.0)
+    ex.update(acceleration=3000.0)
     fast = ex.peak
-    assert fast.amplitude < slow.amplitude and fast.speed > slow.speed > 100.0
+    wn = 587.168
+    assert fast.amplitude < slow.amplitude and fast.speed > slow.speed > wn
     assert not np.array_equal(ex.runup_line.get_xdata()[:10], [])
 
 

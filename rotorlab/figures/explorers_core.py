@@ -25,7 +25,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import _checks
-from ..jeffcott import JeffcottRotor
+from ..jeffcott import JeffcottRotor, paper_jeffcott
 from ..presets import paper_rotor
 from ..response import State
 from ..rigid_rotor import RigidRotor
@@ -196,15 +196,15 @@ class InternalDampingExplorer(Explorer):
 
 
 class RunupExplorer(Explorer):
-    """A Jeffcott rotor run up through its critical speed: amplitude against the steady response.
+    """The linear stand-in Jeffcott rotor run up through its critical speed, against the steady response.
 
-    The rotor: ``m = 1`` kg, ``k = 1e4`` N/m (``omega_n = 100`` rad/s), ``e = 1`` mm, run up from
-    50 to 160 rad/s.
+    The rotor: :func:`rotorlab.paper_jeffcott` without its bearing and gravity (``omega_n`` = 587 rad/s,
+    ``e`` = 20 µm), run up from ``0.5 omega_n`` to ``1.6 omega_n``.
 
     Parameters
     ----------
     acceleration : float
-        ``alpha``, rad/s^2, in ``[2, 200]``.
+        ``alpha``, rad/s^2, in ``[50, 5000]``.
     damping_ratio : float
         ``zeta`` in ``[0.005, 0.2]``.
 
@@ -216,13 +216,13 @@ class RunupExplorer(Explorer):
         The artist of the run-up amplitude.
     """
 
-    def __init__(self, acceleration: float = 10.0, damping_ratio: float = 0.02):
-        _checks.in_range("acceleration", acceleration, 2.0, 200.0)
+    def __init__(self, acceleration: float = 500.0, damping_ratio: float = 0.02):
+        _checks.in_range("acceleration", acceleration, 50.0, 5000.0)
         _checks.in_range("damping_ratio", damping_ratio, 0.005, 0.2)
         controls = {
             "acceleration": _slider(widgets.FloatLogSlider, "angular acceleration α (rad/s²)",
-                                    value=acceleration, base=10, min=np.log10(2.0), max=np.log10(200.0),
-                                    step=0.05, readout_format=".1f"),
+                                    value=acceleration, base=10, min=np.log10(50.0), max=np.log10(5000.0),
+                                    step=0.05, readout_format=".0f"),
             "damping_ratio": _slider(widgets.FloatSlider, "damping ratio ζ", value=damping_ratio,
                                      min=0.005, max=0.2, step=0.005, readout_format=".3f"),
         }
@@ -232,26 +232,27 @@ class RunupExplorer(Explorer):
 
     def draw(self, acceleration, damping_ratio):
         """Run up at ``acceleration`` and redraw."""
-        rotor = JeffcottRotor(mass=1.0, stiffness=1e4, damping_ratio=damping_ratio, eccentricity=1e-3)
-        self.run = runup(rotor, 50.0, 160.0, acceleration, steps_per_rev=48)
+        rotor = paper_jeffcott(bearing=None, gravity=0.0, damping_ratio=damping_ratio)
+        wn = rotor.natural_frequencies()[0]
+        self.run = runup(rotor, 0.5 * wn, 1.6 * wn, acceleration, steps_per_rev=48)
         self.peak = self.run.peak("disc")
-        grid = np.linspace(50.0, 160.0, 1101)
+        grid = np.linspace(0.5 * wn, 1.6 * wn, 1101)
         steady = np.abs(rotor.unbalance_response(grid)[0])
+        e = rotor.eccentricity
         ax = self.ax
         ax.clear()
-        ax.plot(grid, steady / rotor.eccentricity, "--", color=OKABE_ITO["vermillion"], lw=1.4,
-                label="steady unbalance response")
-        (self.runup_line,) = ax.plot(self.run.speed, self.run.radius("disc") / rotor.eccentricity,
-                                     color=OKABE_ITO["blue"], lw=0.9, label="run-up")
-        ax.plot([self.peak.speed], [self.peak.amplitude / rotor.eccentricity], "o", ms=8, mfc="none",
-                mec=OKABE_ITO["black"], label="run-up peak")
-        ax.axvline(100.0, color="0.4", ls=":", lw=0.8)
-        ax.set_xlabel("speed Ω (rad/s)")
+        ax.plot(grid / wn, steady / e, "--", color=OKABE_ITO["vermillion"], lw=1.4, label="steady unbalance response")
+        (self.runup_line,) = ax.plot(self.run.speed / wn, self.run.radius("disc") / e, color=OKABE_ITO["blue"],
+                                     lw=0.9, label="run-up")
+        ax.plot([self.peak.speed / wn], [self.peak.amplitude / e], "o", ms=8, mfc="none", mec=OKABE_ITO["black"],
+                label="run-up peak")
+        ax.axvline(1.0, color="0.4", ls=":", lw=0.8)
+        ax.set_xlabel("speed Ω / ω_n")
         ax.set_ylabel("orbit radius / e")
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
-        ax.set_title(f"α = {acceleration:.1f} rad/s², ζ = {damping_ratio:.3f}: peak {self.peak.amplitude / 1e-3:.1f} e "
-                     f"at {self.peak.speed:.1f} rad/s", fontsize=9)
+        ax.set_title(f"α = {acceleration:.0f} rad/s² (η = α/ω_n² = {acceleration / wn**2:.1e}), ζ = {damping_ratio:.3f}: "
+                     f"peak {self.peak.amplitude / e:.1f} e at {self.peak.speed / wn:.3f} ω_n", fontsize=9)
 
 
 class DirectionalExplorer(Explorer):
