@@ -302,7 +302,7 @@ class DirectionalExplorer(Explorer):
         self.forward_radius = float(self.spectrum.forward.amplitude[k])
         self.backward_radius = float(self.spectrum.backward.amplitude[k])
         x, y = resp.displacement("disc", "x"), resp.displacement("disc", "y")
-        last = slice(-64, None)
+        last = slice(-65, None)       # one whole revolution, closed
         ax = self.ax_orbit
         ax.clear()
         (self.orbit_line,) = ax.plot(x[last] * UM, y[last] * UM, color=OKABE_ITO["black"], lw=1.5, label="orbit")
