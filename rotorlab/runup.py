@@ -95,8 +95,8 @@ class RunUp:
     time : ndarray, s
     speed : ndarray, rad/s
         ``Omega_0 + alpha t``.
-    angle : ndarray, rad
-        ``phi = Omega_0 t + alpha t^2 / 2``.
+    angle : ndarray
+        ``phi = Omega_0 t + alpha t^2 / 2``, rad.
     q : ndarray, shape (n_times, n_dof)
         Displacements, m (rad for rotations).
     acceleration : float
