@@ -25,9 +25,13 @@ parts:
   - caption: "Rotordynamics: the core"
     numbered: true
     chapters:
+      - file: book/rigid_rotor
+      - file: book/internal_damping
       - file: book/fluid_film
       - file: book/critical_speeds_design
       - file: book/balancing
+      - file: book/runup
+      - file: book/directional_spectra
   - caption: Studies
     numbered: true
     chapters:
