@@ -66,3 +66,23 @@ from .fluid_film import FluidFilmBearing, ShortJournalBearing, on_fluid_film_bea
 from .design_margins import amplification_factor, half_power_band, required_separation_margin, separation_margin
 from .balancing import correction_masses, influence_coefficients
 from .runup import RunUp, runup
+
+#: The public names: everything above, and nothing else, is rotorlab's top-level API
+#: (``tests/test_boundaries.py`` checks that the list and the imports agree).
+__all__ = [
+    "__version__", "DofMap", "Rotor", "rayleigh_coefficients", "BallBearing", "BearingRing", "Disc",
+    "LinearBearing", "ShaftElement", "paper_rotor", "preset_parameters", "EquationsOfMotion",
+    "equations_of_motion", "flight_speed", "maneuver_load", "maneuver_matrices", "unbalance_vectors",
+    "DEFAULT_YAW_RATE", "Maneuver", "ManeuverTerms", "entering_turn", "level_turn", "load_case",
+    "maneuver_terms", "pull_up", "roll", "State", "TimeResponse", "ConvergenceError", "Equilibrium",
+    "static_equilibrium", "min_steps_per_rev", "simulate", "OperatingPoint", "Model", "JeffcottRotor",
+    "jeffcott_bearing", "paper_jeffcott", "RigidRotor", "CampbellResult", "ModalResult", "UnbalanceResponse",
+    "campbell", "critical_speeds", "modal", "unbalance_response", "plotting", "largest_lyapunov",
+    "neighbour_divergence", "rotor_lyapunov", "zero_one_test", "KINDS", "MIN_SAMPLES", "Motion",
+    "MotionClass", "classify_motion", "classify_response", "classify_strobe", "DirectionalSpectrum",
+    "Spectrum", "amplitude_spectrum", "directional_spectrum", "orbit", "response_directional_spectrum",
+    "spectrum", "waterfall", "Region", "RegionTable", "Bifurcation", "bifurcation", "Cache",
+    "FluidFilmBearing", "ShortJournalBearing", "on_fluid_film_bearings", "amplification_factor",
+    "half_power_band", "required_separation_margin", "separation_margin", "correction_masses",
+    "influence_coefficients", "RunUp", "runup",
+]

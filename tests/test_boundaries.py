@@ -205,3 +205,15 @@ def test_the_new_order_is_the_same_everywhere():
     turn, straight = rl.equations_of_motion(rotor, 1000.0, H=0.4), rl.equations_of_motion(rotor, 1000.0)
     assert np.allclose(turn.f_static - straight.f_static, f, rtol=1e-12, atol=1e-12)
     assert np.abs(f).max() > 1.0
+
+
+def test_all_names_the_public_api_exactly():
+    """``rotorlab.__all__`` lists every public name the package imports at its top, and nothing else."""
+    import inspect
+    public = {name for name, value in vars(rl).items()
+              if not name.startswith("_") and not inspect.ismodule(value)}
+    listed_modules = {name for name in rl.__all__ if inspect.ismodule(getattr(rl, name))}
+    assert listed_modules == {"plotting"}                     # the one sub-module the face names
+    assert set(rl.__all__) - {"__version__"} - listed_modules == public
+    assert len(rl.__all__) == len(set(rl.__all__))
+    assert all(hasattr(rl, name) for name in rl.__all__)
