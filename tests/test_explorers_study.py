@@ -14,7 +14,10 @@ Oracles:
   the orbit's centre drops by a good part of the static drop (the mean of a non-linear
   vibration is not its static position, so only loosely);
 * the VC lines marked on the spectrum are ``|m +- N_b R_i / (R_i + R_o)|`` with the paper's
-  raceway radii (20.1 and 43.9 mm), for any ball number.
+  raceway radii (20.1 and 43.9 mm), for any ball number;
+* a run whose verdict is still settling runs on from its own final state: the response kept is
+  that of the public solver started again from the first run's end, and its verdict says how
+  many revolutions were added.
 """
 import numpy as np
 import pytest
@@ -31,7 +34,8 @@ REVOLUTIONS, DISCARD = 120, 60              # shorter than the default: the test
 
 @pytest.fixture(scope="module")
 def explorer():
-    return StudyExplorer(speed=800.0, H=0.0, clearance=5e-6, revolutions=REVOLUTIONS, discard=DISCARD)
+    # run_on=0: one run per update, so that the oracles below can repeat it with one call
+    return StudyExplorer(speed=800.0, H=0.0, clearance=5e-6, revolutions=REVOLUTIONS, discard=DISCARD, run_on=0)
 
 
 def _centre(ex):
@@ -55,7 +59,7 @@ def test_figure_shows_the_public_solver_and_classifier(explorer):
     np.testing.assert_array_equal(y, resp.displacement("disc1", "y")[-n:] * UM)
     sx, sy = ex.section_points.get_data()
     np.testing.assert_array_equal(np.c_[sx, sy], resp.poincare("disc1") * UM)
-    label = rl.classify_response(resp, "disc1").label
+    label = rl.classify_response(resp, "disc1", lyapunov=True).label
     assert ex.motion.label == label and label in ex.figure._suptitle.get_text()
     assert ex.png().startswith(PNG_SIGNATURE)
 
@@ -145,3 +149,30 @@ def test_continuation_starts_from_the_last_final_state(explorer):
     ex.update(continuation=False)                 # back to the static equilibrium: a fresh run
     fresh = rl.simulate(rotor, 1025.0, revolutions=REVOLUTIONS, discard=DISCARD, record=["disc1"])
     np.testing.assert_array_equal(ex.response.poincare("disc1"), fresh.poincare("disc1"))
+
+
+def test_an_unsettled_run_runs_on_from_its_own_end():
+    """At 1325 rad/s, 5 um, the free whirl from the equilibrium is still settling after 300 revolutions
+    (its verdict is transient); the explorer runs on, and what it keeps is the public solver restarted
+    from the first run's final state, once per 300 added revolutions."""
+    rotor = rl.paper_rotor("table3", clearance=5e-6)
+    first = rl.simulate(rotor, 1325.0, revolutions=300, discard=200, record=["disc1"])
+    assert rl.classify_response(first, "disc1", lyapunov=True, settling_only=True).transient
+    ex = StudyExplorer(speed=1325.0, clearance=5e-6, run_on=300)
+    assert ex.motion.extension == 300
+    again = rl.simulate(rotor, 1325.0, revolutions=300, discard=200, record=["disc1"],
+                        initial_state=first.final_state)
+    np.testing.assert_array_equal(ex.response.poincare("disc1"), again.poincare("disc1"))
+    assert "revolutions 500-600" in ex.figure._suptitle.get_text()
+
+
+def test_motion_words_name_every_class_and_hide_no_long_period():
+    from rotorlab.figures.explorers_study import motion_words
+
+    assert "period-1" in motion_words(rl.MotionClass("vc-quasi-periodic", period=1))
+    assert "not a period of the rotor" in motion_words(rl.MotionClass("periodic", period=26))
+    assert motion_words(rl.MotionClass("periodic", period=2)) == "periodic, repeats every 2 revolutions"
+    assert motion_words(rl.MotionClass("unsettled", extension=600), revolutions=300) == \
+        "still settling after 900 revolutions"
+    for kind in ("quasi-periodic", "chaotic", "indeterminate"):
+        assert motion_words(rl.MotionClass(kind))

@@ -93,10 +93,10 @@ def test_maneuver_states_match_the_explorer(cache_dir):
 
 def test_study_states_match_the_explorer_and_the_grid_is_the_union_of_its_blocks(cache_dir):
     grid = {"speed": [1000.0, 1100.0], "H": [0.0, 0.4], "clearance": [5e-6, 5e-5], "contact_stiffness": [5e9],
-            "n_balls": [9, 12]}
-    ex = web_explorer("study", grid=grid, cache=cache_dir)
-    assert ex.n_states == 2 * 2 + 1 + 1          # speed x H, then clearance and ball number off base
-    for values in ({"speed": 1100.0}, {"clearance": 5e-5}):
+            "n_balls": [9]}
+    ex = web_explorer("study", study=1, grid=grid, cache=cache_dir)
+    assert ex.n_states == 2 * 2 + 2 * 2 - 2      # speed x H, and clearance x H at the base speed (2 shared)
+    for values in ({"speed": 1100.0}, {"clearance": 5e-5, "H": 0.4}):
         state = ex.state_data(**values)
         direct = StudyExplorer(**{"speed": 1000.0, "clearance": 5e-6, **values})
         np.testing.assert_allclose(state["series"]["section"]["x"], direct.section_points.get_xdata(), rtol=1e-9)
@@ -106,6 +106,42 @@ def test_study_states_match_the_explorer_and_the_grid_is_the_union_of_its_blocks
         ex.index(speed=1100.0, clearance=5e-5)
     with pytest.raises(ValueError, match="grid values"):
         ex.index(speed=1050.0)
+
+
+def test_each_study_crosses_its_bearing_parameters_with_the_load_factor_at_nine_balls():
+    """The planes the chapters' texts use (issue 21): every bearing parameter of Study 3 with every H,
+    at the paper's 9 balls; Study 2's speed x H x clearance, 5 and 50 um; the values in the book's units."""
+    from rotorlab.figures.explorers_states import STUDY_PLANES, study_spec
+    from rotorlab.figures.explorers_web import _grid_points, _values_at
+
+    three = study_spec(study=3, speed=1325.0)
+    assert {a.name: a.base for a in three.axes}["n_balls"] == 9
+    points = [_values_at(three, p) for p in _grid_points(three)]
+    for name in ("clearance", "contact_stiffness", "n_balls"):
+        for v in STUDY_PLANES[3]["grid"][name]:
+            for H in STUDY_PLANES[3]["grid"]["H"]:
+                assert any(p[name] == pytest.approx(v) and p["H"] == H and p["speed"] == 1325.0 for p in points)
+    two = study_spec(study=2, speed=1200.0, H=1.5)
+    points = [_values_at(two, p) for p in _grid_points(two)]
+    assert len(points) == len(two.axes[0].values) * 4 * 2
+    assert any(p["clearance"] == 5e-5 and p["H"] == 0.0 and p["speed"] == 1200.0 for p in points)
+    labels = {a.name: a.labels() for a in two.axes}
+    assert labels["clearance"] == ["5", "50"] and "µm" in two.axes[2].label
+    assert study_spec(study=3).axes[3].labels() == ["0.1", "0.3", "1", "2", "5", "10"]
+    assert "10⁹" in three.axes[3].label
+    with pytest.raises(ValueError, match="study"):
+        study_spec(study=4)
+
+
+def test_study_live_sliders_show_the_books_units_and_take_si(cache_dir):
+    grid = {"speed": [1000.0], "H": [0.0], "clearance": [5e-6, 5e-5], "contact_stiffness": [5e9], "n_balls": [9]}
+    ex = web_explorer("study", study=1, grid=grid, cache=cache_dir)
+    live = ex.live()
+    assert live.controls["clearance"].value == pytest.approx(5.0)            # µm, not 5.0e-06
+    live.update(clearance=5e-5)                                                # SI in, the stored state out
+    assert live.controls["clearance"].value == pytest.approx(50.0)
+    assert live.state is ex.state_data(clearance=5e-5)
+    assert "δ₀ = 50 µm" in live.state["texts"]["heading"] and "k_c = 5·10⁹" in live.state["texts"]["heading"]
 
 
 def test_cache_returns_the_same_states_and_packing_loses_nothing(cache_dir):

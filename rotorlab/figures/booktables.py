@@ -622,3 +622,91 @@ def vc_ripple(load: float, contact_stiffness: float = 5e9, clearance: float = SM
                           clearance, clearance + 1e-3, xtol=1e-13))
     ecc = np.array(ecc)
     return float(ecc.mean()), float(ecc.max() - ecc.min())
+
+
+# ----------------------------------------------------------------------------- the physics reading
+def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0) -> float:
+    """Speed at which two natural frequencies of the linear model add up to the rotation frequency.
+
+    ``f_first(Omega) + f_second(Omega) = Omega / 2 pi`` (modes numbered from 1 as in
+    :func:`rotorlab.campbell`, the ball bearings linearised about the static equilibrium);
+    ``first == second`` is the principal parametric resonance ``2 f = f_r``. The crossing is
+    interpolated linearly between the two speeds of ``speeds`` that bracket it.
+
+    Examples
+    --------
+    >>> rotor = paper_rotor("table3", clearance=5e-6)
+    >>> round(sum_resonance_speed(rotor, 2, 2, np.arange(1000.0, 1201.0, 25.0)))   # 2 f_2 = f_r
+    1106
+    """
+    from ..modal import campbell
+
+    speeds = np.asarray(speeds, dtype=float)
+    c = campbell(rotor, speeds, n_modes=max(first, second) + 1) if H == 0.0 else None
+    if c is not None:
+        f = c.frequencies_hz[:, first - 1] + c.frequencies_hz[:, second - 1]
+    else:
+        from ..modal import modal
+        f = np.array([sum(modal(rotor, speed=s, H=H).frequencies_hz[[first - 1, second - 1]]) for s in speeds])
+    gap = f - speeds / (2 * np.pi)
+    cross = np.where(np.diff(np.sign(gap)) != 0)[0]
+    if cross.size == 0:
+        raise ValueError(f"speeds: f_{first} + f_{second} does not cross f_r between {speeds[0]:g} and "
+                         f"{speeds[-1]:g} rad/s")
+    k = int(cross[0])
+    return float(speeds[k] - gap[k] * (speeds[k + 1] - speeds[k]) / (gap[k + 1] - gap[k]))
+
+
+def whirl_lines(resp, part: str = "disc1", max_order: float = 0.98, level: float = 0.05) -> list:
+    """The sub-synchronous lines of a run with their whirl direction: ``[(order, "forward"|"backward", radius)]``.
+
+    Peaks of the full spectrum (:func:`rotorlab.response_directional_spectrum`) below
+    ``max_order`` whose circular radius, forward or backward, is at least ``level`` times the
+    largest sub-synchronous one; each line is listed once, in the direction that dominates
+    (:meth:`rotorlab.spectrum.DirectionalSpectrum.whirl`), strongest first.
+
+    Examples
+    --------
+    >>> resp = simulate(paper_rotor("table3", clearance=5e-6), 1100.0, revolutions=300, discard=200,
+    ...                 record=["disc1"])
+    >>> [(round(o, 2), w) for o, w, _ in whirl_lines(resp)]       # the doubled torus: f_r / 2, forward
+    [(0.5, 'forward')]
+    """
+    from ..spectrum import response_directional_spectrum
+
+    d = response_directional_spectrum(resp, part)
+    order = d.forward.order
+    both = np.maximum(d.forward.amplitude, d.backward.amplitude)
+    sel = (order > 0.02) & (order < max_order)
+    top = float(both[sel].max()) if sel.any() else 0.0
+    lines = []
+    if top <= 0.0:
+        return lines
+    idx = np.where(sel)[0]
+    for k in idx:
+        if both[k] >= level * top and both[k] >= both[k - 1] and both[k] >= both[k + 1]:
+            o = float(order[k])
+            lines.append((o, d.whirl(o), float(both[k])))
+    return sorted(lines, key=lambda line: -line[2])
+
+
+def plot_whirl_reading(ax, resp, modes, part: str = "disc1", max_order: float = 1.6, n_modes: int = 4):
+    """The full spectrum of a run with the linear model's natural frequencies marked.
+
+    Forward whirl to the right, backward to the left (:func:`rotorlab.figures.plotting_nonlinear.
+    plot_directional_spectrum`); each of the first ``n_modes`` modes of ``modes``
+    (:func:`rotorlab.modal` at the run's speed) is a dotted line at ``+f/f_r`` when it whirls
+    forward, ``-f/f_r`` when backward, numbered at the top.
+    """
+    from ..spectrum import response_directional_spectrum
+
+    d = response_directional_spectrum(resp, part)
+    d.plot(ax=ax, max_order=max_order)
+    f_r = resp.speed / (2 * np.pi)
+    for k in range(n_modes):
+        o = modes.frequencies_hz[k] / f_r * (1 if modes.whirl[k] == "FW" else -1)
+        ax.axvline(o, color="#009E73", ls=":", lw=1.0)
+        ax.text(o, 1.02, f"{k + 1} {modes.whirl[k]}", transform=ax.get_xaxis_transform(), ha="center",
+                fontsize=7, color="#009E73")
+    ax.set_xlim(-max_order, max_order)
+    return ax

@@ -46,6 +46,7 @@ from ..operating_point import DEFAULT_BETA, DEFAULT_GAMMA, DEFAULT_STEPS_PER_REV
 from ..presets import paper_rotor, preset_parameters
 from ..simulate import min_steps_per_rev, simulate
 from ..spectrum import combination_orders, orbit, spectrum
+from .explorers_study import motion_words, settled_run
 from .plotting import _interpolated_shape
 from .plotting_nonlinear import KIND_COLORS as _MATPLOTLIB_KIND_COLORS
 
@@ -67,9 +68,10 @@ class Axis:
     fmt: str = "{:g}"
     step: float = None       # live slider step (None: integers step by 1, floats by a fortieth of the range)
     log: bool = False        # live slider on a log scale
+    scale: float = 1.0       # shown value = SI value * scale (the label's unit, e.g. 1e6 for µm); step in it
 
     def labels(self):
-        return [self.fmt.format(v) for v in self.values]
+        return [self.fmt.format(v * self.scale if self.scale != 1.0 else v) for v in self.values]
 
     @property
     def choices(self) -> bool:
@@ -284,21 +286,23 @@ def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
 def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300, discard=200,
                 steps_per_rev=DEFAULT_STEPS_PER_REV, orbit_revolutions=10, points_per_rev=64, part="disc1",
                 max_order=5.0):
-    """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.figures.explorers_study.StudyExplorer`)."""
+    """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.figures.explorers_study.StudyExplorer`).
 
+    The run goes on until its verdict has settled (:func:`rotorlab.figures.explorers_study.settled_run`),
+    and the heading names the class in words (:func:`rotorlab.figures.explorers_study.motion_words`).
+    """
     rotor = paper_rotor("table3", clearance=clearance, contact_stiffness=contact_stiffness, n_balls=int(n_balls))
     vc = vc_ratios(rotor)[0]
-    setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:.1f} µm, k_c = {contact_stiffness:.2e} "
-               f"N/m^1.5, N_b = {int(n_balls)} (f_vc = {vc:.4f} f_r)")
+    setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:g} µm, "
+               f"k_c = {contact_stiffness / 1e9:g}·10⁹ N/m^1.5, N_b = {int(n_balls)} (f_vc = {vc:.4f} f_r)")
     steps = max(steps_per_rev, min_steps_per_rev(rotor))
     empty = {"x": np.zeros(0), "y": np.zeros(0)}
     try:
-        resp = simulate(rotor, speed, H=H, revolutions=revolutions, discard=discard, steps_per_rev=steps,
-                        record=[part])
+        resp, motion = settled_run(rotor, speed, H, revolutions=revolutions, discard=discard, steps_per_rev=steps,
+                                   part=part)
     except ConvergenceError as exc:
         return {"series": {"orbit": empty, "section": empty, "spectrum": empty, "vc": empty},
                 "texts": {"heading": f"{setting}: the solver failed ({str(exc)[:120]})", "kind": "indeterminate"}}
-    motion = classify_response(resp, part)
     spec = spectrum(resp, part, "x")
     orb = orbit(resp, part, revolutions=min(orbit_revolutions, revolutions - discard))
     step = max(1, steps // points_per_rev)
@@ -313,7 +317,10 @@ def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300
               "spectrum": {"x": spec.order[sel], "y": np.maximum(amp, floor)},
               "vc": {"x": _nan_join([[o, o] for o in lines]),
                      "y": _nan_join([[floor, 3 * top if top > 0 else 1.0] for _ in lines])}}
-    texts = {"heading": f"{setting}: {motion.label} (revolutions {discard}-{revolutions})", "kind": motion.kind}
+    last = revolutions + motion.extension
+    texts = {"heading": f"{setting}: {motion_words(motion, revolutions)} [{motion.label}, revolutions "
+                        f"{last - revolutions + discard}-{last}]",
+             "kind": motion.kind, "words": motion_words(motion, revolutions)}
     return {"series": series, "texts": texts}
 
 
@@ -470,31 +477,51 @@ def newmark_spec(beta=DEFAULT_BETA, gamma=DEFAULT_GAMMA, steps_per_period=20, gr
     return Spec("newmark", newmark_state, axes, panels, glyphs, [["u", "error"]])
 
 
-def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_balls=9, grid=None):
-    grid = grid or {}
-    axes = [Axis("speed", "speed Ω (rad/s)", grid.get("speed", _with(np.arange(500.0, 2501.0, 50.0), speed)),
-                 speed, "{:.0f}"),
-            Axis("H", "load factor H", grid.get("H", _with([0.0, 0.4, 1.0, 1.5, 2.0], H)), H, "{:.2f}"),
-            Axis("clearance", "clearance δ₀ (m)",
-                 grid.get("clearance", _with(np.array([0, 2.5, 5, 10, 20, 30, 40, 50, 60]) * 1e-6, clearance)),
-                 clearance, "{:.1e}"),
-            Axis("contact_stiffness", "contact constant k_c (N/m^1.5)",
-                 grid.get("contact_stiffness", _with([1e8, 3e8, 1e9, 2e9, 5e9, 1e10], contact_stiffness)),
-                 contact_stiffness, "{:.2e}", step=0.05, log=True),
-            Axis("n_balls", "balls N_b", grid.get("n_balls", sorted({4, 6, 8, 9, 12, 16, 20, 24, 30, int(n_balls)})),
-                 n_balls, "{:d}")]
+#: The planes of each study chapter's explorer: the grid values of its sliders and its blocks
+#: (each block a tensor product, the other sliders at their base). Every study is based at the
+#: paper's nine balls and k_c = 5·10⁹ N/m^1.5, and each bearing parameter it studies is crossed with H.
+STUDY_PLANES = {
+    1: {"grid": {"speed": np.arange(500.0, 2501.0, 50.0), "H": [0.0, 0.4],
+                 "clearance": [0.0, 2.5e-6, 5e-6, 1e-5, 2e-5, 3e-5, 4e-5, 5e-5],
+                 "contact_stiffness": [5e9], "n_balls": [9]},
+        "blocks": [["speed", "H"], ["clearance", "H"]]},
+    2: {"grid": {"speed": np.arange(1000.0, 2001.0, 50.0), "H": [0.0, 0.4, 1.0, 1.5],
+                 "clearance": [5e-6, 5e-5], "contact_stiffness": [5e9], "n_balls": [9]},
+        "blocks": [["speed", "H", "clearance"]]},
+    3: {"grid": {"speed": [1000.0, 1325.0], "H": [0.0, 0.5, 1.0, 1.5, 2.0],
+                 "clearance": [0.0, 2.5e-6, 5e-6, 7.5e-6, 1e-5, 1.5e-5, 2e-5],
+                 "contact_stiffness": [1e8, 3e8, 1e9, 2e9, 5e9, 1e10],
+                 "n_balls": [4, 6, 8, 9, 12, 16, 20, 24, 30]},
+        "blocks": [["speed", "n_balls", "H"], ["clearance", "H"], ["contact_stiffness", "H"]]},
+}
+
+
+def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_balls=9, grid=None, study=1):
+    """The explorer of study chapter ``study`` (1, 2 or 3): its planes are :data:`STUDY_PLANES` ``[study]``."""
+    if study not in STUDY_PLANES:
+        raise ValueError(f"study must be one of {sorted(STUDY_PLANES)}, got {study!r}")
+    planes = STUDY_PLANES[study]
+    grid = {**planes["grid"], **(grid or {})}
+    axes = [Axis("speed", "speed Ω (rad/s)", _with(grid["speed"], speed), speed, "{:.0f}", step=25.0),
+            Axis("H", "load factor H", _with(grid["H"], H), H, "{:.2f}", step=0.05),
+            Axis("clearance", "clearance δ₀ (µm)", _with(grid["clearance"], clearance), clearance, "{:g}",
+                 step=0.5, scale=UM),
+            Axis("contact_stiffness", "contact constant k_c (10⁹ N/m^1.5)",
+                 _with(grid["contact_stiffness"], contact_stiffness), contact_stiffness, "{:g}", step=0.05,
+                 log=True, scale=1e-9),
+            Axis("n_balls", "balls N_b", sorted({int(n) for n in grid["n_balls"]} | {int(n_balls)}), n_balls, "{:d}")]
     panels = [Panel("orbit", "disc1 x (µm)", "disc1 y (µm)", width=330, height=330, match_aspect=True,
                     title="orbit, last 10 revolutions"),
               Panel("section", "disc1 x (µm)", "disc1 y (µm)", width=330, height=330, title="Poincaré section"),
-              Panel("spectrum", "frequency / rotation frequency f/f_r", "amplitude (µm)", width=430, height=330,
-                    y_log=True, x_range=(0.0, 5.0), title="disc1 x spectrum; dotted: m f_r ± f_vc")]
+              Panel("spectrum", "frequency / rotation frequency f/f_r", "amplitude of x (µm)", width=660,
+                    height=300, y_log=True, x_range=(0.0, 5.0), title="disc1 x spectrum; dotted: m f_r ± f_vc")]
     glyphs = [Glyph("orbit", "orbit", "line", {"x": "x", "y": "y"}, {"color": "#737373", "line_width": 0.7}),
               Glyph("orbit", "section", "scatter", {"x": "x", "y": "y"}, {"size": 4, "color": "color"}),
               Glyph("section", "section", "scatter", {"x": "x", "y": "y"}, {"size": 5, "color": "color"}),
-              Glyph("spectrum", "spectrum", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4", "line_width": 0.9}),
-              Glyph("spectrum", "vc", "line", {"x": "x", "y": "y"}, {"color": "#2ca02c", "line_dash": "dotted"})]
-    return Spec("study", study_state, axes, panels, glyphs, [["orbit", "section", "spectrum"]],
-                blocks=[["speed", "H"], ["clearance"], ["contact_stiffness"], ["n_balls"]], thin={"orbit": 2})
+              Glyph("spectrum", "spectrum", "line", {"x": "x", "y": "y"}, {"color": "#0072B2", "line_width": 0.9}),
+              Glyph("spectrum", "vc", "line", {"x": "x", "y": "y"}, {"color": "#009E73", "line_dash": "dotted"})]
+    return Spec("study", study_state, axes, panels, glyphs, [["orbit", "section"], ["spectrum"]],
+                blocks=planes["blocks"], thin={"orbit": 2})
 
 
 def jeffcott_spec(speed=1000.0, clearance=5e-6, damping_ratio=0.02, cage="running", grid=None):
@@ -550,7 +577,7 @@ SPECS = {"modal": modal_spec, "bearing": bearing_spec, "maneuver": maneuver_spec
 
 #: The helpers each state function calls (their source is part of its cache key).
 _HELPERS = {"modal_state": ("_nan_join", "_table1_rotor", "_campbell"), "bearing_state": ("_nan_join",),
-            "study_state": ("_nan_join",), "maneuvers_state": ("_table3_rotor",)}
+            "study_state": ("_nan_join", "settled_run", "motion_words"), "maneuvers_state": ("_table3_rotor",)}
 
 
 @functools.lru_cache(maxsize=None)

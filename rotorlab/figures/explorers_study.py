@@ -20,11 +20,11 @@ attractor the way a sweep does (and ticking the box alone runs on for another
 ``revolutions``).
 
 By default each run has the sweeps' length (300 revolutions, the first 200
-discarded as transient, 100 Poincare points): the compiled solver needs about
-0.1 s for it, and drawing the figure most of the rest of an update (about a
-second in all). Shorter runs are faster, but near a bifurcation the transient
-from the equilibrium can outlast them, and the classification then reads the
-transient (``"indeterminate"``, or a spurious long period).
+discarded as transient, 100 Poincare points), and, as a sweep does, runs on from its
+final state while its verdict says it is still settling (:func:`settled_run`, up to
+:data:`RUN_ON` more revolutions); the classification uses the Lyapunov exponent where
+the strobe points do not decide. The title names the class in words
+(:func:`motion_words`) beside the classifier's label.
 
 Examples
 --------
@@ -38,6 +38,7 @@ Examples
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 
 import ipywidgets as widgets
 import numpy as np
@@ -57,6 +58,74 @@ from .widgets import slider as _slider
 
 _STYLE, _LAYOUT = CONTROL_STYLE, CONTROL_LAYOUT
 UM = 1e6   # metres -> micrometres, for the axes
+
+#: Revolutions a run may add, 300 at a time, while its verdict says it is still settling (as the
+#: sweeps' run-on, :data:`rotorlab.sweeps.MAX_EXTENSION`, shorter: an explorer state must stay cheap).
+RUN_ON = 900
+
+
+def settled_run(rotor, speed, H, *, revolutions=300, discard=200, steps_per_rev=DEFAULT_STEPS_PER_REV,
+                part="disc1", initial_state=None, run_on=RUN_ON):
+    """One explorer run, run on until its verdict has settled: ``(response, motion)``.
+
+    The run is classified with the Lyapunov exponent where the strobe points are neither
+    periodic nor a VC torus (:func:`rotorlab.classify_response` with ``lyapunov=True``).
+    While the verdict is *transient* (still settling: a decaying free line, a drifting
+    exponent, an aliased long period) the rotor runs on from its final state,
+    ``revolutions`` at a time, as a sweep does (:func:`rotorlab.sweeps.run_chunk`), while the
+    added revolutions stay within ``run_on``; the verdict's ``extension`` says how many were added.
+
+    Examples
+    --------
+    >>> rotor = paper_rotor("table3", clearance=5e-5)
+    >>> resp, motion = settled_run(rotor, 1000.0, 0.0)
+    >>> motion.kind, motion.extension               # chaos at Table 3's clearance, decided at once
+    ('chaotic', 0)
+    """
+    run_on = _checks.integer("run_on", run_on, minimum=0)
+    run = dict(H=H, revolutions=revolutions, discard=discard, steps_per_rev=steps_per_rev, record=[part])
+    resp = simulate(rotor, speed, initial_state=initial_state, **run)
+    extension = 0
+    while True:
+        may_run_on = extension + revolutions <= run_on
+        motion = classify_response(resp, part, lyapunov=True, settling_only=may_run_on)
+        if not (may_run_on and motion.transient):
+            break
+        resp = simulate(rotor, speed, initial_state=resp.final_state, **run)
+        extension += revolutions
+    return resp, replace(motion, extension=extension)
+
+
+def motion_words(motion, revolutions: int = 300) -> str:
+    """The class of an explorer state in words a reader of the book knows (the class name stays beside it).
+
+    Examples
+    --------
+    >>> from rotorlab import MotionClass
+    >>> motion_words(MotionClass("vc-quasi-periodic", period=2))
+    'two-branch VC torus (the paper's period-2)'
+    >>> motion_words(MotionClass("unsettled", extension=900))
+    'still settling after 1200 revolutions'
+    """
+    kind, period = str(motion.kind), motion.period or 1
+    if kind == "vc-quasi-periodic":
+        return ("VC torus, locked to the rotation and the ball passing (the paper's period-1)" if period == 1
+                else f"{'two' if period == 2 else period}-branch VC torus (the paper's period-{period})")
+    if kind == "periodic":
+        if period <= 4:
+            return f"periodic, repeats every {period} revolution{'s' if period > 1 else ''}"
+        return (f"repeats only every {period} revolutions: a long period that a VC torus mimics "
+                f"when f_vc is nearly a multiple of f_r, not a period of the rotor")
+    if kind == "quasi-periodic":
+        return "quasi-periodic: a free whirl beside the rotation"
+    if kind == "chaotic":
+        return "chaotic: a positive Lyapunov exponent"
+    if kind == "unsettled":
+        return f"still settling after {revolutions + (motion.extension or 0)} revolutions"
+    alias = getattr(motion, "alias_period", None)
+    return ("undecided: not periodic, not a torus, not clearly chaotic"
+            + (f" (nearly repeats every {alias} revolutions)" if alias else ""))
+
 
 #: Slider ranges: name -> (low, high).
 RANGES = {"speed": (500.0, 2500.0), "H": (0.0, 2.0), "clearance": (0.0, 6e-5),
@@ -89,6 +158,8 @@ class StudyExplorer(Explorer):
         Revolutions drawn in the orbit panel (>= 1).
     part : str
         The part whose motion is shown (default ``"disc1"``).
+    run_on : int
+        Revolutions a run may add while its verdict is still settling (:func:`settled_run`; 0: none).
     continuation : bool
         Initial state of the checkbox "continue from the last run": when ticked, each
         run starts from the final state of the previous one (as within a sweep chunk),
@@ -128,7 +199,7 @@ class StudyExplorer(Explorer):
     def __init__(self, speed: float = 1000.0, H: float = 0.0, clearance: float = 5e-6,
                  contact_stiffness: float = 5e9, n_balls: int = 9, revolutions: int = 300, discard: int = 200,
                  steps_per_rev: int = DEFAULT_STEPS_PER_REV, orbit_revolutions: int = 10, part: str = "disc1",
-                 continuation: bool = False):
+                 continuation: bool = False, run_on: int = RUN_ON):
         for name, value in (("speed", speed), ("H", H), ("clearance", clearance),
                             ("contact_stiffness", contact_stiffness)):
             _checks.in_range(name, value, *RANGES[name])
@@ -137,6 +208,7 @@ class StudyExplorer(Explorer):
         self.discard = _checks.integer("discard", discard, minimum=0, maximum=self.revolutions - MIN_SAMPLES)
         self.steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=16)
         self.orbit_revolutions = _checks.integer("orbit_revolutions", orbit_revolutions, minimum=1)
+        self.run_on = _checks.integer("run_on", run_on, minimum=0)
         self.part = part
         self.rotor = paper_rotor("table3")
         self.rotor.dofs.index(part, "x")                  # ValueError for an unknown part
@@ -159,7 +231,7 @@ class StudyExplorer(Explorer):
         self.figure.set_layout_engine(None)
         self.ax_orbit, self.ax_section, self.ax_spectrum = self.figure.subplots(
             1, 3, gridspec_kw={"width_ratios": (1.0, 1.0, 1.4)})
-        self.figure.subplots_adjust(left=0.07, right=0.99, bottom=0.13, top=0.84, wspace=0.38)
+        self.figure.subplots_adjust(left=0.07, right=0.99, bottom=0.13, top=0.80, wspace=0.38)
         self.update_seconds = 0.0
         self.response = None
         self.redraw()
@@ -179,13 +251,13 @@ class StudyExplorer(Explorer):
         self.vc_ratio = vc_ratios(self.rotor)[0]
         steps = max(self.steps_per_rev, min_steps_per_rev(self.rotor))
         try:
-            self.response = simulate(self.rotor, speed, H=H, revolutions=self.revolutions, discard=self.discard,
-                                     steps_per_rev=steps, initial_state=start, record=[self.part])
+            self.response, self.motion = settled_run(self.rotor, speed, H, revolutions=self.revolutions,
+                                                     discard=self.discard, steps_per_rev=steps,
+                                                     part=self.part, initial_state=start, run_on=self.run_on)
         except ConvergenceError as exc:
             self.response, self.motion, self.spectrum, self.error = None, None, None, str(exc)
             return
         self.error = None
-        self.motion = classify_response(self.response, self.part)
         self.spectrum = spectrum(self.response, self.part, "x")
 
     def draw(self, speed, H, clearance, contact_stiffness, n_balls, continuation=False):
@@ -193,8 +265,8 @@ class StudyExplorer(Explorer):
         self._run(speed, H, clearance, contact_stiffness, n_balls, continuation)
         for ax in (self.ax_orbit, self.ax_section, self.ax_spectrum):
             ax.clear()
-        setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:.1f} µm, "
-                   f"$k_c$ = {contact_stiffness:.2e} N/m$^{{1.5}}$, N_b = {n_balls} "
+        setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:g} µm, "
+                   f"$k_c$ = {contact_stiffness / 1e9:g}·10$^9$ N/m$^{{1.5}}$, N_b = {n_balls} "
                    f"($f_{{vc}}$ = {self.vc_ratio:.4f} $f_r$)")
         if self.response is None:
             self.orbit_line = self.section_points = self.spectrum_line = None
@@ -233,5 +305,7 @@ class StudyExplorer(Explorer):
             ax.xaxis.label.set_size(8)
             ax.yaxis.label.set_size(8)
             ax.grid(alpha=0.3)
-        self.figure.suptitle(f"{setting}: {self.motion.label} "
-                             f"(revolutions {self.discard}-{self.revolutions})", fontsize=10, color=color)
+        last = self.revolutions + self.motion.extension
+        self.figure.suptitle(f"{setting}\n{motion_words(self.motion, self.revolutions)} [{self.motion.label}, "
+                             f"revolutions {last - self.revolutions + self.discard}-{last}]", fontsize=10,
+                             color=color)

@@ -425,7 +425,16 @@ class LiveExplorer(ControlPanel):
                 continue
             lo, hi = min(a.values), max(a.values)
             common["continuous_update"] = False
-            if a.log:
+            if a.scale != 1.0:                     # a slider in the label's unit (µm, 10⁹ N/m^1.5)
+                lo, hi, value = lo * a.scale, hi * a.scale, a.base * a.scale
+                if a.log:
+                    c = widgets.FloatLogSlider(value=value, base=10, min=math.log10(lo), max=math.log10(hi),
+                                               step=a.step, readout_format=".3g", **common)
+                else:
+                    c = widgets.FloatSlider(value=float(value), min=float(lo), max=float(hi),
+                                            step=a.step or (float(hi) - float(lo)) / 40, readout_format=".3g",
+                                            **common)
+            elif a.log:
                 c = widgets.FloatLogSlider(value=a.base, base=10, min=math.log10(lo), max=math.log10(hi),
                                            step=a.step, readout_format=".2e", **common)
             elif all(isinstance(v, (int, np.integer)) for v in a.values):
@@ -439,6 +448,15 @@ class LiveExplorer(ControlPanel):
         self.update_seconds = 0.0
         self._widget = None
         self._pending_save = None
+
+    def update(self, **values) -> None:
+        """Set sliders and redraw once; values in SI, as the state function takes them (a slider that
+        shows another unit, µm or 10⁹ N/m^1.5, is set to the value in its unit)."""
+        axes = {a.name: a for a in self.web.spec.axes}
+        shown = {name: (round(float(v) * axes[name].scale, 9)
+                        if name in axes and axes[name].scale != 1.0 and not isinstance(v, str) else v)
+                 for name, v in values.items()}
+        super().update(**shown)
 
     def widget(self):
         """The sliders above the Bokeh figure (a ``jupyter_bokeh.BokehModel``)."""
@@ -459,6 +477,8 @@ class LiveExplorer(ControlPanel):
         for a in self.web.spec.axes:
             if all(isinstance(x, (int, np.integer)) for x in a.values):
                 v[a.name] = int(v[a.name])
+            elif a.scale != 1.0:                   # the slider shows the label's unit; the state takes SI
+                v[a.name] = float(v[a.name]) / a.scale
         self.state = self._grid_state(v) or self.web.spec.state(**v)
         with self._one_patch():
             self._set_data()
