@@ -123,6 +123,9 @@ def motion_words(motion, revolutions: int = 300) -> str:
     if kind == "unsettled":
         return f"still settling after {revolutions + (motion.extension or 0)} revolutions"
     alias = getattr(motion, "alias_period", None)
+    reason = getattr(motion, "reason", "") or ""
+    if "disagree" in reason and "free line" in reason:
+        return "undecided: its spectrum shows a steady free whirl, its Lyapunov exponent says locked"
     return ("undecided: not periodic, not a torus, not clearly chaotic"
             + (f" (nearly repeats every {alias} revolutions)" if alias else ""))
 

@@ -254,9 +254,13 @@ class WebExplorer:
             s = Slider(start=0, end=max(len(a.values) - 1, 1), step=1, value=a.base_index, format=shown,
                        title=a.label, width=420, disabled=len(a.values) < 2, name=f"slider:{a.name}")
             sliders.append(s)
-        snap = "" if self.spec.blocks is None else (
-            "; moving the " + ", the ".join(" or ".join(self._label(n) for n in b) for b in self.spec.blocks[1:]) +
-            " slider from its base value sets the other sliders to theirs")
+        snap = ""
+        if self.spec.blocks is not None:            # the sliders outside the first plane, once each
+            off = [[n for n in b if n not in self.spec.blocks[0]] for b in self.spec.blocks[1:]]
+            off = [b for b in off if b]
+            if off:
+                snap = ("; moving the " + ", the ".join(" or ".join(self._label(n) for n in b) for b in off) +
+                        " slider from its base value sets the sliders outside its plane to their base values")
         note = Div(text=f"<em>{STATIC_NOTE.format(n=self.n_states, snap=snap)}</em>",
                    styles={"font-size": "9pt"}, width=860)
         packs = self.packed()
