@@ -696,7 +696,7 @@ def plot_whirl_reading(ax, resp, modes, part: str = "disc1", max_order: float = 
     Forward whirl to the right, backward to the left (:func:`rotorlab.figures.plotting_nonlinear.
     plot_directional_spectrum`); each of the first ``n_modes`` modes of ``modes``
     (:func:`rotorlab.modal` at the run's speed) is a dotted line at ``+f/f_r`` when it whirls
-    forward, ``-f/f_r`` when backward, numbered at the top.
+    forward, ``-f/f_r`` when backward, numbered near the top.
     """
     from ..spectrum import response_directional_spectrum
 
@@ -706,7 +706,7 @@ def plot_whirl_reading(ax, resp, modes, part: str = "disc1", max_order: float = 
     for k in range(n_modes):
         o = modes.frequencies_hz[k] / f_r * (1 if modes.whirl[k] == "FW" else -1)
         ax.axvline(o, color="#009E73", ls=":", lw=1.0)
-        ax.text(o, 1.02, f"{k + 1} {modes.whirl[k]}", transform=ax.get_xaxis_transform(), ha="center",
-                fontsize=7, color="#009E73")
+        ax.text(o, 0.97, f"{k + 1} {modes.whirl[k]}", transform=ax.get_xaxis_transform(), ha="center", va="top",
+                fontsize=7, color="#006d4f", bbox=dict(facecolor="white", edgecolor="none", pad=1.0, alpha=0.8))
     ax.set_xlim(-max_order, max_order)
     return ax
