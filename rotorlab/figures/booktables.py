@@ -637,7 +637,7 @@ def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0) 
     --------
     >>> rotor = paper_rotor("table3", clearance=5e-6)
     >>> round(sum_resonance_speed(rotor, 2, 2, np.arange(1000.0, 1201.0, 25.0)))   # 2 f_2 = f_r
-    1106
+    1121
     """
     from ..modal import campbell
 

@@ -103,7 +103,7 @@ def motion_words(motion, revolutions: int = 300) -> str:
     --------
     >>> from rotorlab import MotionClass
     >>> motion_words(MotionClass("vc-quasi-periodic", period=2))
-    'two-branch VC torus (the paper's period-2)'
+    "two-branch VC torus (the paper's period-2)"
     >>> motion_words(MotionClass("unsettled", extension=900))
     'still settling after 1200 revolutions'
     """
