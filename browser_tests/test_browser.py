@@ -222,11 +222,11 @@ LIVE_EXPLORERS = [
     ("model", "other_maneuvers", "SPEED = 1000.0",
      'web_explorer("maneuvers", kind="pull_up", H=1.0, rate=0.05, speed=SPEED)'),
     ("study", "study1_global", "",
-     'web_explorer("study", study=1, speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_balls=9)'),
+     'web_explorer("study", study=1, n_jobs=2, speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_balls=9)'),
     ("study", "study2_load_factor", "",
-     'web_explorer("study", study=2, speed=1200.0, H=1.5, clearance=5e-6, contact_stiffness=5e9, n_balls=9)'),
+     'web_explorer("study", study=2, n_jobs=2, speed=1200.0, H=1.5, clearance=5e-6, contact_stiffness=5e9, n_balls=9)'),
     ("study", "study3_bearing_parameters", "SPEED, CLEARANCE = bt.STUDY3_SPEED, bt.SMALL",
-     'web_explorer("study", study=3, speed=SPEED, H=0.0, clearance=CLEARANCE, contact_stiffness=5e9, n_balls=9)'),
+     'web_explorer("study", study=3, n_jobs=2, speed=SPEED, H=0.0, clearance=CLEARANCE, contact_stiffness=5e9, n_balls=9)'),
 ]
 #: ROTORLAB_LIVE_BEFORE=<a checkout of older rotorlab code>: measure the same explorers as that code
 #: displays them (the Jeffcott and Other-maneuvers chapters' PNG explorers), latency only (for the

@@ -693,8 +693,8 @@ def whirl_lines(resp, part: str = "disc1", max_order: float = 0.98, level: float
 def plot_whirl_reading(ax, resp, modes, part: str = "disc1", max_order: float = 1.6, n_modes: int = 4):
     """The full spectrum of a run with the linear model's natural frequencies marked.
 
-    Forward whirl to the right, backward to the left (:func:`rotorlab.figures.plotting_nonlinear.
-    plot_directional_spectrum`); each of the first ``n_modes`` modes of ``modes``
+    Forward whirl to the right, backward to the left
+    (:func:`rotorlab.figures.plotting_nonlinear.plot_directional_spectrum`); each of the first ``n_modes`` modes of ``modes``
     (:func:`rotorlab.modal` at the run's speed) is a dotted line at ``+f/f_r`` when it whirls
     forward, ``-f/f_r`` when backward, numbered near the top.
     """
