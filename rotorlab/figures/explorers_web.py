@@ -247,12 +247,15 @@ class WebExplorer:
         base = [a.base_index for a in axes]
         state = self.states[self._lookup[tuple(base)]]
         figs, sources, titles, heading = self._figures(state)
-        sliders = []
-        for a in axes:
+        sliders, slid = [], []          # an axis of one value has nothing to slide: no slider (the heading names it)
+        for i, a in enumerate(axes):
+            if len(a.values) < 2:
+                continue
+            slid.append(i)
             labels = a.labels()
             shown = CustomJSTickFormatter(args=dict(labels=labels), code="return labels[Math.round(tick)];")
             s = Slider(start=0, end=max(len(a.values) - 1, 1), step=1, value=a.base_index, format=shown,
-                       title=a.label, width=420, disabled=len(a.values) < 2, name=f"slider:{a.name}")
+                       title=a.label, width=420, name=f"slider:{a.name}")
             sliders.append(s)
         snap = ""
         if self.spec.blocks is not None:            # the sliders outside the first plane, once each
@@ -272,7 +275,7 @@ class WebExplorer:
             extra["colors"] = [KIND_COLORS.get(k, "#7f7f7f") for k in texts["kind"]]
         store = {name: {"columns": p["columns"], "offsets": p["offsets"], "rows": p["rows"]}
                  for name, p in packs.items()}
-        callback = CustomJS(args=dict(sliders=sliders, sources=sources, titles=titles, heading=heading,
+        callback = CustomJS(args=dict(sliders=sliders, slid=slid, sources=sources, titles=titles, heading=heading,
                                       store=store, lookup=lookup, blocks=blocks, base=base, texts=texts,
                                       labels=[a.label for a in axes], value_labels=[a.labels() for a in axes],
                                       extra=extra), code=_JS)
@@ -544,10 +547,11 @@ _JS = r"""
 const get = (m, k) => (m instanceof Map ? m.get(k) : m[k]);
 const keys = (m) => (m instanceof Map ? Array.from(m.keys()) : Object.keys(m));
 if (window.__rotorlab_busy) { return; }
-const idx = sliders.map((s) => Math.round(s.value));
+const idx = base.slice();
+sliders.forEach((s, j) => { idx[slid[j]] = Math.round(s.value); });
 let key = idx.join(",");
 if (get(lookup, key) === undefined) {
-  const moved = sliders.indexOf(cb_obj);
+  const moved = slid[sliders.indexOf(cb_obj)];
   for (const block of blocks) {
     if (block.includes(moved)) {
       for (let a = 0; a < idx.length; a++) { if (!block.includes(a)) { idx[a] = base[a]; } }
@@ -556,7 +560,7 @@ if (get(lookup, key) === undefined) {
   }
   key = idx.join(",");
   window.__rotorlab_busy = true;
-  try { sliders.forEach((s, a) => { if (Math.round(s.value) !== idx[a]) { s.value = idx[a]; } }); }
+  try { sliders.forEach((s, j) => { if (Math.round(s.value) !== idx[slid[j]]) { s.value = idx[slid[j]]; } }); }
   finally { window.__rotorlab_busy = false; }
 }
 const i = get(lookup, key);
