@@ -254,16 +254,23 @@ class WebExplorer:
         base = [a.base_index for a in axes]
         state = self.states[self._lookup[tuple(base)]]
         figs, sources, titles, heading = self._figures(state)
-        sliders = []
-        for a in axes:
+        sliders, slid = [], []          # an axis of one value has nothing to slide: no slider (the heading names it)
+        for i, a in enumerate(axes):
+            if len(a.values) < 2:
+                continue
+            slid.append(i)
             labels = a.labels()
             shown = CustomJSTickFormatter(args=dict(labels=labels), code="return labels[Math.round(tick)];")
             s = Slider(start=0, end=max(len(a.values) - 1, 1), step=1, value=a.base_index, format=shown,
-                       title=a.label, width=420, disabled=len(a.values) < 2, name=f"slider:{a.name}")
+                       title=a.label, width=420, name=f"slider:{a.name}")
             sliders.append(s)
-        snap = "" if self.spec.blocks is None else (
-            "; moving the " + ", the ".join(" or ".join(self._label(n) for n in b) for b in self.spec.blocks[1:]) +
-            " slider from its base value sets the other sliders to theirs")
+        snap = ""
+        if self.spec.blocks is not None:            # the sliders outside the first plane, once each
+            off = [[n for n in b if n not in self.spec.blocks[0]] for b in self.spec.blocks[1:]]
+            off = [b for b in off if b]
+            if off:
+                snap = ("; moving the " + ", the ".join(" or ".join(self._label(n) for n in b) for b in off) +
+                        " slider from its base value sets the sliders outside its plane to their base values")
         note = Div(text=f"<em>{STATIC_NOTE.format(n=self.n_states, snap=snap)}</em>",
                    styles={"font-size": "9pt"}, width=860)
         packs = self.packed()
@@ -275,7 +282,7 @@ class WebExplorer:
             extra["colors"] = [KIND_COLORS.get(k, "#7f7f7f") for k in texts["kind"]]
         store = {name: {"columns": p["columns"], "offsets": p["offsets"], "rows": p["rows"]}
                  for name, p in packs.items()}
-        callback = CustomJS(args=dict(sliders=sliders, sources=sources, titles=titles, heading=heading,
+        callback = CustomJS(args=dict(sliders=sliders, slid=slid, sources=sources, titles=titles, heading=heading,
                                       store=store, lookup=lookup, blocks=blocks, base=base, texts=texts,
                                       labels=[a.label for a in axes], value_labels=[a.labels() for a in axes],
                                       extra=extra), code=_JS)
@@ -432,7 +439,16 @@ class LiveExplorer(ControlPanel):
                 continue
             lo, hi = min(a.values), max(a.values)
             common["continuous_update"] = False
-            if a.log:
+            if a.scale != 1.0:                     # a slider in the label's unit (µm, 10⁹ N/m^1.5)
+                lo, hi, value = lo * a.scale, hi * a.scale, a.base * a.scale
+                if a.log:
+                    c = widgets.FloatLogSlider(value=value, base=10, min=math.log10(lo), max=math.log10(hi),
+                                               step=a.step, readout_format=".3g", **common)
+                else:
+                    c = widgets.FloatSlider(value=float(value), min=float(lo), max=float(hi),
+                                            step=a.step or (float(hi) - float(lo)) / 40, readout_format=".3g",
+                                            **common)
+            elif a.log:
                 c = widgets.FloatLogSlider(value=a.base, base=10, min=math.log10(lo), max=math.log10(hi),
                                            step=a.step, readout_format=".2e", **common)
             elif all(isinstance(v, (int, np.integer)) for v in a.values):
@@ -446,6 +462,15 @@ class LiveExplorer(ControlPanel):
         self.update_seconds = 0.0
         self._widget = None
         self._pending_save = None
+
+    def update(self, **values) -> None:
+        """Set sliders and redraw once; values in SI, as the state function takes them (a slider that
+        shows another unit, µm or 10⁹ N/m^1.5, is set to the value in its unit)."""
+        axes = {a.name: a for a in self.web.spec.axes}
+        shown = {name: (round(float(v) * axes[name].scale, 9)
+                        if name in axes and axes[name].scale != 1.0 and not isinstance(v, str) else v)
+                 for name, v in values.items()}
+        super().update(**shown)
 
     def widget(self):
         """The sliders above the Bokeh figure (a ``jupyter_bokeh.BokehModel``)."""
@@ -466,6 +491,8 @@ class LiveExplorer(ControlPanel):
         for a in self.web.spec.axes:
             if all(isinstance(x, (int, np.integer)) for x in a.values):
                 v[a.name] = int(v[a.name])
+            elif a.scale != 1.0:                   # the slider shows the label's unit; the state takes SI
+                v[a.name] = float(v[a.name]) / a.scale
         self.state = self._grid_state(v) or self.web.spec.state(**v)
         with self._one_patch():
             self._set_data()
@@ -527,10 +554,11 @@ _JS = r"""
 const get = (m, k) => (m instanceof Map ? m.get(k) : m[k]);
 const keys = (m) => (m instanceof Map ? Array.from(m.keys()) : Object.keys(m));
 if (window.__rotorlab_busy) { return; }
-const idx = sliders.map((s) => Math.round(s.value));
+const idx = base.slice();
+sliders.forEach((s, j) => { idx[slid[j]] = Math.round(s.value); });
 let key = idx.join(",");
 if (get(lookup, key) === undefined) {
-  const moved = sliders.indexOf(cb_obj);
+  const moved = slid[sliders.indexOf(cb_obj)];
   for (const block of blocks) {
     if (block.includes(moved)) {
       for (let a = 0; a < idx.length; a++) { if (!block.includes(a)) { idx[a] = base[a]; } }
@@ -539,7 +567,7 @@ if (get(lookup, key) === undefined) {
   }
   key = idx.join(",");
   window.__rotorlab_busy = true;
-  try { sliders.forEach((s, a) => { if (Math.round(s.value) !== idx[a]) { s.value = idx[a]; } }); }
+  try { sliders.forEach((s, j) => { if (Math.round(s.value) !== idx[slid[j]]) { s.value = idx[slid[j]]; } }); }
   finally { window.__rotorlab_busy = false; }
 }
 const i = get(lookup, key);
