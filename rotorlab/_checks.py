@@ -159,8 +159,9 @@ PLAUSIBLE = {
     "outer_race_radius": (1e-4, 2.0, "m"),
     "n_balls": (1, 200, ""),
     "gravity": (0.0, 1000.0, "m/s^2"),
-    "yaw_rate": (-10.0, 10.0, "rad/s"),
-    "rate": (-10.0, 10.0, "rad/s"),
+    "yaw_rate": (-100.0, 100.0, "rad/s"),
+    "rate": (-100.0, 100.0, "rad/s"),        # any casing rate (yaw, pitch, roll); a fighter rolls at a few
+                                             # rad/s, and the book exaggerates a roll to 20 rad/s to show it
     "angular_frequency": (1e-3, 1e7, "rad/s"),   # a natural frequency (Rayleigh damping's basis)          # any angular rate of the casing (yaw, pitch, roll)
     "angular_acceleration": (-1e3, 1e3, "rad/s^2"),
     "time": (0.0, 1e6, "s"),

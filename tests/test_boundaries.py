@@ -39,15 +39,15 @@ TURN = rl.level_turn(0.5)
 
 BOUNDARY = {
     "maneuvers": [
-        ("level_turn yaw_rate=50 (simulate refuses 20)", lambda: rl.level_turn(0.5, yaw_rate=50.0), "yaw_rate"),
+        ("level_turn yaw_rate=500 (simulate refuses it too)", lambda: rl.level_turn(0.5, yaw_rate=500.0), "yaw_rate"),
         ("level_turn yaw_rate as a string", lambda: rl.level_turn(0.5, yaw_rate="0.1"), "yaw_rate"),
         ("level_turn yaw_rate=True", lambda: rl.level_turn(0.5, yaw_rate=True), "yaw_rate"),
         ("level_turn gravity NaN, named as gravity", lambda: rl.level_turn(0.5, gravity=float("nan")), "gravity"),
-        ("pull_up pitch_rate=-30", lambda: rl.pull_up(0.5, pitch_rate=-30.0), "pitch_rate"),
+        ("pull_up pitch_rate=-300", lambda: rl.pull_up(0.5, pitch_rate=-300.0), "pitch_rate"),
         ("roll rate as a string", lambda: rl.roll("1"), "rate"),
         ("entering_turn ramp_time as a string", lambda: rl.entering_turn(0.5, ramp_time="1"), "ramp_time"),
         ("entering_turn ramp_time NaN", lambda: rl.entering_turn(0.5, ramp_time=float("nan")), "ramp_time"),
-        ("Maneuver angular_velocity of 50 rad/s", lambda: rl.Maneuver((0.0, 50.0, 0.0)), "angular_velocity[y]"),
+        ("Maneuver angular_velocity of 500 rad/s", lambda: rl.Maneuver((0.0, 500.0, 0.0)), "angular_velocity[y]"),
         ("Maneuver flight_speed NaN", lambda: rl.Maneuver(flight_speed=float("nan")), "flight_speed"),
         ("Maneuver ramp_time=True", lambda: rl.Maneuver(ramp_time=True), "ramp_time"),
         ("maneuver_terms at speed -5", lambda: rl.maneuver_terms(t3(), TURN, -5.0), "speed"),
