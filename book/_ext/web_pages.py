@@ -10,6 +10,11 @@
   and the book has a favicon (``_config.yml``), so a first visit logs no 404.
 * A script that two extensions add with the same body (sphinx-thebe declares
   ``const THEBE_JS_URL`` twice, a SyntaxError in the browser) is kept once.
+* Accessible, printable pages (``static/``): ``rotorlab.css`` on every page (contrast and
+  landmarks that axe-core asks for, see ``browser_tests/test_a11y_browser.py``),
+  ``rotorlab-print.css`` for print (no navigation, sidebars or buttons; wide tables wrap), and,
+  on the pages with an explorer, ``rotorlab-explorers.js`` (names the sliders for screen readers;
+  in print, an explorer shows its current figure without its sliders).
 """
 from __future__ import annotations
 
@@ -19,6 +24,7 @@ from pathlib import Path
 
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 MARKER = "rotorlab-web-explorer"
+STATIC = Path(__file__).resolve().parent / "static"
 
 
 def _bokeh_files():
@@ -48,6 +54,9 @@ def _clean_html(path: Path) -> None:
         return match.group(0)
 
     cleaned = _WIDGET_SCRIPTS.sub("", _INLINE_SCRIPT.sub(once, text))
+    # docutils marks a citation list's entries with the deprecated DPUB role doc-biblioentry, which
+    # is no item of the list it sits in (axe-core: aria-required-children, critical): plain list items
+    cleaned = cleaned.replace('role="doc-biblioentry"', 'role="listitem"')
     if cleaned != text:
         path.write_text(cleaned, encoding="utf-8")
 
@@ -85,6 +94,7 @@ def _page(app, pagename, templatename, context, doctree):
         version, files = _bokeh_files()
         for f in files:
             app.add_js_file("bokeh/" + f.name.replace(".min.js", f"-{version}.min.js"), priority=400)
+        app.add_js_file("rotorlab-explorers.js", priority=410)
 
 
 #: pydata-sphinx-theme sets the colour mode from ``<html data-mode="">`` and logs an error for the
@@ -92,8 +102,16 @@ def _page(app, pagename, templatename, context, doctree):
 _MODE = 'document.documentElement.dataset.mode = localStorage.getItem("mode") || "auto";'
 
 
+def _static_path(app):
+    if str(STATIC) not in map(str, app.config.html_static_path):
+        app.config.html_static_path.append(str(STATIC))
+
+
 def setup(app):
     app.add_js_file(None, body=_MODE, priority=1)
+    app.connect("builder-inited", _static_path)
+    app.add_css_file("rotorlab.css", priority=900)
+    app.add_css_file("rotorlab-print.css", media="print", priority=910)
     app.connect("html-page-context", _page, priority=900)
     app.connect("build-finished", _copy_bokeh)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

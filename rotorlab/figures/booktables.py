@@ -33,7 +33,7 @@ from ..presets import paper_rotor
 from ..simulate import simulate
 from ..spectrum import orbit
 from ..sweeps import bifurcation
-from .plotting_nonlinear import KIND_COLORS
+from .plotting_nonlinear import KIND_COLORS, KIND_MARKERS
 
 #: Columns of the kind-count tables, in the paper's words; other kinds get their own column.
 COLUMNS = ("period-1", "period-2", "other periodic", Motion.QUASI_PERIODIC.value, Motion.CHAOTIC.value,
@@ -491,7 +491,9 @@ def bearing_claims_markdown(name: str, bifs: dict) -> tuple:
 
 # --- figure helpers of Studies 3-5 ---------------------------------------------------------------
 
-PAPER_COLORS = {"period-1": "tab:blue", "period-2": "tab:purple", "quasi-periodic": "tab:orange"}
+#: The paper's strip colours: its periodic intervals in rotorlab's periodic blue (period 2 a lighter
+#: sky blue), its quasi-periodic ones in rotorlab's quasi-periodic orange (Okabe-Ito).
+PAPER_COLORS = {"period-1": "#0072B2", "period-2": "#56B4E9", "quasi-periodic": "#E69F00"}
 
 
 def kind_color(kind: str) -> str:
@@ -514,7 +516,7 @@ def legend_figure(fig):
     from matplotlib.patches import Patch
 
 
-    handles = [Line2D([], [], ls="", marker="o", ms=5, color=c, label=k) for k, c in KIND_COLORS.items()]
+    handles = [Line2D([], [], ls="", marker=KIND_MARKERS[k], ms=5, color=c, label=k) for k, c in KIND_COLORS.items()]
     handles += [Patch(color=c, label=f"paper: {k}") for k, c in PAPER_COLORS.items()]
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8, frameon=False)
 
@@ -578,7 +580,7 @@ def orbit_figure(name: str, found: dict, chosen):
             m = run["motion"]
             orbit(run["response"], "disc1", revolutions=10).plot(ax=ax, color="0.5", lw=0.5)
             p = run["response"].poincare("disc1") * 1e6
-            ax.plot(p[:, 0], p[:, 1], ".", ms=3, color=kind_color(m.kind))
+            ax.plot(p[:, 0], p[:, 1], KIND_MARKERS.get(m.kind, "o"), ms=2.5, mew=0, ls="", color=kind_color(m.kind))
             ax.set_title(f"{STUDIES[name]['symbol']} = {show_value(name, v)}, $H$ = {H:g}\n{m.label}",
                          fontsize=8, color=kind_color(m.kind))
             ax.tick_params(labelsize=7)

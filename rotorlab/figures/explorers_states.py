@@ -48,11 +48,14 @@ from ..simulate import min_steps_per_rev, simulate
 from ..spectrum import combination_orders, orbit, spectrum
 from .plotting import _interpolated_shape
 from .plotting_nonlinear import KIND_COLORS as _MATPLOTLIB_KIND_COLORS
+from .plotting_nonlinear import KIND_MARKERS_BOKEH as _KIND_MARKERS_BOKEH
 
 UM = 1e6
 FW_COLOR, BW_COLOR = "#d62728", "#1f77b4"
 #: The motion classes' colours of the book's matplotlib figures, as hex strings for Bokeh.
 KIND_COLORS = {str(kind): to_hex(color) for kind, color in _MATPLOTLIB_KIND_COLORS.items()}
+#: Their marker shapes (Bokeh names), the same shapes as the matplotlib figures'.
+KIND_MARKERS = {str(kind): marker for kind, marker in _KIND_MARKERS_BOKEH.items()}
 
 
 # ----------------------------------------------------------------------------- description
@@ -489,8 +492,8 @@ def study_spec(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_bal
               Panel("spectrum", "frequency / rotation frequency f/f_r", "amplitude (µm)", width=430, height=330,
                     y_log=True, x_range=(0.0, 5.0), title="disc1 x spectrum; dotted: m f_r ± f_vc")]
     glyphs = [Glyph("orbit", "orbit", "line", {"x": "x", "y": "y"}, {"color": "#737373", "line_width": 0.7}),
-              Glyph("orbit", "section", "scatter", {"x": "x", "y": "y"}, {"size": 4, "color": "color"}),
-              Glyph("section", "section", "scatter", {"x": "x", "y": "y"}, {"size": 5, "color": "color"}),
+              Glyph("orbit", "section", "scatter", {"x": "x", "y": "y"}, {"size": 4, "color": "color", "marker": "marker"}),
+              Glyph("section", "section", "scatter", {"x": "x", "y": "y"}, {"size": 5, "color": "color", "marker": "marker"}),
               Glyph("spectrum", "spectrum", "line", {"x": "x", "y": "y"}, {"color": "#1f77b4", "line_width": 0.9}),
               Glyph("spectrum", "vc", "line", {"x": "x", "y": "y"}, {"color": "#2ca02c", "line_dash": "dotted"})]
     return Spec("study", study_state, axes, panels, glyphs, [["orbit", "section", "spectrum"]],

@@ -41,7 +41,7 @@ import numpy as np
 
 from .. import _checks
 from ..cache import Cache
-from .explorers_states import KIND_COLORS, SPECS, Spec, _state_code  # noqa: F401  (Spec: the description)
+from .explorers_states import KIND_COLORS, KIND_MARKERS, SPECS, Spec, _state_code  # noqa: F401  (Spec: the description)
 from .widgets import CONTROL_STYLE, ControlPanel
 
 #: The sentence under every static explorer.
@@ -216,6 +216,7 @@ class WebExplorer:
                 data = {c: np.asarray(v, dtype=np.float32)[::step] for c, v in state["series"][g.series].items()}
                 if self.spec.name == "study" and g.series == "section":
                     data["color"] = [KIND_COLORS.get(state["texts"]["kind"], "#7f7f7f")] * len(data["x"])
+                    data["marker"] = [KIND_MARKERS.get(state["texts"]["kind"], "circle")] * len(data["x"])
                 sources[g.series] = ColumnDataSource(data)
             style = dict(g.style)
             if style.get("color") == "color":
@@ -266,6 +267,7 @@ class WebExplorer:
         extra = {}
         if self.spec.name == "study":
             extra["colors"] = [KIND_COLORS.get(k, "#7f7f7f") for k in texts["kind"]]
+            extra["markers"] = [KIND_MARKERS.get(k, "circle") for k in texts["kind"]]
         store = {name: {"columns": p["columns"], "offsets": p["offsets"], "rows": p["rows"]}
                  for name, p in packs.items()}
         callback = CustomJS(args=dict(sliders=sliders, sources=sources, titles=titles, heading=heading,
@@ -475,6 +477,7 @@ class LiveExplorer(ControlPanel):
             data = {c: np.asarray(x, dtype=np.float32) for c, x in self.state["series"][name].items()}
             if "color" in src.data:
                 data["color"] = [KIND_COLORS.get(self.state["texts"].get("kind"), "#7f7f7f")] * len(data["x"])
+                data["marker"] = [KIND_MARKERS.get(self.state["texts"].get("kind"), "circle")] * len(data["x"])
             if not _same_data(src.data, data):           # send only what changed to the browser
                 src.data = data
         for key, title in self.titles.items():
@@ -546,6 +549,7 @@ for (const name of keys(sources)) {
   for (const c of keys(cols)) { data[c] = get(cols, c).slice(off[r], off[r + 1]); }
   if (name === "section" && get(extra, "colors") !== undefined) {
     data["color"] = new Array(off[r + 1] - off[r]).fill(get(extra, "colors")[i]);
+    data["marker"] = new Array(off[r + 1] - off[r]).fill(get(extra, "markers")[i]);
   }
   get(sources, name).data = data;
 }

@@ -10,9 +10,18 @@ import numpy as np
 
 from ..classify import Motion
 
-#: Colour of each kind of motion in bifurcation diagrams.
-KIND_COLORS = {Motion.PERIODIC: "tab:blue", Motion.QUASI_PERIODIC: "tab:orange", Motion.VC_QUASI_PERIODIC: "tab:green",
-               Motion.CHAOTIC: "tab:red", Motion.INDETERMINATE: "0.5", Motion.UNSETTLED: "tab:purple"}
+#: Colour of each kind of motion in the book's figures and explorers: the Okabe-Ito palette, told
+#: apart with red-green colour blindness too (tests/test_accessibility.py simulates it).
+KIND_COLORS = {Motion.PERIODIC: "#0072B2", Motion.QUASI_PERIODIC: "#E69F00", Motion.VC_QUASI_PERIODIC: "#009E73",
+               Motion.CHAOTIC: "#D55E00", Motion.INDETERMINATE: "#000000", Motion.UNSETTLED: "#CC79A7"}
+#: Marker of each kind (matplotlib), so that the kinds differ by shape as well as colour; all filled.
+KIND_MARKERS = {Motion.PERIODIC: "o", Motion.QUASI_PERIODIC: "s", Motion.VC_QUASI_PERIODIC: "D",
+                Motion.CHAOTIC: "^", Motion.INDETERMINATE: "P", Motion.UNSETTLED: "v"}
+#: The same shapes by their Bokeh names (the explorers).
+KIND_MARKERS_BOKEH = {Motion.PERIODIC: "circle", Motion.QUASI_PERIODIC: "square", Motion.VC_QUASI_PERIODIC: "diamond",
+                      Motion.CHAOTIC: "triangle", Motion.INDETERMINATE: "plus", Motion.UNSETTLED: "inverted_triangle"}
+#: Up and down sweeps of a ``sweep="both"`` diagram (Okabe-Ito blue and vermillion).
+SWEEP_COLORS = {"up": "#0072B2", "down": "#D55E00"}
 
 _UNITS = {"speed": "rad/s", "contact_stiffness": "N/m$^{1.5}$", "clearance": "m", "H": "",
           "n_balls": ""}
@@ -41,13 +50,14 @@ def plot_bifurcation(bif, part: str, direction: str, ax=None, color_by_kind: boo
     bif : Bifurcation
     part, direction : str
     color_by_kind : bool
-        Colour each value by its motion class (:data:`KIND_COLORS`); a ``sweep="both"``
-        result is drawn instead as up (blue) and down (red) sweeps.
+        Colour and mark each value by its motion class (:data:`KIND_COLORS`, :data:`KIND_MARKERS`);
+        a ``sweep="both"`` result is drawn instead as up (blue) and down (vermillion) sweeps.
     scale : float
         Multiplier of the displacements (default 1e6: micrometres).
     """
     ax = _axes(ax)
-    sweeps = [(bif, "tab:blue", "up")] + ([(bif.down, "tab:red", "down")] if bif.down is not None else [])
+    sweeps = [(bif, SWEEP_COLORS["up"], "up")] + ([(bif.down, SWEEP_COLORS["down"], "down")]
+                                                  if bif.down is not None else [])
     n_pts = bif.points[part][direction].shape[1]
     for b, color, name in sweeps:
         pts = b.points[part][direction] * scale
@@ -57,7 +67,9 @@ def plot_bifurcation(bif, part: str, direction: str, ax=None, color_by_kind: boo
             for kind, c in KIND_COLORS.items():
                 sel = kinds == kind
                 if np.any(sel):
-                    ax.plot(x[sel], pts.ravel()[sel], ".", ms=marker_size, color=c, label=kind)
+                    # a filled shape of the point marker's size (matplotlib's "." is half an "o")
+                    ax.plot(x[sel], pts.ravel()[sel], KIND_MARKERS[kind], ms=marker_size / 2, mew=0, color=c,
+                            label=kind, ls="")
         else:
             ax.plot(x, pts.ravel(), ".", ms=marker_size, color=color, label=f"{name} sweep", alpha=0.7)
     ax.set_xlabel(_parameter_label(bif.parameter))

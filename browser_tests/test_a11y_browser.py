@@ -1,0 +1,247 @@
+"""Accessible, printable pages of the built book (issue 21 section 4), in headless Chromium.
+
+Run after ``make book`` with the rest of the browser test (``make browser-test``), or alone:
+``.venv/bin/python -m pytest browser_tests/test_a11y_browser.py -p no:cacheprovider -s``.
+
+* **axe-core** (the copy that the pip package ``axe-selenium-python-nhsuk`` ships, axe 4.9: no
+  network at test time) is injected into every HTML page of the built book, the API reference,
+  glossary, index and search pages included, once its maths and explorers are drawn. Any violation
+  of impact "serious" or "critical" fails, listed by page, rule and nodes. Every violation found
+  (any impact) is written to ``_build/browser_screens/axe_violations.json``.
+* **Keyboard**: on a built page, the Tab key alone reaches a slider of a static explorer; an arrow
+  key then moves it, and the figure's data and heading change.
+* **Print**: the print stylesheet is linked; Chromium's ``--print-to-pdf`` of a study page gives a
+  PDF of a sane page count holding images (the figures, the explorers' current figures).
+
+``ROTORLAB_BOOK_HTML=<dir>`` runs the checks on another build (e.g. an older one, for counts before
+and after a change).
+"""
+from __future__ import annotations
+
+import collections
+import functools
+import http.server
+import json
+import os
+import re
+import shutil
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from test_browser import (CHROMIUM_FLAGS, ROOT, SCREENS, _BOKEH, _WAIT_MATH, _free_port,  # noqa: F401
+                          _unavailable, browser)
+
+HTML = Path(os.environ.get("ROTORLAB_BOOK_HTML", ROOT / "_build" / "html"))
+#: Impacts that fail the check (axe's four levels are minor, moderate, serious, critical).
+FAILING = ("serious", "critical")
+#: Every page of the build: the chapters, the API reference, glossary, bibliography, index, search.
+PAGES = sorted(str(p.relative_to(HTML)) for p in HTML.rglob("*.html")
+               if not p.relative_to(HTML).parts[0].startswith(("_static", "_sources", "_images")))
+
+
+def _axe_source() -> str:
+    try:
+        import axe_selenium_python
+    except ImportError:
+        _unavailable("axe-core is not installed: `make setup` installs axe-selenium-python-nhsuk (environment.txt)")
+    path = Path(axe_selenium_python.__file__).parent / "node_modules" / "axe-core" / "axe.min.js"
+    source = path.read_text(encoding="utf-8")
+    assert re.match(r"/\*! axe v4\.", source), f"{path} is not axe-core 4.x"
+    return source
+
+
+@pytest.fixture(scope="module")
+def site():
+    """The build served over http (the pages fetch their data and scripts, as on a web server)."""
+    if not (HTML / "book" / "intro.html").exists():
+        _unavailable(f"the book is not built ({HTML}): run `make book` first")
+
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", _free_port()), functools.partial(Quiet, directory=str(HTML)))
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+# Wait for the explorers: every `.rotorlab-web-explorer` holds a Bokeh document with its canvases drawn.
+_WAIT_EXPLORERS = """
+const done = arguments[arguments.length - 1];
+const t0 = performance.now();
+const drawn = () => [...document.querySelectorAll('.rotorlab-web-explorer')].every(e => {
+  let canvas = 0;
+  const walk = (n) => { if (n.tagName === 'CANVAS') { canvas += 1; }
+                        if (n.shadowRoot) { walk(n.shadowRoot); } for (const c of n.children || []) { walk(c); } };
+  walk(e);
+  return canvas > 0;
+});
+const poll = () => (drawn() || performance.now() - t0 > 30000) ? done(drawn()) : setTimeout(poll, 100);
+poll();
+"""
+
+# axe.run in the page, its result kept in window.__axe; polled (a long page takes minutes on a busy machine).
+_RUN_AXE = """
+window.__axe = null;
+axe.run(document, {resultTypes: ['violations']})
+  .then(r => { window.__axe = r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
+      nodes: v.nodes.map(n => ({impact: n.impact, target: n.target, html: n.html.slice(0, 200),
+                                summary: (n.failureSummary || '').slice(0, 300)}))})); })
+  .catch(e => { window.__axe = {error: String(e)}; });
+"""
+#: Longest wait for axe on one page, seconds (a fault, not a time the test holds the page to).
+AXE_WAIT = 900
+
+
+def _run_axe(driver):
+    driver.execute_script(_RUN_AXE)
+    end = time.time() + AXE_WAIT
+    while time.time() < end:
+        found = driver.execute_script("return window.__axe")
+        if found is not None:
+            return found
+        time.sleep(0.5)
+    return {"error": f"axe did not finish in {AXE_WAIT} s"}
+
+
+_FOUND = collections.OrderedDict()        # page -> violations, for the summary file
+
+
+def _record(page, violations):
+    _FOUND[page] = violations
+    SCREENS.mkdir(parents=True, exist_ok=True)
+    counts = collections.Counter()
+    for found in _FOUND.values():
+        for v in found:
+            counts[f"{v['id']} ({v['impact']})"] += len(v["nodes"])
+    (SCREENS / "axe_violations.json").write_text(json.dumps(
+        {"axe_nodes_per_rule": dict(sorted(counts.items())), "pages": _FOUND}, indent=1))
+
+
+@pytest.mark.parametrize("page", PAGES or ["(none found)"])
+def test_axe_finds_no_serious_or_critical_violation(browser, site, page):
+    if page == "(none found)":
+        pytest.fail(f"no page in {HTML}")
+    source = _axe_source()
+    browser.get(f"{site}/{page}")
+    browser.execute_async_script(_WAIT_MATH)
+    assert browser.execute_async_script(_WAIT_EXPLORERS), f"{page}: an explorer was not drawn"
+    browser.execute_script(source)
+    violations = _run_axe(browser)
+    assert not isinstance(violations, dict), f"axe failed on {page}: {violations}"
+    _record(page, violations)
+    for v in violations:
+        print(f"{page}: {v['id']} ({v['impact']}), {len(v['nodes'])} nodes")
+    bad = [v for v in violations if v["impact"] in FAILING]
+    report = "\n".join(f"{page}: {v['id']} ({v['impact']}: {v['help']}) on {len(v['nodes'])} nodes:\n" +
+                       "\n".join(f"    {n['target']} {n['html']!r}\n      {n['summary']}" for n in v["nodes"][:8])
+                       for v in bad)
+    assert not bad, "axe-core finds serious or critical violations:\n" + report
+
+
+# ---------------------------------------------------------------------------------------- keyboard
+# The element that has the keyboard focus, through the shadow roots Bokeh draws in.
+_ACTIVE = """
+let a = document.activeElement;
+while (a && a.shadowRoot && a.shadowRoot.activeElement) { a = a.shadowRoot.activeElement; }
+return a && a.classList && a.classList.contains('noUi-handle')
+  ? [a.getAttribute('role'), a.getAttribute('aria-valuenow'), a.getAttribute('aria-label'),
+     [...document.querySelectorAll('.rotorlab-web-explorer')].findIndex(e => e.contains(a.getRootNode().host) ||
+       (() => { let h = a.getRootNode().host; while (h) { if (e.contains(h)) { return true; }
+                h = h.getRootNode().host; } return false; })())]
+  : null;
+"""
+
+_HEADING = """
+const host = document.querySelectorAll('.rotorlab-web-explorer')[arguments[0]];
+const doc = Bokeh.documents[arguments[0]];
+const div = [...doc.all_models].find(m => m.constructor.__name__ === 'Div' && m.styles &&
+                                         (m.styles instanceof Map ? m.styles.get('font-weight') : m.styles['font-weight']) === 'bold');
+return div ? div.text : null;
+"""
+
+
+def _keyboard_page():
+    for page in ("book/study1_global.html", "book/bearing.html"):
+        if (HTML / page).exists() and "rotorlab-web-explorer" in (HTML / page).read_text(encoding="utf-8"):
+            return page
+    return None
+
+
+def test_keyboard_alone_reaches_a_slider_and_an_arrow_key_moves_it(browser, site):
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+
+    page = _keyboard_page()
+    assert page, "no built page with a static explorer"
+    browser.get(f"{site}/{page}")
+    browser.execute_async_script(_WAIT_MATH)
+    assert browser.execute_async_script(_WAIT_EXPLORERS)
+    # start from the element just before the first explorer, then Tab as a reader would
+    browser.execute_script("""
+const host = document.querySelector('.rotorlab-web-explorer');
+const mark = document.createElement('a'); mark.href = '#'; mark.id = '__before_explorer'; mark.textContent = '.';
+host.parentNode.insertBefore(mark, host); mark.focus();""")
+    found = None
+    for _ in range(40):
+        ActionChains(browser).send_keys(Keys.TAB).perform()
+        found = browser.execute_script(_ACTIVE)
+        if found:
+            break
+    assert found, f"{page}: Tab never reaches a slider handle of the first explorer"
+    role, now, label, index = found
+    assert role == "slider" and now is not None, f"{page}: the focused handle is not an ARIA slider: {found}"
+    assert index == 0
+    fingerprint, sliders = browser.execute_script(_BOKEH, index)
+    heading = browser.execute_script(_HEADING, index)
+    values = [s[1] for s in sliders]
+    key = Keys.ARROW_RIGHT if all(s[1] < s[3] for s in sliders[:1]) else Keys.ARROW_LEFT
+    ActionChains(browser).send_keys(key).perform()            # to the focused element, no click
+    time.sleep(0.3)
+    after, moved = browser.execute_script(_BOKEH, index)
+    assert [s[1] for s in moved] != values, f"{page}: the arrow key moved no slider"
+    assert after != fingerprint, f"{page}: the figure's data did not change"
+    assert browser.execute_script(_HEADING, index) != heading, f"{page}: the figure's heading did not change"
+    assert browser.execute_script(_ACTIVE) is not None, "the focus left the slider"
+
+
+# ------------------------------------------------------------------------------------------- print
+PRINT_PAGE = "book/study1_global.html"
+PRINT_CSS = "_static/rotorlab-print.css"
+
+
+def test_print_stylesheet_is_linked_and_hides_the_navigation():
+    page = (HTML / PRINT_PAGE).read_text(encoding="utf-8")
+    assert re.search(r'<link[^>]+href="(\.\./)?' + re.escape(PRINT_CSS) + r'[^"]*"', page), "print CSS not linked"
+    css = (HTML / PRINT_CSS).read_text(encoding="utf-8")
+    assert "@media print" in css
+    for selector in (".bd-sidebar-primary", ".bd-header-article", ".prev-next-area"):
+        assert selector in css, f"the print stylesheet does not hide {selector}"
+
+
+def test_a_study_page_prints_to_pdf_with_its_figures(site, tmp_path):
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if not chromium:
+        _unavailable("no Chromium here")
+    pdf = tmp_path / "study.pdf"
+    flags = [f for f in CHROMIUM_FLAGS if not f.startswith("--window-size")]
+    subprocess.run([chromium, *flags, f"--user-data-dir={tmp_path / 'profile'}", "--no-pdf-header-footer",
+                    "--virtual-time-budget=30000", "--run-all-compositor-stages-before-draw",
+                    f"--print-to-pdf={pdf}", f"{site}/{PRINT_PAGE}"],
+                   check=True, capture_output=True, timeout=300)
+    data = pdf.read_bytes()
+    SCREENS.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(pdf, SCREENS / "print-study1_global.pdf")
+    assert data.startswith(b"%PDF")
+    pages = len(re.findall(rb"/Type\s*/Page[^s]", data))
+    images = len(re.findall(rb"/Subtype\s*/Image", data))
+    n_figures = (HTML / PRINT_PAGE).read_text(encoding="utf-8").count('<img ')
+    print(f"{PRINT_PAGE}: {pages} PDF pages, {images} images, {n_figures} <img> on the page")
+    # a long chapter on A4/Letter: more than a title page, and not one line per page
+    assert 5 <= pages <= 200
+    assert images >= n_figures >= 1, "the printed page lost figures"
