@@ -10,8 +10,9 @@ Run after ``make book`` with the rest of the browser test (``make browser-test``
   (any impact) is written to ``_build/browser_screens/axe_violations.json``.
 * **Keyboard**: on a built page, the Tab key alone reaches a slider of a static explorer; an arrow
   key then moves it, and the figure's data and heading change.
-* **Print**: the print stylesheet is linked; Chromium's ``--print-to-pdf`` of a study page gives a
-  PDF of a sane page count holding images (the figures, the explorers' current figures).
+* **Print**: the print stylesheet is linked; in print media the navigation and the explorers' sliders
+  and toolbars are hidden and their figures shown; Chromium's ``--print-to-pdf`` of a study page gives a
+  PDF of a sane page count holding every figure at full size and the explorer's drawn canvases.
 
 ``ROTORLAB_BOOK_HTML=<dir>`` runs the checks on another build (e.g. an older one, for counts before
 and after a change).
@@ -224,6 +225,43 @@ def test_print_stylesheet_is_linked_and_hides_the_navigation():
         assert selector in css, f"the print stylesheet does not hide {selector}"
 
 
+# In print media: what is displayed of the navigation, and of the first explorer's parts.
+_PRINTED = """
+const shown = (e) => e !== null && getComputedStyle(e).display !== 'none' && e.getClientRects().length > 0;
+const deep = (node, cls, found) => {
+  if (node.classList && node.classList.contains(cls)) { found.push(node); }
+  if (node.shadowRoot) { deep(node.shadowRoot, cls, found); }
+  for (const c of node.children || []) { deep(c, cls, found); }
+  return found;
+};
+const host = document.querySelector('.rotorlab-web-explorer');
+return {
+  navigation: ['.bd-sidebar-primary', '.bd-header-article', '.prev-next-area', '.bd-sidebar-secondary']
+    .filter(s => shown(document.querySelector(s))),
+  sliders: deep(host, 'bk-Slider', []).filter(shown).length,
+  toolbars: deep(host, 'bk-ToolbarPanel', []).filter(shown).length,
+  canvases: deep(host, 'bk-Canvas', []).filter(shown).length,
+};
+"""
+
+
+def test_in_print_the_navigation_and_the_explorers_sliders_are_hidden_and_its_figure_shown(browser, site):
+    browser.get(f"{site}/{PRINT_PAGE}")
+    browser.execute_async_script(_WAIT_MATH)
+    assert browser.execute_async_script(_WAIT_EXPLORERS)
+    time.sleep(1.5)                                  # rotorlab-explorers.js has styled the shadow roots
+    before = browser.execute_script(_PRINTED)
+    assert before["sliders"] >= 2 and before["canvases"] >= 1, before
+    browser.execute_cdp_cmd("Emulation.setEmulatedMedia", {"media": "print"})
+    try:
+        printed = browser.execute_script(_PRINTED)
+    finally:
+        browser.execute_cdp_cmd("Emulation.setEmulatedMedia", {"media": ""})
+    assert printed["navigation"] == [], f"printed: {printed['navigation']}"
+    assert printed["sliders"] == 0 and printed["toolbars"] == 0, printed
+    assert printed["canvases"] == before["canvases"], "the explorer's figure is not printed"
+
+
 def test_a_study_page_prints_to_pdf_with_its_figures(site, tmp_path):
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if not chromium:
@@ -239,9 +277,19 @@ def test_a_study_page_prints_to_pdf_with_its_figures(site, tmp_path):
     shutil.copyfile(pdf, SCREENS / "print-study1_global.pdf")
     assert data.startswith(b"%PDF")
     pages = len(re.findall(rb"/Type\s*/Page[^s]", data))
-    images = len(re.findall(rb"/Subtype\s*/Image", data))
-    n_figures = (HTML / PRINT_PAGE).read_text(encoding="utf-8").count('<img ')
-    print(f"{PRINT_PAGE}: {pages} PDF pages, {images} images, {n_figures} <img> on the page")
+    # every image XObject by its pixel size; each figure (a PNG of the page) is printed at full size
+    printed = collections.Counter(re.findall(rb"/Width (\d+)\s*/Height (\d+)", data))
+    html = (HTML / PRINT_PAGE).read_text(encoding="utf-8")
+    figures = re.findall(r'<img [^>]*src="([^"]+\.png)"', html)
+    from PIL import Image
+
+    sizes = [Image.open((HTML / PRINT_PAGE).parent / src).size for src in figures]
+    n_explorers = html.count('class="rotorlab-web-explorer"')
+    print(f"{PRINT_PAGE}: {pages} PDF pages, {sum(printed.values())} images, {len(figures)} figures, "
+          f"{n_explorers} explorers")
     # a long chapter on A4/Letter: more than a title page, and not one line per page
     assert 5 <= pages <= 200
-    assert images >= n_figures >= 1, "the printed page lost figures"
+    missing = [src for src, (w, h) in zip(figures, sizes) if (str(w).encode(), str(h).encode()) not in printed]
+    assert figures and not missing, f"figures not in the PDF: {missing}"
+    # the explorers' current figures (Bokeh canvases) are printed as images too
+    assert sum(printed.values()) >= len(figures) + n_explorers

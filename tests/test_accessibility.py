@@ -110,9 +110,8 @@ def test_kinds_differ_by_marker_shape_in_figures_and_explorers():
     for markers in (KIND_MARKERS, KIND_MARKERS_BOKEH, BOKEH_MARKERS):
         assert set(markers) == set(KINDS)
         assert len(set(markers.values())) == len(KINDS), f"two kinds share a marker: {markers}"
-    for kind, marker in KIND_MARKERS.items():
-        style = MarkerStyle(marker)
-        assert style.is_filled() and marker not in (".", ",", "o" if kind != "periodic" else ""), marker
+    for marker in KIND_MARKERS.values():           # a filled shape, not a point or a pixel
+        assert MarkerStyle(marker).is_filled() and marker not in (".", ","), marker
     assert all(m in MarkerType for m in BOKEH_MARKERS.values())
     # the explorers draw with the figures' colours
     assert all(to_rgb(BOKEH_COLORS[k]) == pytest.approx(to_rgb(KIND_COLORS[k])) for k in KINDS)

@@ -57,6 +57,11 @@ def _clean_html(path: Path) -> None:
     # docutils marks a citation list's entries with the deprecated DPUB role doc-biblioentry, which
     # is no item of the list it sits in (axe-core: aria-required-children, critical): plain list items
     cleaned = cleaned.replace('role="doc-biblioentry"', 'role="listitem"')
+    # the theme's primary sidebar (the book's title, search and contents) is no landmark, so its
+    # title and search box sit outside every landmark (axe-core: region): name it one
+    cleaned = cleaned.replace('<div id="pst-primary-sidebar" class="bd-sidebar-primary bd-sidebar">',
+                              '<div id="pst-primary-sidebar" class="bd-sidebar-primary bd-sidebar" '
+                              'role="complementary" aria-label="Book navigation">')
     if cleaned != text:
         path.write_text(cleaned, encoding="utf-8")
 
