@@ -71,43 +71,58 @@ def site():
     server.shutdown()
 
 
-# Wait for the explorers: every `.rotorlab-web-explorer` holds a Bokeh document with its canvases drawn.
-_WAIT_EXPLORERS = """
-const done = arguments[arguments.length - 1];
-const t0 = performance.now();
-const drawn = () => [...document.querySelectorAll('.rotorlab-web-explorer')].every(e => {
+# Every `.rotorlab-web-explorer` holds a Bokeh document with its canvases drawn.
+_EXPLORERS_DRAWN = """
+return [...document.querySelectorAll('.rotorlab-web-explorer')].every(e => {
   let canvas = 0;
   const walk = (n) => { if (n.tagName === 'CANVAS') { canvas += 1; }
                         if (n.shadowRoot) { walk(n.shadowRoot); } for (const c of n.children || []) { walk(c); } };
   walk(e);
   return canvas > 0;
 });
-const poll = () => (drawn() || performance.now() - t0 > 30000) ? done(drawn()) : setTimeout(poll, 100);
-poll();
 """
+
+
+def _explorers_drawn(driver, timeout=180):
+    end = time.time() + timeout
+    while time.time() < end:
+        if driver.execute_script(_EXPLORERS_DRAWN):
+            return True
+        time.sleep(0.5)
+    return False
+
 
 # axe.run in the page, its result kept in window.__axe; polled (a long page takes minutes on a busy machine).
 _RUN_AXE = """
 window.__axe = null;
-axe.run(document, {resultTypes: ['violations']})
+setTimeout(() => axe.run(document, {resultTypes: ['violations']})
   .then(r => { window.__axe = r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
       nodes: v.nodes.map(n => ({impact: n.impact, target: n.target, html: n.html.slice(0, 200),
                                 summary: (n.failureSummary || '').slice(0, 300)}))})); })
-  .catch(e => { window.__axe = {error: String(e)}; });
+  .catch(e => { window.__axe = {error: String(e)}; }), 0);
 """
 #: Longest wait for axe on one page, seconds (a fault, not a time the test holds the page to).
 AXE_WAIT = 900
 
 
 def _run_axe(driver):
-    driver.execute_script(_RUN_AXE)
-    end = time.time() + AXE_WAIT
-    while time.time() < end:
-        found = driver.execute_script("return window.__axe")
-        if found is not None:
-            return found
-        time.sleep(0.5)
-    return {"error": f"axe did not finish in {AXE_WAIT} s"}
+    # axe works synchronously for long stretches of a big page (the API reference), during which a
+    # poll waits: the driver's and the http client's timeouts are raised for the run
+    script, client = driver.timeouts.script, driver.command_executor._client_config.timeout
+    driver.set_script_timeout(AXE_WAIT)
+    driver.command_executor._client_config.timeout = AXE_WAIT
+    try:
+        driver.execute_script(_RUN_AXE)
+        end = time.time() + AXE_WAIT
+        while time.time() < end:
+            found = driver.execute_script("return window.__axe")
+            if found is not None:
+                return found
+            time.sleep(0.5)
+        return {"error": f"axe did not finish in {AXE_WAIT} s"}
+    finally:
+        driver.set_script_timeout(script)
+        driver.command_executor._client_config.timeout = client
 
 
 _FOUND = collections.OrderedDict()        # page -> violations, for the summary file
@@ -131,7 +146,7 @@ def test_axe_finds_no_serious_or_critical_violation(browser, site, page):
     source = _axe_source()
     browser.get(f"{site}/{page}")
     browser.execute_async_script(_WAIT_MATH)
-    assert browser.execute_async_script(_WAIT_EXPLORERS), f"{page}: an explorer was not drawn"
+    assert _explorers_drawn(browser), f"{page}: an explorer was not drawn"
     browser.execute_script(source)
     violations = _run_axe(browser)
     assert not isinstance(violations, dict), f"axe failed on {page}: {violations}"
@@ -151,7 +166,7 @@ _ACTIVE = """
 let a = document.activeElement;
 while (a && a.shadowRoot && a.shadowRoot.activeElement) { a = a.shadowRoot.activeElement; }
 return a && a.classList && a.classList.contains('noUi-handle')
-  ? [a.getAttribute('role'), a.getAttribute('aria-valuenow'), a.getAttribute('aria-label'),
+  ? [a.getAttribute('role'), a.getAttribute('aria-valuetext'), a.getAttribute('aria-label'),
      [...document.querySelectorAll('.rotorlab-web-explorer')].findIndex(e => e.contains(a.getRootNode().host) ||
        (() => { let h = a.getRootNode().host; while (h) { if (e.contains(h)) { return true; }
                 h = h.getRootNode().host; } return false; })())]
@@ -182,7 +197,7 @@ def test_keyboard_alone_reaches_a_slider_and_an_arrow_key_moves_it(browser, site
     assert page, "no built page with a static explorer"
     browser.get(f"{site}/{page}")
     browser.execute_async_script(_WAIT_MATH)
-    assert browser.execute_async_script(_WAIT_EXPLORERS)
+    assert _explorers_drawn(browser)
     # start from the element just before the first explorer, then Tab as a reader would
     browser.execute_script("""
 const host = document.querySelector('.rotorlab-web-explorer');
@@ -195,8 +210,8 @@ host.parentNode.insertBefore(mark, host); mark.focus();""")
         if found:
             break
     assert found, f"{page}: Tab never reaches a slider handle of the first explorer"
-    role, now, label, index = found
-    assert role == "slider" and now is not None, f"{page}: the focused handle is not an ARIA slider: {found}"
+    role, spoken, label, index = found
+    assert role == "slider" and label, f"{page}: the focused handle is no named ARIA slider: {found}"
     assert index == 0
     fingerprint, sliders = browser.execute_script(_BOKEH, index)
     heading = browser.execute_script(_HEADING, index)
@@ -208,7 +223,9 @@ host.parentNode.insertBefore(mark, host); mark.focus();""")
     assert [s[1] for s in moved] != values, f"{page}: the arrow key moved no slider"
     assert after != fingerprint, f"{page}: the figure's data did not change"
     assert browser.execute_script(_HEADING, index) != heading, f"{page}: the figure's heading did not change"
-    assert browser.execute_script(_ACTIVE) is not None, "the focus left the slider"
+    now = browser.execute_script(_ACTIVE)
+    assert now is not None, "the focus left the slider"
+    assert now[1] != spoken, f"{page}: a screen reader still hears {spoken!r}"
 
 
 # ------------------------------------------------------------------------------------------- print
@@ -248,7 +265,7 @@ return {
 def test_in_print_the_navigation_and_the_explorers_sliders_are_hidden_and_its_figure_shown(browser, site):
     browser.get(f"{site}/{PRINT_PAGE}")
     browser.execute_async_script(_WAIT_MATH)
-    assert browser.execute_async_script(_WAIT_EXPLORERS)
+    assert _explorers_drawn(browser)
     time.sleep(1.5)                                  # rotorlab-explorers.js has styled the shadow roots
     before = browser.execute_script(_PRINTED)
     assert before["sliders"] >= 2 and before["canvases"] >= 1, before

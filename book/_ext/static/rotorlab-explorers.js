@@ -1,8 +1,9 @@
 /* rotorlab: the static explorers (Bokeh documents of rotorlab.figures.explorers_web) for every reader.
  * Loaded by book/_ext/web_pages.py on the pages that hold an explorer. Bokeh draws inside shadow roots,
  * which the page's CSS does not reach, so once an explorer is drawn this script
- * - names each slider handle for assistive technology (aria-label = the slider's title; the handle is
- *   already a focusable ARIA slider that the arrow keys move), and the explorer as a labelled group;
+ * - names each slider handle for assistive technology (aria-label = the slider's title, aria-valuetext =
+ *   the value it shows, not the grid index; the handle is already a focusable ARIA slider that the
+ *   arrow keys move), and the explorer as a labelled group;
  * - puts a print style sheet into each shadow root: sliders, toolbars and the note about the sliders are
  *   not printed, so that the printout shows the explorer's current figure (see rotorlab-print.css).
  */
@@ -29,6 +30,21 @@
     return out.replace(/\s+/g, " ").trim();
   }
 
+  // The slider steps through grid indices; its title shows the value. A screen reader says the value
+  // (aria-valuetext), not the index, kept so as the slider moves.
+  function spoken(handle, title) {
+    if (handle.__rotorlabSpoken) { return; }
+    handle.__rotorlabSpoken = true;
+    var value = title.querySelector(".bk-slider-value");
+    var update = function () {
+      var text = value ? value.textContent.trim() : "";
+      if (text && handle.getAttribute("aria-valuetext") !== text) { handle.setAttribute("aria-valuetext", text); }
+    };
+    update();
+    new MutationObserver(update).observe(handle, {attributes: true, attributeFilter: ["aria-valuetext"]});
+    if (value) { new MutationObserver(update).observe(title, {childList: true, subtree: true, characterData: true}); }
+  }
+
   function fix(explorer) {
     var roots = shadowRoots(explorer, []);
     var done = 0;
@@ -45,6 +61,7 @@
         if (title) {
           var name = title.textContent.split(":")[0].trim();
           if (handle.getAttribute("aria-label") !== name) { handle.setAttribute("aria-label", name); }
+          spoken(handle, title);
           done += 1;
         }
       });
