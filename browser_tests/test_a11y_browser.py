@@ -310,3 +310,21 @@ def test_a_study_page_prints_to_pdf_with_its_figures(site, tmp_path):
     assert figures and not missing, f"figures not in the PDF: {missing}"
     # the explorers' current figures (Bokeh canvases) are printed as images too
     assert sum(printed.values()) >= len(figures) + n_explorers
+
+
+# ---------------------------------------------------------------------------------------- alt text
+@pytest.mark.xfail(strict=False, reason="issue 21: alt text is being added chapter by chapter by the helpers "
+                                        "who edit each notebook (tests/test_accessibility.py lists the directives)")
+def test_every_image_of_the_built_book_has_an_alt_text_that_describes_it():
+    """myst-nb writes the image's file name as its alt text when a figure has none: a screen reader
+    then reads out a hash. Counts per page the images without a real description (figures shown
+    without a directive included, which the notebook check cannot see)."""
+    if not (HTML / "book" / "intro.html").exists():
+        _unavailable(f"the book is not built ({HTML}): run `make book` first")
+    missing = {}
+    for page in PAGES:
+        images = re.findall(r"<img\b[^>]*>", (HTML / page).read_text(encoding="utf-8"))
+        bad = [i for i in images if not re.search(r'alt="(?![^"]*\.(png|svg|jpe?g)")[^"]*\w[^"]*"', i)]
+        if bad:
+            missing[page] = f"{len(bad)} of {len(images)}"
+    assert not missing, f"images without alt text: {missing}"
