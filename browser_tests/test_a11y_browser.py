@@ -20,6 +20,7 @@ and after a change).
 from __future__ import annotations
 
 import collections
+import contextlib
 import functools
 import http.server
 import json
@@ -105,24 +106,29 @@ setTimeout(() => axe.run(document, {resultTypes: ['violations']})
 AXE_WAIT = 900
 
 
-def _run_axe(driver):
-    # axe works synchronously for long stretches of a big page (the API reference), during which a
-    # poll waits: the driver's and the http client's timeouts are raised for the run
+@contextlib.contextmanager
+def _patient(driver, seconds=AXE_WAIT):
+    """Raise the driver's script timeout and the http client's timeout: MathJax on the API reference and
+    axe on any big page work synchronously for long stretches on a busy machine, and a poll waits."""
     script, client = driver.timeouts.script, driver.command_executor._client_config.timeout
-    driver.set_script_timeout(AXE_WAIT)
-    driver.command_executor._client_config.timeout = AXE_WAIT
+    driver.set_script_timeout(seconds)
+    driver.command_executor._client_config.timeout = seconds
     try:
-        driver.execute_script(_RUN_AXE)
-        end = time.time() + AXE_WAIT
-        while time.time() < end:
-            found = driver.execute_script("return window.__axe")
-            if found is not None:
-                return found
-            time.sleep(0.5)
-        return {"error": f"axe did not finish in {AXE_WAIT} s"}
+        yield driver
     finally:
         driver.set_script_timeout(script)
         driver.command_executor._client_config.timeout = client
+
+
+def _run_axe(driver):
+    driver.execute_script(_RUN_AXE)
+    end = time.time() + AXE_WAIT
+    while time.time() < end:
+        found = driver.execute_script("return window.__axe")
+        if found is not None:
+            return found
+        time.sleep(0.5)
+    return {"error": f"axe did not finish in {AXE_WAIT} s"}
 
 
 _FOUND = collections.OrderedDict()        # page -> violations, for the summary file
@@ -144,11 +150,12 @@ def test_axe_finds_no_serious_or_critical_violation(browser, site, page):
     if page == "(none found)":
         pytest.fail(f"no page in {HTML}")
     source = _axe_source()
-    browser.get(f"{site}/{page}")
-    browser.execute_async_script(_WAIT_MATH)
-    assert _explorers_drawn(browser), f"{page}: an explorer was not drawn"
-    browser.execute_script(source)
-    violations = _run_axe(browser)
+    with _patient(browser):
+        browser.get(f"{site}/{page}")
+        browser.execute_async_script(_WAIT_MATH)
+        assert _explorers_drawn(browser), f"{page}: an explorer was not drawn"
+        browser.execute_script(source)
+        violations = _run_axe(browser)
     assert not isinstance(violations, dict), f"axe failed on {page}: {violations}"
     _record(page, violations)
     for v in violations:
