@@ -32,17 +32,17 @@
 
   // The slider steps through grid indices; its title shows the value. A screen reader says the value
   // (aria-valuetext), not the index, kept so as the slider moves.
-  function spoken(handle, title) {
+  function spoken(handle, group) {
     if (handle.__rotorlabSpoken) { return; }
     handle.__rotorlabSpoken = true;
-    var value = title.querySelector(".bk-slider-value");
-    var update = function () {
+    var update = function () {             // Bokeh redraws the title as the value changes: look it up anew
+      var value = group.querySelector(".bk-slider-value");
       var text = value ? value.textContent.trim() : "";
       if (text && handle.getAttribute("aria-valuetext") !== text) { handle.setAttribute("aria-valuetext", text); }
     };
     update();
     new MutationObserver(update).observe(handle, {attributes: true, attributeFilter: ["aria-valuetext"]});
-    if (value) { new MutationObserver(update).observe(title, {childList: true, subtree: true, characterData: true}); }
+    new MutationObserver(update).observe(group, {childList: true, subtree: true, characterData: true});
   }
 
   function fix(explorer) {
@@ -61,7 +61,7 @@
         if (title) {
           var name = title.textContent.split(":")[0].trim();
           if (handle.getAttribute("aria-label") !== name) { handle.setAttribute("aria-label", name); }
-          spoken(handle, title);
+          spoken(handle, group);
           done += 1;
         }
       });
