@@ -108,15 +108,20 @@ AXE_WAIT = 900
 
 @contextlib.contextmanager
 def _patient(driver, seconds=AXE_WAIT):
-    """Raise the driver's script timeout and the http client's timeout: MathJax on the API reference and
-    axe on any big page work synchronously for long stretches on a busy machine, and a poll waits."""
-    script, client = driver.timeouts.script, driver.command_executor._client_config.timeout
+    """Raise the driver's timeouts and the http client's: axe on a big page (the API reference, 44 000
+    elements: a minute of colour-contrast checks on a quiet machine) works synchronously for long
+    stretches, and a poll waits. A fault, not a time the test holds the page to."""
+    # (chromedriver waits for a busy renderer as long as the page-load timeout says)
+    script, load = driver.timeouts.script, driver.timeouts.page_load
+    client = driver.command_executor._client_config.timeout
     driver.set_script_timeout(seconds)
-    driver.command_executor._client_config.timeout = seconds
+    driver.set_page_load_timeout(seconds)
+    driver.command_executor._client_config.timeout = seconds + 60
     try:
         yield driver
     finally:
         driver.set_script_timeout(script)
+        driver.set_page_load_timeout(load)
         driver.command_executor._client_config.timeout = client
 
 
