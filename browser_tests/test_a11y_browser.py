@@ -159,6 +159,7 @@ def test_axe_finds_no_serious_or_critical_violation(browser, site, page):
         browser.get(f"{site}/{page}")
         browser.execute_async_script(_WAIT_MATH)
         assert _explorers_drawn(browser), f"{page}: an explorer was not drawn"
+        time.sleep(1.0)                          # rotorlab-explorers.js names what was just drawn (5 times a second)
         browser.execute_script(source)
         violations = _run_axe(browser)
     assert not isinstance(violations, dict), f"axe failed on {page}: {violations}"

@@ -84,8 +84,9 @@
       var handles = 0;
       explorers.forEach(function (e) { handles += fix(e); });
       tries += 1;
-      // keep naming handles that Bokeh draws again (it may re-render a slider); stop after a minute
-      if (tries < 240) { setTimeout(poll, handles ? 1000 : 250); }
+      // the explorers of a page are drawn one after another, and Bokeh may draw a slider again (a new
+      // handle, unnamed): look five times a second for the first minute, then once a second
+      setTimeout(poll, tries < 300 ? 200 : 1000);
     })();
     window.addEventListener("beforeprint", function () { explorers.forEach(fix); });
   }
