@@ -172,17 +172,6 @@ def test_the_alt_text_check_reads_directives():
         assert figures_without_alt(path) == ["```{glue:figure} a", ":::{glue:figure} c"]
 
 
-#: Notebooks whose figures this issue's alt-text work has reached (every figure must have alt text).
-WITH_ALT = ("performance", "audit")
-
-
-@pytest.mark.parametrize("name", WITH_ALT)
-def test_every_figure_of_the_audited_notebooks_has_alt_text(name):
-    assert figures_without_alt(BOOK / f"{name}.ipynb") == []
-
-
-@pytest.mark.xfail(strict=False, reason="issue 21: alt text is being added chapter by chapter by the "
-                                        "helpers who edit each notebook; this lists the figures still without")
 def test_every_figure_of_the_book_has_alt_text():
     missing = {nb.stem: figures_without_alt(nb) for nb in sorted(BOOK.glob("*.ipynb"))}
     missing = {k: v for k, v in missing.items() if v}
