@@ -33,6 +33,11 @@ def _duffing():
     return oscillator_equations(mass=1.0, damping=0.1, stiffness=1.0, force=1.0, frequency=1.0)
 
 
+def _web(name, **kw):
+    from rotorlab.figures.explorers_web import web_explorer
+    return web_explorer(name, **kw)
+
+
 Z1 = np.array([0.0, 0.0])
 STATE1 = rl.State(np.zeros(1), np.zeros(1))
 TURN = rl.level_turn(0.5)
@@ -121,6 +126,11 @@ BOUNDARY = {
                                                           cache=123, n_jobs=1, progress=False), "cache"),
         ("Cache(directory=5)", lambda: rl.Cache(5), "directory"),
         ("store_for(2.5)", lambda: cache_module.store_for(2.5), "cache"),
+    ],
+    "figures.explorers_web": [
+        ("web_explorer of an unknown kind", lambda: _web("nope"), "name"),
+        ("web_explorer with a misspelt grid name", lambda: _web("modal", grid={"speeds": [1.0, 2.0]}), "grid key"),
+        ("web_explorer with an empty grid", lambda: _web("modal", grid={"speed": []}), "grid['speed']"),
     ],
     "_checks": [
         ("angles of shape (2, 2)", lambda: angles("cage_angles", np.zeros((2, 2)), 2), "cage_angles"),

@@ -672,6 +672,11 @@ def web_explorer(name: str, grid: dict = None, cache=True, n_jobs: int = 1, **ba
     """
     _checks.choice("name", name, set(SPECS))
     spec = SPECS[name](grid=grid, **base)
+    names = {a.name for a in spec.axes}
+    for key, grid_values in (grid or {}).items():        # a misspelt slider would be ignored silently
+        _checks.choice("grid key", key, names)
+        if len(_checks.sequence(f"grid[{key!r}]", grid_values)) == 0:
+            raise ValueError(f"grid[{key!r}] must hold at least one value, got none")
     points = _grid_points(spec)
     values = [_values_at(spec, p) for p in points]
     n_jobs = _checks.integer("n_jobs", n_jobs)
