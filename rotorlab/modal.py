@@ -36,6 +36,8 @@ from ._errors import keyword_options
 from . import _checks
 from .equilibrium import static_equilibrium
 from .loads import equations_of_motion
+from .maneuvers import DEFAULT_YAW_RATE
+from .operating_point import OperatingPoint
 
 
 @keyword_options("model", "speed", example="contact_linearization(rotor, 1000.0, H=0.5)")
@@ -81,6 +83,22 @@ def contact_linearization(rotor, speed: float = 0.0, *, H: float = 0.0, n_angles
         eq = static_equilibrium(rotor, H=H, speed=speed, cage_angle=angle)
         K_c += eom.contact_tangent(eq.q, 0.0, angle)
     return K_c / n_angles
+
+
+def _point_settings(point, speed, H):
+    """``(rotor, speed, H)`` of an operating point given to :func:`modal` whole."""
+    if speed is not None or H is not None:
+        raise ValueError("give the operating point alone: it sets speed and H "
+                         "(modal(point), or modal(rotor, speed, H=...))")
+    turn = point.maneuver
+    level = turn.kind in ("level_turn", "custom") and turn.is_steady and not any(turn.angular_acceleration) and \
+        turn.angular_velocity[0] == 0.0 and turn.angular_velocity[2] == 0.0
+    if not level or (point.H != 0.0 and point.yaw_rate != DEFAULT_YAW_RATE) or \
+            (point.H == 0.0 and point.yaw_rate != 0.0):
+        raise ValueError(f"modal linearises about straight flight or a level turn at the default yaw rate "
+                         f"({DEFAULT_YAW_RATE} rad/s); this point's maneuver is {turn.kind} with angular velocity "
+                         f"{turn.angular_velocity} rad/s")
+    return point.rotor, point.speed, point.H
 
 
 def _linear_matrices(rotor, H=0.0, speed=0.0):
@@ -170,15 +188,18 @@ def _normalise(rotor, vecs):
     return out
 
 
-def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: float = 0.95,
-          H: float = 0.0) -> ModalResult:
+@keyword_options("model", "speed", example="modal(rotor, 1000.0, n_modes=6, H=0.5)")
+def modal(rotor, speed: float = None, *, n_modes: int = None, max_damping_ratio: float = 0.95,
+          H: float = None) -> ModalResult:
     """Modes of the linear rotor spinning at ``speed``.
 
     Parameters
     ----------
-    rotor : Rotor
+    rotor : Rotor or OperatingPoint
         The rotor; ball bearings are linearised about the static equilibrium
-        (see :func:`contact_linearization`).
+        (see :func:`contact_linearization`). Or a whole :class:`rotorlab.OperatingPoint`
+        (straight flight or a level turn at the default yaw rate, the cases the linearisation
+        knows), which sets the speed and ``H`` (then give neither).
     speed : float
         Spin speed ``Omega``, rad/s (>= 0).
     n_modes : int, optional
@@ -202,6 +223,10 @@ def modal(rotor, speed: float = 0.0, n_modes: int = None, max_damping_ratio: flo
     >>> [str(w) for w in m.whirl[:2]]
     ['BW', 'FW']
     """
+    if isinstance(rotor, OperatingPoint):
+        rotor, speed, H = _point_settings(rotor, speed, H)
+    speed = 0.0 if speed is None else speed
+    H = 0.0 if H is None else H
     _checks.rotor("rotor", rotor)
     speed = _checks.non_negative("speed", speed, "rad/s")
     M, K = _linear_matrices(rotor, H=H, speed=speed)
@@ -260,8 +285,12 @@ def _mac(a, b):
     return num / den
 
 
-def campbell(rotor, speeds, n_modes: int = 6) -> CampbellResult:
+@keyword_options("model", "speeds", example="campbell(rotor, speeds, n_modes=6)")
+def campbell(rotor, speeds, *, n_modes: int = 6) -> CampbellResult:
     """Campbell diagram: the lowest ``n_modes`` modes at each speed, tracked by mode shape.
+
+    It takes the model and a set of speeds, not an :class:`rotorlab.OperatingPoint`: a point
+    fixes one speed, and this sweeps it.
 
     Modes are followed from one speed to the next by maximising the modal
     assurance criterion (MAC) between their shapes (a linear assignment), so a
@@ -307,8 +336,12 @@ def campbell(rotor, speeds, n_modes: int = 6) -> CampbellResult:
     return CampbellResult(speeds, freqs, zetas, whirl, rotor)
 
 
-def critical_speeds(rotor, speed_range, n_modes: int = 6, n_points: int = 81):
+@keyword_options("model", "speed_range", example="critical_speeds(rotor, (0.0, 3000.0), n_modes=6)")
+def critical_speeds(rotor, speed_range, *, n_modes: int = 6, n_points: int = 81):
     """Critical speeds: where a mode's damped frequency crosses the 1x line ``f = Omega / 2 pi``.
+
+    It takes the model and a set of speeds, not an :class:`rotorlab.OperatingPoint`: a point
+    fixes one speed, and this sweeps it.
 
     Parameters
     ----------
@@ -412,8 +445,12 @@ def unbalance_force_amplitudes(rotor, speed: float) -> np.ndarray:
     return F
 
 
-def unbalance_response(rotor, speeds, eccentricity: float = None) -> UnbalanceResponse:
+@keyword_options("model", "speeds", example="unbalance_response(rotor, speeds, eccentricity=2e-5)")
+def unbalance_response(rotor, speeds, *, eccentricity: float = None) -> UnbalanceResponse:
     """Steady-state unbalance response by a direct complex solve at each speed.
+
+    It takes the model and a set of speeds, not an :class:`rotorlab.OperatingPoint`: a point
+    fixes one speed, and this sweeps it.
 
     Solves ``(K - Omega^2 M + i Omega (C - Omega G)) Q = F(Omega)``.
 

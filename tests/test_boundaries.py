@@ -227,3 +227,20 @@ def test_all_names_the_public_api_exactly():
     assert set(rl.__all__) - {"__version__"} - listed_modules == public
     assert len(rl.__all__) == len(set(rl.__all__))
     assert all(hasattr(rl, name) for name in rl.__all__)
+
+
+def test_modal_takes_an_operating_point_and_the_speed_sweeps_say_why_not():
+    rotor = t3()
+    point = rl.OperatingPoint.build(rotor, 1000.0, H=0.4)
+    a, b = rl.modal(point, n_modes=4), rl.modal(rotor, 1000.0, n_modes=4, H=0.4)
+    assert np.array_equal(a.eigenvalues, b.eigenvalues)
+    with pytest.raises(ValueError, match="operating point alone"):
+        rl.modal(point, 1000.0)
+    with pytest.raises(ValueError, match="level turn at the default yaw rate"):
+        rl.modal(rl.OperatingPoint.build(rotor, 1000.0, maneuver=rl.pull_up(0.5)))
+    with pytest.raises(TypeError, match="call it as modal"):
+        rl.modal(rotor, 1000.0, 4)
+    for f in (rl.campbell, rl.critical_speeds, rl.unbalance_response):
+        assert "not an :class:`rotorlab.OperatingPoint`" in f.__doc__
+    with pytest.raises(TypeError, match="by keyword"):
+        rl.campbell(rotor, [0.0, 100.0], 4)
