@@ -87,6 +87,14 @@ class CubicSpringEquations(EquationsOfMotion):
         return -self.cubic_stiffness * q**3, np.diag(3.0 * self.cubic_stiffness * q**2)
 
 
+
+def _equations(eom):
+    """``eom`` if it is an :class:`rotorlab.EquationsOfMotion`; a ``ValueError`` that says how to get one."""
+    if not isinstance(eom, EquationsOfMotion):
+        raise ValueError("eom must be a rotorlab EquationsOfMotion (model.equations_at(point), "
+                         f"rotorlab.equations_of_motion(rotor, speed) or frozen_cage(...)), got {type(eom).__name__}")
+    return eom
+
 def duffing_equations(damping: float, stiffness: float, cubic_stiffness: float, force: float,
                       frequency: float, mass: float = 1.0) -> CubicSpringEquations:
     """Duffing's equation ``m x'' + c x' + k x + k_3 x^3 = F cos(w t)`` as equations of motion.
@@ -119,6 +127,7 @@ def frozen_cage(eom: EquationsOfMotion) -> EquationsOfMotion:
     >>> [b.cage_speed for b in eom.contacts]
     [0.0, 0.0]
     """
+    _equations(eom)
     return replace(eom, contacts=tuple(replace(b, cage_speed=0.0) for b in eom.contacts))
 
 
@@ -144,6 +153,7 @@ def newmark_tangent(eom, q_path, dt: float, vectors, cage_angles=0.0, beta: floa
     ndarray
         The vectors at ``t = n_steps dt``; with ``vectors = I`` this is the Jacobian of the map.
     """
+    _equations(eom)
     beta, gamma = check_newmark_parameters(beta, gamma)
     M, C, K = eom.M, eom.C, eom.K
     n = eom.n_dof
@@ -224,6 +234,7 @@ def period_map(eom, z, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_
     >>> np.round(z, 2).tolist(), np.round(np.abs(np.linalg.eigvals(Phi)), 12).tolist()   # undamped: |mu| = 1
     ([1.0, 0.0], [1.0, 1.0])
     """
+    _equations(eom)
     if eom.speed <= 0:
         raise ValueError(f"eom.speed must be > 0 rad/s (the forcing period is 2 pi / speed), got {eom.speed!r}")
     periods = _checks.integer("periods", periods, minimum=1)
@@ -325,6 +336,7 @@ def shoot(eom, z0, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_REV,
         ``converged`` is False (not an exception) when Newton did not converge, so that a
         continuation can report where it lost the branch.
     """
+    _equations(eom)
     tol = _checks.positive("tol", tol)
     max_iter = _checks.integer("max_iter", max_iter, minimum=1)
     if cache:
@@ -517,6 +529,7 @@ def lyapunov_exponents(eom, q0, v0, cage_angles=0.0, revolutions: int = 100, n_e
     >>> np.round(spec.exponents, 2).tolist()                    # Re(lambda) T = -0.1 * 2 pi, twice
     [-0.63, -0.63]
     """
+    _equations(eom)
     revolutions = _checks.integer("revolutions", revolutions, minimum=1)
     discard = _checks.integer("discard", discard, minimum=0)
     steps_per_rev = _checks.integer("steps_per_rev", steps_per_rev, minimum=8)

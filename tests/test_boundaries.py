@@ -107,6 +107,9 @@ BOUNDARY = {
             _duffing(), np.zeros((3, 1)), 0.0, np.eye(2)), "dt"),
         ("newmark_tangent with vectors of the wrong height", lambda: floquet.newmark_tangent(
             _duffing(), np.zeros((3, 1)), 1e-2, np.eye(3)), "vectors"),
+        ("period_map given a Rotor, not its equations", lambda: floquet.period_map(t3(), np.zeros(56)), "eom"),
+        ("lyapunov_exponents given a Rotor", lambda: floquet.lyapunov_exponents(t3(), np.zeros(28), np.zeros(28)),
+         "eom"),
         ("follow no values", lambda: floquet.follow(lambda s: _duffing(), [], Z1), "values"),
         ("name_crossing of NaN", lambda: floquet.name_crossing(complex(np.nan, 0.0)), "multiplier"),
         ("name_crossing of a string", lambda: floquet.name_crossing("x"), "multiplier"),
