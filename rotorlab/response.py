@@ -59,7 +59,7 @@ class State:
             object.__setattr__(self, "cage_angle", tuple(float(x) for x in a))
 
     def cage_angles(self, n_bearings: int) -> np.ndarray:
-        """One cage angle per ball bearing (a scalar is broadcast; :func:`rotorlab._checks.angles`)."""
+        """One cage angle per ball bearing (a scalar is broadcast; ``rotorlab._checks.angles``)."""
         return _checks.angles("cage_angle", self.cage_angle, n_bearings)
 
 
