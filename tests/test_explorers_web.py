@@ -142,6 +142,10 @@ def test_study_live_sliders_show_the_books_units_and_take_si(cache_dir):
     assert live.controls["clearance"].value == pytest.approx(50.0)
     assert live.state is ex.state_data(clearance=5e-5)
     assert "δ₀ = 50 µm" in live.state["texts"]["heading"] and "k_c = 5·10⁹" in live.state["texts"]["heading"]
+    # the one-valued axes keep their controls (the state gets every value) but show no slider
+    assert live.fixed == {"speed", "H", "contact_stiffness", "n_balls"}
+    shown = live.widget().children[0].children
+    assert list(shown) == [live.controls["clearance"]]
 
 
 def test_cache_returns_the_same_states_and_packing_loses_nothing(cache_dir):

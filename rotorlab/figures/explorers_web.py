@@ -461,6 +461,9 @@ class LiveExplorer(ControlPanel):
                                         readout_format=".2e" if float(hi) < 1e-3 else ".3g", **common)  # 5.0e-06 m, not 0.00000500
             controls[a.name] = c
         super().__init__(controls)
+        # an axis with one value (k_c and N_b in Studies 1 and 2) keeps its control, so that the
+        # state always gets every value, but shows no slider: moving it could change nothing
+        self.fixed = {a.name for a in spec.axes if not a.choices and len(set(a.values)) == 1}
         self.update_seconds = 0.0
         self._widget = None
         self._pending_save = None
@@ -480,7 +483,8 @@ class LiveExplorer(ControlPanel):
             import ipywidgets as widgets
 
             self.model = _batched_bokeh_model(self.layout)
-            box = widgets.HBox(list(self.controls.values()), layout=widgets.Layout(flex_flow="row wrap"))
+            shown = [c for name, c in self.controls.items() if name not in self.fixed]
+            box = widgets.HBox(shown, layout=widgets.Layout(flex_flow="row wrap"))
             self._widget = widgets.VBox([box, self.model])
         return self._widget
 
