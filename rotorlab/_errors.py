@@ -9,6 +9,7 @@ Examples
 >>> issubclass(rl.ConvergenceError, RuntimeError), rl.ConvergenceError is ConvergenceError
 (True, True)
 """
+import functools
 
 
 class ConvergenceError(RuntimeError):
@@ -35,8 +36,6 @@ def keyword_options(*positional: str, example: str):
     ...
     TypeError: run() takes model, speed by position and every option by keyword (got 3 positional arguments); call it as run(rotor, 1000.0, H=0.5)
     """
-    import functools
-
     def wrap(function):
         @functools.wraps(function)
         def checked(*args, **kwargs):

@@ -40,6 +40,7 @@ True
 """
 from __future__ import annotations
 
+import ast
 import dataclasses
 import functools
 import hashlib
@@ -122,8 +123,6 @@ COMPUTING_ROOTS = ("elements", "bearing", "assembly", "presets", "maneuvers", "l
 
 def _imports(path: Path) -> set:
     """The top-level rotorlab modules that ``path`` imports (``from .x import``, ``from . import x``)."""
-    import ast
-
     found = set()
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom) and node.level == 1:
