@@ -10,7 +10,8 @@ Reports, in one run on this machine:
   still settling) and by how many revolutions in all;
 * ``lyapunov``: at a chaotic point (Table 3's rotor, 1500 rad/s, H = 0; 300 revolutions, 200
   discarded) the time of ``simulate`` and of ``classify_response(..., lyapunov=True)`` on its
-  response, as medians of interleaved repeats, and their ratio (the target is at most 1.5);
+  response, as medians of interleaved repeats, and their ratio (the target is at most 1.5), in wall
+  time and in the process's CPU time (the CPU ratio holds on a busy machine, the wall ratio does not);
   and the same verdict with the readable reference estimator (``estimator="reference"``),
   one revolution per ``simulate`` call, as the baseline of that ratio;
 * ``step``: microseconds per Newmark step of the compiled kernel, and its speed-up over the
@@ -84,19 +85,21 @@ def sweep_report(names):
     return rows
 
 
-def lyapunov_report(repeats=5):
+def lyapunov_report(repeats=15):
     rotor = rl.paper_rotor("table3")
     kw = dict(revolutions=300, discard=200)
     resp = rl.simulate(rotor, 1500.0, H=0.0, **kw)
     rl.classify_response(resp, "disc1", lyapunov=True)                 # compile, warm up
-    sim, cls, ref = [], [], []
+    sim, cls, ref, sim_cpu, cls_cpu = [], [], [], [], []
     for _ in range(repeats):                                             # interleaved
-        tic = time.perf_counter()
+        tic, cpu = time.perf_counter(), time.process_time()
         resp = rl.simulate(rotor, 1500.0, H=0.0, **kw)
         sim.append(time.perf_counter() - tic)
-        tic = time.perf_counter()
+        sim_cpu.append(time.process_time() - cpu)
+        tic, cpu = time.perf_counter(), time.process_time()
         motion = rl.classify_response(resp, "disc1", lyapunov=True)
         cls.append(time.perf_counter() - tic)
+        cls_cpu.append(time.process_time() - cpu)
 
     def reference(resp_):
         n2 = 2 * resp_.rotor.n_dof
@@ -109,8 +112,11 @@ def lyapunov_report(repeats=5):
         slow = rl.classify_response(resp, "disc1", lyapunov=reference)
         ref.append(time.perf_counter() - tic)
     s, c, r = statistics.median(sim), statistics.median(cls), statistics.median(ref)
+    s_cpu, c_cpu = statistics.median(sim_cpu), statistics.median(cls_cpu)
     return {"simulate_seconds": round(s, 4), "classify_lyapunov_seconds": round(c, 4),
-            "ratio_classify_to_simulate": round(c / s, 2), "reference_classify_seconds": round(r, 4),
+            "ratio_classify_to_simulate": round(c / s, 2),
+            # the same ratio in CPU time of this process, which other work on the machine barely moves
+            "ratio_classify_to_simulate_cpu": round(c_cpu / s_cpu, 2), "reference_classify_seconds": round(r, 4),
             "reference_ratio_to_simulate": round(r / s, 2), "kind": str(motion.kind),
             "exponent_per_rev": round(motion.lyapunov, 5), "error_per_rev": round(motion.lyapunov_error, 5),
             "reference_exponent_per_rev": round(slow.lyapunov, 5)}

@@ -449,11 +449,12 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
         raise ValueError(f"direction must be a non-zero vector of 2 n_dof = {2 * n} entries (or a 2-D array of "
                          f"such rows), got shape {np.shape(direction)}")
     single = single or direction is None
+    compiled = estimator == "compiled" and point.solver == "fast"
+    eom = rotor.equations_at(point) if compiled else None     # the model contract (rotorlab.model.Model), once
     start = simulate_at(point, revolutions=max(discard, 1), discard=0, initial_state=initial_state,
-                        record=record).final_state
+                        record=record, equations=eom).final_state
     interval = 2 * math.pi / speed
-    if estimator == "compiled" and point.solver == "fast":
-        eom = rotor.equations_at(point)                 # the model contract (rotorlab.model.Model)
+    if compiled:
         nb = len(eom.contacts)
         growth, (q, _) = lyapunov_growth(eom, start.q, start.v, start.cage_angles(nb),
                                          interval / point.steps_per_rev, point.steps_per_rev, E,

@@ -272,8 +272,11 @@ def _decays(err):
     groups, ratio = (8, 2.0) if err.size >= 32 else (4, 3.0)
     if err.size < 2 * groups:
         return False
-    top = [np.max(q) for q in np.array_split(err, groups)]
-    return all(a > b for a, b in zip(top, top[1:])) and top[0] > ratio * top[-1]
+    # the maxima of np.array_split(err, groups): the first n % groups groups are one longer
+    size, longer = divmod(err.size, groups)
+    starts = np.arange(groups) * size + np.minimum(np.arange(groups), longer)
+    top = np.maximum.reduceat(err, starts)
+    return bool(np.all(top[:-1] > top[1:]) and top[0] > ratio * top[-1])
 
 
 def _periodicity(s, tol, max_period):

@@ -88,7 +88,7 @@ SOLVERS = {"fast": _run_fast, "reference": _run_reference}
 
 
 def simulate_at(point, revolutions: int = 300, discard: int = 200, initial_state: State = None, record=None,
-                decimate: int = 1) -> TimeResponse:
+                decimate: int = 1, *, equations=None) -> TimeResponse:
     """:func:`rotorlab.simulate` at an :class:`rotorlab.OperatingPoint` with a steady maneuver (validated already).
 
     Parameters
@@ -98,6 +98,9 @@ def simulate_at(point, revolutions: int = 300, discard: int = 200, initial_state
     revolutions, discard, initial_state, record, decimate
         As :func:`rotorlab.simulate`. The default start is the static equilibrium at the point
         (:func:`rotorlab.equilibrium.start_state`, cage angle 0), at rest.
+    equations : optional
+        The point's equations of motion, ``point.rotor.equations_at(point)``, when the caller
+        has them already (a Lyapunov run assembles them once for its start and its tangents).
 
     Returns
     -------
@@ -113,7 +116,10 @@ def simulate_at(point, revolutions: int = 300, discard: int = 200, initial_state
     parts, dofs = _record_dofs(rotor, record)
     _check_record_size(revolutions, discard, steps_per_rev, decimate, len(dofs))
 
-    eom = rotor.equations_at(point)
+    eom = rotor.equations_at(point) if equations is None else equations
+    if eom.n_dof != rotor.n_dof:
+        raise ValueError(f"equations must be the point's equations of motion ({rotor.n_dof} DOFs), "
+                         f"got {eom.n_dof} DOFs")
     nb = len(eom.contacts)
     if initial_state is None:
         initial_state = start_state(point, equations=eom)          # the equations assembled once

@@ -21,6 +21,7 @@ Examples
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -146,7 +147,16 @@ class Spectrum:
 
 def _window(name, n):
     _checks.choice("window", name, set(WINDOWS))
-    return np.ones(n) if name == "rect" else 0.5 - 0.5 * np.cos(2.0 * np.pi * np.arange(n) / n)
+    return _window_of_length(name, int(n))
+
+
+@functools.lru_cache(maxsize=16)
+def _window_of_length(name, n):
+    """The window's samples, computed once per length (a classification reads the same lengths
+    again and again); read-only, so no caller can change the shared copy."""
+    w = np.ones(n) if name == "rect" else 0.5 - 0.5 * np.cos(2.0 * np.pi * np.arange(n) / n)
+    w.flags.writeable = False
+    return w
 
 
 def amplitude_spectrum(signal, dt: float, rotation_frequency: float, window: str = "hann",
