@@ -45,3 +45,34 @@ def keyword_options(*positional: str, example: str):
             return function(*args, **kwargs)
         return checked
     return wrap
+
+
+def renamed_options(**new_names: str):
+    """Decorate a public call one of whose options was renamed (old name -> new name, as keywords).
+
+    Python would refuse the old keyword with "got an unexpected keyword argument"; this says what
+    the option is called now, so that code written for the older name is told what to write.
+    The old name is not accepted: one concept has one name.
+
+    Examples
+    --------
+    >>> @renamed_options(cage_angle0="cage_angle")
+    ... def angles(t, *, cage_angle=0.0):
+    ...     return cage_angle
+    >>> angles(0.0, cage_angle=0.5)
+    0.5
+    >>> angles(0.0, cage_angle0=0.5)
+    Traceback (most recent call last):
+    ...
+    TypeError: angles(): the option cage_angle0 is now called cage_angle (angles(..., cage_angle=0.5))
+    """
+    def wrap(function):
+        @functools.wraps(function)
+        def checked(*args, **kwargs):
+            for old, new in new_names.items():
+                if old in kwargs:
+                    raise TypeError(f"{function.__name__}(): the option {old} is now called {new} "
+                                    f"({function.__name__}(..., {new}={kwargs[old]!r}))")
+            return function(*args, **kwargs)
+        return checked
+    return wrap

@@ -28,6 +28,7 @@ import numpy as np
 from numba import njit
 
 from . import _checks
+from ._errors import renamed_options
 
 #: Exponent ``n`` of the Hertz law ``Q = k_c delta^n`` of a ball on its raceways (a point contact).
 #: The compiled kernel reads it when numba compiles it: changing it later changes only the numpy functions.
@@ -103,13 +104,15 @@ class BallBearing:
         """Varying-compliance frequency in multiples of the rotation frequency (``N_b R_i/(R_i+R_o)``)."""
         return self.n_balls * self.cage_ratio
 
-    def ball_angles(self, t: float, speed: float, cage_angle0: float = 0.0):
+    @renamed_options(cage_angle0="cage_angle")
+    def ball_angles(self, t: float, speed: float, cage_angle: float = 0.0):
         """Ball angles ``theta_j`` (rad) at time ``t`` for shaft speed ``speed``."""
-        base = cage_angle0 + self.cage_speed(speed) * t
+        base = cage_angle + self.cage_speed(speed) * t
         return [base + 2.0 * math.pi * j / self.n_balls for j in range(self.n_balls)]
 
     # ------------------------------------------------------------ contact law
-    def force(self, x: float, y: float, t: float = 0.0, speed: float = 0.0, cage_angle0: float = 0.0):
+    @renamed_options(cage_angle0="cage_angle")
+    def force(self, x: float, y: float, t: float = 0.0, speed: float = 0.0, cage_angle: float = 0.0):
         """Contact force on the shaft, N, for shaft-minus-ring displacement ``(x, y)``, m.
 
         The ring carries the equal and opposite force. See :func:`hertz_contact_force`.
@@ -120,10 +123,11 @@ class BallBearing:
         >>> [abs(float(f)) for f in b.force(0.0, 0.0)]   # inside the clearance
         [0.0, 0.0]
         """
-        angles = self.ball_angles(t, speed, cage_angle0)
+        angles = self.ball_angles(t, speed, cage_angle)
         return hertz_contact_force(x, y, angles, self.contact_stiffness, self.clearance)
 
-    def ball_loads(self, x: float, y: float, t: float = 0.0, speed: float = 0.0, cage_angle0: float = 0.0):
+    @renamed_options(cage_angle0="cage_angle")
+    def ball_loads(self, x: float, y: float, t: float = 0.0, speed: float = 0.0, cage_angle: float = 0.0):
         """Angles (rad) and Hertz loads (N) of the balls for shaft-minus-ring displacement ``(x, y)``, m.
 
         See :func:`hertz_ball_loads`; :meth:`force` is minus their vector sum.
@@ -135,13 +139,14 @@ class BallBearing:
         >>> np.round(loads, 4).tolist()                  # only the ball at theta = 0 is compressed
         [11.1803, 0.0, 0.0, 0.0]
         """
-        angles = np.asarray(self.ball_angles(t, speed, cage_angle0), dtype=float)
+        angles = np.asarray(self.ball_angles(t, speed, cage_angle), dtype=float)
         return angles, hertz_ball_loads(x, y, angles, self.contact_stiffness, self.clearance)
 
+    @renamed_options(cage_angle0="cage_angle")
     def tangent_stiffness(self, x: float, y: float, t: float = 0.0, speed: float = 0.0,
-                          cage_angle0: float = 0.0) -> np.ndarray:
+                          cage_angle: float = 0.0) -> np.ndarray:
         """Tangent stiffness ``-dF/d(x, y)``, 2 x 2, N/m (see :func:`hertz_contact_tangent`)."""
-        angles = self.ball_angles(t, speed, cage_angle0)
+        angles = self.ball_angles(t, speed, cage_angle)
         return hertz_contact_tangent(x, y, angles, self.contact_stiffness, self.clearance)
 
     def vertical_curves(self, displacements, cage_angles):

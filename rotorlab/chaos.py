@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks
+from ._errors import renamed_options
 from .newmark_fast import lyapunov_growth
 from .operating_point import resolve
 from .response import State
@@ -292,8 +293,9 @@ def combined_exponent(estimates) -> tuple:
     return float(np.mean(lams)), float(math.sqrt(np.mean(errs ** 2) + (0.5 * np.ptp(lams)) ** 2))
 
 
+@renamed_options(transient_intervals="align")
 def largest_lyapunov(advance, state, interval: float, n_intervals: int, separation: float = 1e-8,
-                     t0: float = 0.0, transient_intervals: int = 0, norm=None,
+                     t0: float = 0.0, align: int = 0, norm=None,
                      direction=None) -> LyapunovEstimate:
     """Largest Lyapunov exponent by the two-trajectory method (Benettin et al. 1980).
 
@@ -318,7 +320,7 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
         metric of ``norm``; small against the attractor, large against round-off.
     t0 : float
         Start time (the systems may be non-autonomous).
-    transient_intervals : int
+    align : int
         Intervals run first with renormalisation but without accumulating (>= 0),
         so that the reference reaches the attractor and the separation turns into
         the most unstable direction.
@@ -345,7 +347,7 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
     n_intervals = _checks.integer("n_intervals", n_intervals, minimum=1)
     separation = _checks.positive("separation", separation)
     t = _checks.finite("t0", t0)
-    transient_intervals = _checks.integer("transient_intervals", transient_intervals, minimum=0)
+    align = _checks.integer("align", align, minimum=0)
     norm = np.linalg.norm if norm is None else norm
     e = np.ones_like(x) if direction is None else _checks.finite_array("direction", direction, ndim=1)
     if e.shape != x.shape or norm(e) == 0.0:
@@ -353,7 +355,7 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
     y = x + e * (separation / norm(e))
     total = 0.0
     running = np.empty(n_intervals)
-    for k in range(transient_intervals + n_intervals):
+    for k in range(align + n_intervals):
         x = np.asarray(advance(x, t, t + interval), dtype=float)
         y = np.asarray(advance(y, t, t + interval), dtype=float)
         t += interval
@@ -361,9 +363,9 @@ def largest_lyapunov(advance, state, interval: float, n_intervals: int, separati
         if not np.isfinite(d) or d == 0.0:
             raise ValueError(f"the trajectories became {'identical' if d == 0.0 else 'non-finite'} "
                              f"after {k + 1} intervals; change separation (now {separation:g})")
-        if k >= transient_intervals:
+        if k >= align:
             total += math.log(d / separation)
-            running[k - transient_intervals] = total / ((k - transient_intervals + 1) * interval)
+            running[k - align] = total / ((k - align + 1) * interval)
         y = x + (y - x) * (separation / d)
     return LyapunovEstimate(float(running[-1]), running, interval)
 
@@ -400,7 +402,7 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
     separation : float
         Separation of the reference estimator's two trajectories, m (default 1 nm).
     align : int
-        Revolutions with renormalisation before averaging (``transient_intervals``).
+        Revolutions with renormalisation before averaging (``align`` of :func:`largest_lyapunov`).
     initial_state : State, optional
         Start (default static equilibrium).
     direction : array_like, optional
@@ -480,6 +482,6 @@ def rotor_lyapunov(rotor, speed: float = None, H: float = 0.0, revolutions: int 
         return pack(run(State(z[:n], z[n:2 * n] * speed, cage), 1))
 
     estimates = [largest_lyapunov(advance, z0, interval, revolutions, separation=separation,
-                                  transient_intervals=align, norm=lambda d: float(np.linalg.norm(d[:2 * n])),
+                                  align=align, norm=lambda d: float(np.linalg.norm(d[:2 * n])),
                                   direction=np.concatenate([e, np.zeros(n_cage)])) for e in E]
     return estimates[0] if single else estimates

@@ -83,7 +83,7 @@ class CubicSpringEquations(EquationsOfMotion):
 
     cubic_stiffness: float = 0.0
 
-    def contact(self, q, t, cage_angle0=0.0):
+    def contact(self, q, t, cage_angle=0.0):
         return -self.cubic_stiffness * q**3, np.diag(3.0 * self.cubic_stiffness * q**2)
 
 

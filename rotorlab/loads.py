@@ -225,9 +225,9 @@ class BearingContact:
         if self.shaft[1] != self.shaft[0] + 1 or self.ring[1] != self.ring[0] + 1:
             raise ValueError("shaft and ring must be consecutive (x, y) index pairs")
 
-    def ball_angles(self, t: float, cage_angle0: float = 0.0) -> np.ndarray:
-        """``theta_j = cage_angle0 + omega_cage t + 2 pi j / N_b``, rad."""
-        return cage_angle0 + self.cage_speed * t + 2.0 * np.pi * np.arange(self.n_balls) / self.n_balls
+    def ball_angles(self, t: float, cage_angle: float = 0.0) -> np.ndarray:
+        """``theta_j = cage_angle + omega_cage t + 2 pi j / N_b``, rad."""
+        return cage_angle + self.cage_speed * t + 2.0 * np.pi * np.arange(self.n_balls) / self.n_balls
 
 
 @dataclass(frozen=True)
@@ -262,25 +262,25 @@ class EquationsOfMotion:
         w = self.speed * t
         return self.f_static + np.cos(w) * self.unbalance_cos + np.sin(w) * self.unbalance_sin
 
-    def _cages(self, cage_angle0):
-        return _checks.angles("cage_angle0", cage_angle0, len(self.contacts))
+    def _cages(self, cage_angle):
+        return _checks.angles("cage_angle", cage_angle, len(self.contacts))
 
-    def contact_force(self, q: np.ndarray, t: float, cage_angle0=0.0) -> np.ndarray:
+    def contact_force(self, q: np.ndarray, t: float, cage_angle=0.0) -> np.ndarray:
         """Ball-bearing forces on every DOF (shaft nodes and rings), N."""
-        return self.contact(q, t, cage_angle0)[0]
+        return self.contact(q, t, cage_angle)[0]
 
-    def contact_tangent(self, q: np.ndarray, t: float, cage_angle0=0.0) -> np.ndarray:
+    def contact_tangent(self, q: np.ndarray, t: float, cage_angle=0.0) -> np.ndarray:
         """Tangent stiffness ``-d f_contact / d q`` of the ball bearings, n x n, N/m."""
-        return self.contact(q, t, cage_angle0)[1]
+        return self.contact(q, t, cage_angle)[1]
 
-    def contact(self, q: np.ndarray, t: float, cage_angle0=0.0):
+    def contact(self, q: np.ndarray, t: float, cage_angle=0.0):
         """Contact forces and their tangent stiffness together: ``(f_contact, K_contact)``.
 
-        ``cage_angle0`` is the angle of ball 1 at ``t = 0`` (one per bearing, or one for all).
+        ``cage_angle`` is the angle of ball 1 at ``t = 0`` (one per bearing, or one for all).
         """
         f = np.zeros(self.n_dof)
         Kt = np.zeros((self.n_dof, self.n_dof))
-        for b, cage in zip(self.contacts, self._cages(cage_angle0)):
+        for b, cage in zip(self.contacts, self._cages(cage_angle)):
             s = slice(b.shaft[0], b.shaft[0] + 2)      # (x, y) of the shaft node
             r = slice(b.ring[0], b.ring[0] + 2)        # (x, y) of the ring
             x, y = q[s] - q[r]

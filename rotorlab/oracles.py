@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from ._errors import renamed_options
 from .cache import cached
 from .chaos import LyapunovEstimate, largest_lyapunov
 
@@ -196,7 +197,8 @@ def advance(rhs, rtol: float = 1e-9, atol: float = 1e-11):
     return step
 
 
-def lyapunov(rhs, z0, periods: int, separation: float = 1e-8, transient_intervals: int = 5,
+@renamed_options(transient_intervals="align")
+def lyapunov(rhs, z0, periods: int, separation: float = 1e-8, align: int = 5,
              period: float = TWO_PI, rtol: float = 1e-9, atol: float = 1e-11, cache: bool = False) -> LyapunovEstimate:
     """Largest Lyapunov exponent of an oracle by the two-trajectory method, renormalised every ``period``.
 
@@ -204,7 +206,7 @@ def lyapunov(rhs, z0, periods: int, separation: float = 1e-8, transient_interval
 
     Examples
     --------
-    >>> est = lyapunov(Duffing(0.2, 1.0, 0.0, 0.0), (1.0, 0.0), 40, period=1.0, transient_intervals=0)
+    >>> est = lyapunov(Duffing(0.2, 1.0, 0.0, 0.0), (1.0, 0.0), 40, period=1.0, align=0)
     >>> bool(abs(est.exponent + 0.1) < 0.02)                   # -d / 2 for a damped linear oscillator
     True
     """
@@ -212,12 +214,12 @@ def lyapunov(rhs, z0, periods: int, separation: float = 1e-8, transient_interval
 
     def compute():
         est = largest_lyapunov(advance(rhs, rtol, atol), z0, period, periods, separation=separation,
-                               transient_intervals=transient_intervals)
+                               align=align)
         return {"exponent": np.float64(est.exponent), "running": np.asarray(est.running, dtype=float),
                 "interval": np.float64(est.interval)}
 
     inputs = {"function": lyapunov, "rhs": rhs, "z0": np.asarray(z0, dtype=float), "periods": periods,
-              "separation": separation, "transient_intervals": transient_intervals, "period": period,
+              "separation": separation, "align": align, "period": period,
               "rtol": rtol, "atol": atol}
     out = cached(NAMESPACE, inputs, compute, expect={"exponent": (), "running": (None,), "interval": ()},
                  enabled=cache)

@@ -83,6 +83,41 @@ def checked_state(name: str, value, n_dof: int) -> State:
     return value
 
 
+@dataclass(frozen=True)
+class Orbit:
+    """Axis trajectory ``(x(t), y(t))`` of one part, m (:meth:`TimeResponse.orbit`).
+
+    It unpacks as its two coordinates, ``x, y = resp.orbit("disc1")``.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    part: str
+    speed: float
+
+    def __iter__(self):
+        """``x, y = orbit``: the two coordinates, m."""
+        return iter((self.x, self.y))
+
+    @property
+    def centre(self) -> tuple:
+        """Mean position ``(x, y)``, m."""
+        return float(np.mean(self.x)), float(np.mean(self.y))
+
+    @property
+    def radius(self) -> float:
+        """Largest distance from the mean position, m: the size of the motion."""
+        cx, cy = self.centre
+        return float(np.max(np.hypot(self.x - cx, self.y - cy)))
+
+    def plot(self, ax=None, **kw):
+        """Draw the orbit; see :func:`rotorlab.figures.plotting.plot_orbit`."""
+        from .figures.plotting import plot_orbit
+
+        return plot_orbit(self, ax=ax, **kw)
+
+
 @dataclass
 class TimeResponse:
     """Time response of the rotor at one operating point (made by :func:`rotorlab.simulate`).
@@ -172,9 +207,25 @@ class TimeResponse:
         """Continuous record of one velocity (m/s or rad/s)."""
         return self.v_record[:, self._col(part, direction)]
 
-    def orbit(self, part: str):
-        """``(x, y)`` of ``part`` over the continuous record, m."""
-        return self.displacement(part, "x"), self.displacement(part, "y")
+    def orbit(self, part: str, revolutions: int = None) -> Orbit:
+        """The axis trajectory of ``part`` over the last ``revolutions`` of the continuous record
+        (default all), m; it unpacks as ``x, y``.
+
+        Examples
+        --------
+        >>> import rotorlab as rl
+        >>> resp = rl.simulate(rl.paper_rotor("table1", eccentricity=2e-5), 600.0, revolutions=30,
+        ...                    discard=20, record=["disc1"])
+        >>> x, y = resp.orbit("disc1")
+        >>> x.shape == resp.t.shape, resp.orbit("disc1", revolutions=2).x.shape == (2 * resp.steps_per_rev,)
+        (True, True)
+        """
+        x, y, t = self.displacement(part, "x"), self.displacement(part, "y"), self.t
+        if revolutions is not None:
+            revolutions = _checks.integer("revolutions", revolutions, minimum=1)
+            n = min(x.size, int(round(revolutions * self.steps_per_rev / self.decimate)))
+            x, y, t = x[-n:], y[-n:], t[-n:]
+        return Orbit(np.asarray(t), np.asarray(x), np.asarray(y), part, float(self.speed))
 
     def poincare(self, part: str, directions=("x", "y"), quantity: str = "displacement") -> np.ndarray:
         """Once-per-revolution samples, shape ``(revolutions - discard, len(directions))``.

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _checks
+from .response import Orbit
 
 WINDOWS = ("hann", "rect")
 
@@ -386,36 +387,9 @@ def combination_orders(ratios, max_combination: int = 2, max_order: float = 10.0
     return o
 
 
-@dataclass(frozen=True)
-class Orbit:
-    """Axis trajectory ``(x(t), y(t))`` of one part, m."""
-
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    part: str
-    speed: float
-
-    @property
-    def centre(self) -> tuple:
-        """Mean position ``(x, y)``, m."""
-        return float(np.mean(self.x)), float(np.mean(self.y))
-
-    @property
-    def radius(self) -> float:
-        """Largest distance from the mean position, m: the size of the motion."""
-        cx, cy = self.centre
-        return float(np.max(np.hypot(self.x - cx, self.y - cy)))
-
-    def plot(self, ax=None, **kw):
-        """Draw the orbit; see :func:`rotorlab.figures.plotting_nonlinear.plot_orbit`."""
-        from .figures.plotting_nonlinear import plot_orbit
-
-        return plot_orbit(self, ax=ax, **kw)
-
-
 def orbit(resp, part: str, revolutions: int = None) -> Orbit:
-    """Axis trajectory of ``part`` over the last ``revolutions`` of the record (default all).
+    """Axis trajectory of ``part`` over the last ``revolutions`` of the record (default all):
+    ``resp.orbit(part, revolutions=...)`` as a function (:meth:`rotorlab.TimeResponse.orbit`).
 
     Examples
     --------
@@ -426,13 +400,7 @@ def orbit(resp, part: str, revolutions: int = None) -> Orbit:
     >>> o.x.shape == (2 * resp.steps_per_rev,) and o.radius > 0
     True
     """
-    x, y = resp.displacement(part, "x"), resp.displacement(part, "y")
-    t = resp.t
-    if revolutions is not None:
-        revolutions = _checks.integer("revolutions", revolutions, minimum=1)
-        n = min(x.size, int(round(revolutions * resp.steps_per_rev / resp.decimate)))
-        x, y, t = x[-n:], y[-n:], t[-n:]
-    return Orbit(np.asarray(t), np.asarray(x), np.asarray(y), part, float(resp.speed))
+    return resp.orbit(part, revolutions=revolutions)
 
 
 @dataclass(frozen=True)

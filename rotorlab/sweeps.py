@@ -68,7 +68,7 @@ import numpy as np
 from . import _checks
 from .cache import Cache, CacheWarning, store_for
 from .classify import MIN_SAMPLES, Motion, MotionClass
-from ._errors import ConvergenceError
+from ._errors import ConvergenceError, keyword_options
 from .maneuvers import DEFAULT_YAW_RATE, Maneuver, level_turn, pull_up, roll
 from .operating_point import (DEFAULT_BETA, DEFAULT_GAMMA, DEFAULT_SOLVER, DEFAULT_STEPS_PER_REV,
                               OperatingPoint)
@@ -145,7 +145,7 @@ def sweep_point(base: OperatingPoint, parameter: str, value, maneuver="level_tur
     return replace(base, rotor=rotor, speed=value if parameter == "speed" else base.speed, maneuver=m)
 
 
-def sweep_points(rotor, parameter: str, values, H: float = 0.0, speed: float = None,
+def sweep_points(rotor, parameter: str, values, *, H: float = 0.0, speed: float = None,
                  steps_per_rev: int = DEFAULT_STEPS_PER_REV, solver: str = DEFAULT_SOLVER,
                  beta: float = DEFAULT_BETA, gamma: float = DEFAULT_GAMMA, maneuver: str = "level_turn",
                  rate: float = None, maneuver_on_shaft: bool = False):
@@ -170,6 +170,23 @@ def sweep_points(rotor, parameter: str, values, H: float = 0.0, speed: float = N
     ([1.0, 2.0], 'roll')
     """
     given = None
+    if isinstance(maneuver, Maneuver):         # a fixed maneuver: the sweep runs the point it makes
+        if isinstance(rotor, OperatingPoint):
+            raise ValueError("give either an OperatingPoint or maneuver=Maneuver(...), not both")
+        if parameter in LOAD_CASE_PARAMETERS and parameter != "speed":
+            raise ValueError(f"sweeping {parameter!r} needs the maneuver's kind by name (maneuver= one of "
+                             f"{sorted(SWEEP_MANEUVERS)}): a Maneuver fixes its {parameter}")
+        if H != _SWEEP_DEFAULTS["H"] or rate is not None:
+            raise ValueError("a Maneuver carries its own load factor and rates: give H and rate only with a "
+                             f"maneuver's name (one of {sorted(SWEEP_MANEUVERS)})")
+        if parameter != "speed" and speed is None:
+            raise ValueError(f"speed (rad/s, > 0) is required when sweeping {parameter!r}")
+        rotor = OperatingPoint(rotor, 1.0 if parameter == "speed" else speed, maneuver=maneuver,
+                               steps_per_rev=steps_per_rev, solver=solver, beta=beta, gamma=gamma,
+                               maneuver_on_shaft=maneuver_on_shaft)
+        speed, steps_per_rev, solver, beta, gamma, maneuver_on_shaft = (
+            _SWEEP_DEFAULTS[k] for k in ("speed", "steps_per_rev", "solver", "beta", "gamma", "maneuver_on_shaft"))
+        maneuver = _SWEEP_DEFAULTS["maneuver"]
     if isinstance(rotor, OperatingPoint):      # a whole point: its maneuver and settings, over speed or the rotor
         loose = [k for k, v in dict(H=H, speed=speed, steps_per_rev=steps_per_rev, solver=solver, maneuver=maneuver,
                                     rate=rate, beta=beta, gamma=gamma, maneuver_on_shaft=maneuver_on_shaft).items()
@@ -411,7 +428,8 @@ def _results(jobs, args, n_jobs):
     yield from parallel(joblib.delayed(_run_job)(*args, dict(job, parent_pid=me)) for job in jobs)
 
 
-def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int = 300, discard: int = 200,
+@keyword_options("rotor", "parameter", "values", example='bifurcation(rotor, "speed", speeds, H=0.4)')
+def bifurcation(rotor, parameter: str, values, *, H: float = 0.0, revolutions: int = 300, discard: int = 200,
                 steps_per_rev: int = DEFAULT_STEPS_PER_REV, speed: float = None, parts=("disc1",), directions=("x", "y"),
                 sweep: str = "up", n_jobs: int = -1, chunk_size: int = None, cache=True, progress=True,
                 solver: str = DEFAULT_SOLVER, max_order: float = 5.0, lyapunov: bool = False,
@@ -465,9 +483,10 @@ def bifurcation(rotor, parameter: str, values, H: float = 0.0, revolutions: int 
         settling (``MotionClass.transient``), in steps of ``revolutions`` (>= 0; default
         :data:`MAX_EXTENSION`; 0 turns the extension off). A value still unsettled at
         the cap keeps its last verdict, typically ``"unsettled"``.
-    maneuver : {"level_turn", "pull_up", "roll"}
+    maneuver : {"level_turn", "pull_up", "roll"} or Maneuver
         The load case (:mod:`rotorlab.maneuvers`); the level turn at the default yaw rate
-        is what ``H`` has always meant.
+        is what ``H`` has always meant. A :class:`rotorlab.Maneuver` fixes the load case
+        whole (then give neither ``H`` nor ``rate``, and sweep neither).
     rate : float, optional
         Yaw rate of the turn or pitch rate of the pull-up, rad/s (default
         :data:`rotorlab.maneuvers.DEFAULT_YAW_RATE`), or the roll rate (required for a roll),

@@ -108,7 +108,7 @@ def test_cage_speed_is_the_pure_rolling_ratio():
     b = paper_bearing()
     assert b.cage_speed(1000.0) == pytest.approx(1000.0 * 20.1 / (20.1 + 43.9))
     assert b.vc_ratio() == pytest.approx(9 * 20.1 / 64.0)
-    angles = b.ball_angles(0.01, 1000.0, cage_angle0=0.2)
+    angles = b.ball_angles(0.01, 1000.0, cage_angle=0.2)
     assert angles[0] == pytest.approx(0.2 + b.cage_speed(1000.0) * 0.01)
     assert np.allclose(np.diff(angles), 2 * np.pi / 9)
 
@@ -197,7 +197,7 @@ def test_vertical_curves_are_the_force_and_tangent_at_each_point():
     assert force.shape == k_yy.shape == (3, 7)
     for i, c in enumerate(cages):
         for j, d in enumerate(displacements):
-            np.testing.assert_allclose(force[i, j], b.force(0.0, -d, cage_angle0=c)[1], rtol=1e-12, atol=1e-9)
-            np.testing.assert_allclose(k_yy[i, j], b.tangent_stiffness(0.0, -d, cage_angle0=c)[1, 1],
+            np.testing.assert_allclose(force[i, j], b.force(0.0, -d, cage_angle=c)[1], rtol=1e-12, atol=1e-9)
+            np.testing.assert_allclose(k_yy[i, j], b.tangent_stiffness(0.0, -d, cage_angle=c)[1, 1],
                                        rtol=1e-12, atol=1e-6)
     assert force[:, -1].min() > 0 and force[:, 0].max() == 0   # pushes up once the clearance is closed

@@ -46,7 +46,7 @@ def test_lyapunov_of_exponential_growth_and_decay():
 
 def test_lyapunov_of_logistic_map_is_ln_2():
     est = largest_lyapunov(lambda x, ta, tb: 4 * x * (1 - x), [0.3], 1.0, 4000, separation=1e-10,
-                           transient_intervals=10)
+                           align=10)
     assert est.exponent == pytest.approx(math.log(2), rel=0.03)
 
 
@@ -60,7 +60,7 @@ def test_lyapunov_of_damped_oscillator_is_minus_zeta_omega():
 
 def test_ueda_attractor_lyapunov_exponent_near_published_value():
     z0 = ueda_strobe()[-1]
-    est = largest_lyapunov(ueda_advance, z0, TWO_PI, 120, separation=1e-8, t0=0.0, transient_intervals=5)
+    est = largest_lyapunov(ueda_advance, z0, TWO_PI, 120, separation=1e-8, t0=0.0, align=5)
     assert 0.07 < est.exponent < 0.15                          # published ~0.1 per unit time
     assert np.all(np.isfinite(est.running))
 

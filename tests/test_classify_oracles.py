@@ -99,7 +99,7 @@ def lyapunov_of(rhs, periods=150, align=20):
             return solve_ivp(rhs, (t0, t1), z, **RTOL).y[:, -1]
 
         return largest_lyapunov(advance, resp.final_state, TWO_PI / resp.speed, periods, separation=1e-8,
-                                transient_intervals=align)
+                                align=align)
 
     return estimate
 

@@ -97,8 +97,8 @@ def test_curves_match_the_public_bearing_point_by_point(bearing_explorer):
     b = BallBearing(1, "ring1", 7, 3e9, 3e-5, 0.0201, 0.0439)
     cage = np.radians(25.0)
     d = ex.displacements[::10]
-    force = [b.force(0.0, -s, cage_angle0=cage)[1] for s in d]
-    stiffness = [b.tangent_stiffness(0.0, -s, cage_angle0=cage)[1, 1] for s in d]
+    force = [b.force(0.0, -s, cage_angle=cage)[1] for s in d]
+    stiffness = [b.tangent_stiffness(0.0, -s, cage_angle=cage)[1, 1] for s in d]
     np.testing.assert_allclose(np.asarray(ex.force_line.get_ydata())[::10], force, rtol=1e-10, atol=1e-9)
     np.testing.assert_allclose(np.asarray(ex.stiffness_line.get_ydata())[::10], stiffness, rtol=1e-10, atol=1e-3)
 
@@ -107,7 +107,7 @@ def test_ball_loads_helper_matches_the_force():
     b = BallBearing(1, "ring1", 9, 5e9, 5e-5, 0.0201, 0.0439)
     theta, Q = ball_loads(b, 2e-5, -6e-5, 0.3)
     F = -np.array([np.sum(Q * np.cos(theta)), np.sum(Q * np.sin(theta))])
-    np.testing.assert_allclose(F, b.force(2e-5, -6e-5, cage_angle0=0.3), rtol=1e-12)
+    np.testing.assert_allclose(F, b.force(2e-5, -6e-5, cage_angle=0.3), rtol=1e-12)
 
 
 def test_bearing_explorer_rejects_out_of_range_values(bearing_explorer):

@@ -41,6 +41,7 @@ LAYERS = {
 #: that nothing below the figures imports matplotlib at module level.
 ALLOWED_UPWARD = {
     ("rotorlab.modal", "rotorlab.figures.plotting"),
+    ("rotorlab.response", "rotorlab.figures.plotting"),
     ("rotorlab.spectrum", "rotorlab.figures.plotting_nonlinear"),
     ("rotorlab.sweeps", "rotorlab.figures.plotting_nonlinear"),
 }

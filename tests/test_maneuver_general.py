@@ -303,3 +303,21 @@ def test_lyapunov_verdict_reruns_the_maneuver_of_the_response():
     assert all(args == (resp.operating_point,) and args[0].maneuver is up and args[0].beta == 0.3
                and args[0].gamma == 0.55 for args, kw in seen)
     assert all(not set(kw) & {"H", "yaw_rate", "maneuver", "beta", "gamma", "speed"} for _, kw in seen)
+
+
+def test_bifurcation_takes_a_maneuver_as_the_same_load_case_its_name_and_H_make():
+    rotor = rl.paper_rotor("table3")
+    run = dict(revolutions=40, discard=20, n_jobs=1, chunk_size=2, cache=False, progress=False, max_extension=0)
+    by_name = rl.bifurcation(rotor, "speed", [900.0, 1000.0], H=1.0, maneuver="pull_up", rate=0.1, **run)
+    given = rl.pull_up(1.0, 0.1, gravity=rotor.gravity)
+    by_value = rl.bifurcation(rotor, "speed", [900.0, 1000.0], maneuver=given, **run)
+    for a, b in zip(by_value.points_at, by_name.points_at):
+        assert a == b and a.maneuver == given
+    np.testing.assert_array_equal(by_value.points["disc1"]["y"][1], by_name.points["disc1"]["y"][1])
+    # a Maneuver fixes H and the rates: sweeping one of them, or giving H beside it, is refused
+    with pytest.raises(ValueError, match="kind by name"):
+        rl.bifurcation(rotor, "H", [0.0, 1.0], maneuver=given, speed=1000.0, **run)
+    with pytest.raises(ValueError, match="own load factor"):
+        rl.bifurcation(rotor, "speed", [900.0], maneuver=given, H=2.0, **run)
+    with pytest.raises(TypeError, match="by keyword"):
+        rl.bifurcation(rotor, "speed", [900.0], 1.0)

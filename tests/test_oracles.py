@@ -51,7 +51,7 @@ def test_periodic_orbit_multipliers_obey_liouville_and_the_linear_case():
 
 
 def test_lyapunov_of_a_damped_oscillator_is_minus_half_the_damping():
-    est = lyapunov(Duffing(0.2, 1.0, 0.0, 0.0), (1.0, 0.0), 60, period=1.0, transient_intervals=0)
+    est = lyapunov(Duffing(0.2, 1.0, 0.0, 0.0), (1.0, 0.0), 60, period=1.0, align=0)
     assert est.exponent == pytest.approx(-0.1, abs=0.01)
 
 
@@ -64,9 +64,9 @@ def test_cached_results_equal_fresh_ones(tmp_path, monkeypatch):
     assert len(list((tmp_path / "oracles").glob("*.npz"))) == 1
     strobe(Ueda(4.9), (0.1, 0.0), 6, 3, per_period=4, cache=True)          # another oracle: another entry
     assert len(list((tmp_path / "oracles").glob("*.npz"))) == 2
-    est = lyapunov(Ueda(7.5), (1.0, 0.0), 8, transient_intervals=1)
+    est = lyapunov(Ueda(7.5), (1.0, 0.0), 8, align=1)
     for _ in range(2):
-        hit = lyapunov(Ueda(7.5), (1.0, 0.0), 8, transient_intervals=1, cache=True)
+        hit = lyapunov(Ueda(7.5), (1.0, 0.0), 8, align=1, cache=True)
         assert hit.exponent == est.exponent and np.array_equal(hit.running, est.running)
     sweep = ueda_sweep([3.0, 4.8], transient=2, points=3)
     for _ in range(2):

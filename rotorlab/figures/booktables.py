@@ -686,7 +686,7 @@ def vc_ripple(load: float, contact_stiffness: float = 5e9, clearance: float = SM
     b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, 0.0201, 0.0439)
     ecc = []
     for phase in np.linspace(0.0, 2 * np.pi / b.n_balls, positions):
-        ecc.append(brentq(lambda e: b.force(0.0, -e, cage_angle0=phase - np.pi / 2)[1] - load,
+        ecc.append(brentq(lambda e: b.force(0.0, -e, cage_angle=phase - np.pi / 2)[1] - load,
                           clearance, clearance + 1e-3, xtol=1e-13))
     ecc = np.array(ecc)
     return float(ecc.mean()), float(ecc.max() - ecc.min())

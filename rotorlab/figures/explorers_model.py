@@ -41,7 +41,7 @@ UM = 1e6   # metres -> micrometres, for the axes
 
 
 
-def ball_loads(bearing: BallBearing, x: float, y: float, cage_angle0: float = 0.0):
+def ball_loads(bearing: BallBearing, x: float, y: float, cage_angle: float = 0.0):
     """Angles (rad) and Hertz loads (N) of the balls for shaft-minus-ring displacement ``(x, y)``, m.
 
     Ball ``j`` carries ``Q_j = k_c max(x cos theta_j + y sin theta_j - delta_0, 0)^1.5``
@@ -54,7 +54,7 @@ def ball_loads(bearing: BallBearing, x: float, y: float, cage_angle0: float = 0.
     >>> np.round(loads, 4).tolist()                  # only the ball at theta = 0 is compressed
     [11.1803, 0.0, 0.0, 0.0]
     """
-    return bearing.ball_loads(x, y, cage_angle0=cage_angle0)
+    return bearing.ball_loads(x, y, cage_angle=cage_angle)
 
 
 class BearingExplorer(Explorer):
@@ -142,8 +142,8 @@ class BearingExplorer(Explorer):
         self.bearing = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, *self.race_radii)
         cage0 = np.radians(cage_angle_deg)
         self.ball_angles, self.ball_loads = ball_loads(self.bearing, 0.0, -offset, cage0)
-        self.force = np.asarray(self.bearing.force(0.0, -offset, cage_angle0=cage0))
-        k_now = self.bearing.tangent_stiffness(0.0, -offset, cage_angle0=cage0)[1, 1]
+        self.force = np.asarray(self.bearing.force(0.0, -offset, cage_angle=cage0))
+        k_now = self.bearing.tangent_stiffness(0.0, -offset, cage_angle=cage0)[1, 1]
 
         ax = self.ax_balls
         ax.clear()

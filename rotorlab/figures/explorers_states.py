@@ -199,9 +199,9 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
     b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, p["inner_race_radius"],
                     p["outer_race_radius"])
     cage0 = math.radians(cage_angle_deg)
-    angles, loads = b.ball_loads(0.0, -offset, cage_angle0=cage0)
-    force = np.asarray(b.force(0.0, -offset, cage_angle0=cage0))
-    k_now = b.tangent_stiffness(0.0, -offset, cage_angle0=cage0)[1, 1]
+    angles, loads = b.ball_loads(0.0, -offset, cage_angle=cage0)
+    force = np.asarray(b.force(0.0, -offset, cage_angle=cage0))
+    k_now = b.tangent_stiffness(0.0, -offset, cage_angle=cage0)[1, 1]
     top = max(float(np.max(loads)), 1.0)
     # ball loads as radial spokes (ball at angle theta, load Q: from the ring at radius 1 inwards... drawn outwards)
     spokes_x = _nan_join([[math.cos(a), (1 + q / top) * math.cos(a)] for a, q in zip(angles, loads)])

@@ -168,3 +168,14 @@ def plot_unbalance_response(response, parts=("disc1", "disc2"), ax=None, rpm: bo
     ax.legend()
     ax.grid(alpha=0.3, which="both")
     return ax
+
+
+def plot_orbit(orbit, ax=None, scale: float = 1e6, **kw):
+    """Axis trajectory ``y`` against ``x``."""
+    ax = _axes(ax, figsize=(4.5, 4.5))
+    ax.plot(orbit.x * scale, orbit.y * scale, lw=kw.pop("lw", 0.8), **kw)
+    unit = "µm" if scale == 1e6 else "m"
+    ax.set_xlabel(f"{orbit.part} x ({unit})")
+    ax.set_ylabel(f"{orbit.part} y ({unit})")
+    ax.set_aspect("equal", adjustable="datalim")
+    return ax

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..classify import Motion
+from .plotting import _axes, plot_orbit  # noqa: F401  (plot_orbit: the orbit of any response)
 
 #: Colour of each kind of motion in the book's figures and explorers: the Okabe-Ito palette, told
 #: apart with red-green colour blindness too (tests/test_accessibility.py simulates it).
@@ -25,15 +26,6 @@ SWEEP_COLORS = {"up": "#0072B2", "down": "#D55E00"}
 
 _UNITS = {"speed": "rad/s", "contact_stiffness": "N/m$^{1.5}$", "clearance": "m", "H": "",
           "n_balls": ""}
-
-
-def _axes(ax, projection=None, figsize=(6.4, 4.0)):
-    import matplotlib.pyplot as plt
-
-    if ax is not None:
-        return ax
-    fig = plt.figure(figsize=figsize)
-    return fig.add_subplot(111, projection=projection)
 
 
 def _parameter_label(name):
@@ -121,17 +113,6 @@ def plot_waterfall(cascade, ax=None, scale: float = 1e6, max_order: float = None
     ax.set_xlabel("$f/f_r$")
     ax.set_ylabel(_parameter_label(cascade.parameter))
     ax.set_zlabel("amplitude (µm)" if scale == 1e6 else "amplitude")
-    return ax
-
-
-def plot_orbit(orbit, ax=None, scale: float = 1e6, **kw):
-    """Axis trajectory ``y`` against ``x``."""
-    ax = _axes(ax, figsize=(4.5, 4.5))
-    ax.plot(orbit.x * scale, orbit.y * scale, lw=kw.pop("lw", 0.8), **kw)
-    unit = "µm" if scale == 1e6 else "m"
-    ax.set_xlabel(f"{orbit.part} x ({unit})")
-    ax.set_ylabel(f"{orbit.part} y ({unit})")
-    ax.set_aspect("equal", adjustable="datalim")
     return ax
 
 
