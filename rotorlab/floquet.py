@@ -92,7 +92,7 @@ def _equations(eom):
     """``eom`` if it is an :class:`rotorlab.EquationsOfMotion`; a ``ValueError`` that says how to get one."""
     if not isinstance(eom, EquationsOfMotion):
         raise ValueError("eom must be a rotorlab EquationsOfMotion (model.equations_at(point), "
-                         f"rotorlab.equations_of_motion(rotor, speed) or frozen_cage(...)), got {type(eom).__name__}")
+                         f"rotorlab.equations_of_motion(rotor, speed, cage='frozen')), got {type(eom).__name__}")
     return eom
 
 def duffing_equations(damping: float, stiffness: float, cubic_stiffness: float, force: float,
@@ -112,23 +112,6 @@ def duffing_equations(damping: float, stiffness: float, cubic_stiffness: float, 
         K=one(_checks.finite("stiffness", stiffness)), f_static=np.zeros(1),
         unbalance_cos=np.array([_checks.finite("force", force)]), unbalance_sin=np.zeros(1), contacts=(),
         cubic_stiffness=_checks.finite("cubic_stiffness", cubic_stiffness))
-
-
-def frozen_cage(eom: EquationsOfMotion) -> EquationsOfMotion:
-    """The same equations with every cage held still (a named model simplification: no varying compliance).
-
-    The balls stay at their angles at ``t = 0`` (the run's ``cage_angles``), so the
-    forcing repeats every revolution and periodic orbits exist.
-
-    Examples
-    --------
-    >>> import rotorlab as rl
-    >>> eom = frozen_cage(rl.equations_of_motion(rl.paper_rotor("table3"), 1000.0))
-    >>> [b.cage_speed for b in eom.contacts]
-    [0.0, 0.0]
-    """
-    _equations(eom)
-    return replace(eom, contacts=tuple(replace(b, cage_speed=0.0) for b in eom.contacts))
 
 
 # ------------------------------------------------------------------ the map and its Jacobian
@@ -203,7 +186,8 @@ def period_map(eom, z, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_
     Parameters
     ----------
     eom : EquationsOfMotion
-        Forcing periodic in ``T = 2 pi / eom.speed`` (use :func:`frozen_cage` for ball bearings).
+        Forcing periodic in ``T = 2 pi / eom.speed`` (for ball bearings, the equations with
+        ``cage="frozen"`` of :func:`rotorlab.equations_of_motion`).
     z : array_like
         ``(q, v)`` at ``t = 0`` (``2 n_dof`` entries).
     periods : int

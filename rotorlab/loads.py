@@ -50,7 +50,7 @@ from . import _checks
 from .bearing import hertz_contact
 from .elements import XZ, YZ, _FLIP, _planar
 from .maneuvers import DEFAULT_YAW_RATE, maneuver_terms
-from .operating_point import resolve
+from .operating_point import DEFAULT_CAGE, resolve
 
 
 def flight_speed(H: float, yaw_rate: float, gravity: float) -> float:
@@ -349,7 +349,7 @@ def check_displacement(eom, q, when: str = ""):
 
 @keyword_options("model", "speed", example="equations_of_motion(rotor, 1000.0, H=0.5)")
 def equations_of_motion(rotor, speed: float = None, *, H: float = 0.0, yaw_rate: float = None,
-                        maneuver_on_shaft: bool = False, maneuver=None) -> EquationsOfMotion:
+                        maneuver_on_shaft: bool = False, maneuver=None, cage: str = DEFAULT_CAGE) -> EquationsOfMotion:
     """Assemble the matrices and loads of the rotor at spin speed ``speed`` and load factor ``H``.
 
     Parameters
@@ -368,6 +368,9 @@ def equations_of_motion(rotor, speed: float = None, *, H: float = 0.0, yaw_rate:
     maneuver : rotorlab.Maneuver, optional
         Any base motion (:mod:`rotorlab.maneuvers`), in place of ``H`` and ``yaw_rate``
         (which must then keep their defaults); its terms at ``t = 0``.
+    cage : {"running", "frozen"}
+        As :class:`rotorlab.OperatingPoint`: ``"frozen"`` holds the balls at their angles of
+        ``t = 0`` (cage speed 0), so the forcing repeats every revolution (Floquet's periodic orbits).
 
     Examples
     --------
@@ -375,9 +378,11 @@ def equations_of_motion(rotor, speed: float = None, *, H: float = 0.0, yaw_rate:
     >>> eom = equations_of_motion(rl.paper_rotor("table3"), speed=1000.0, H=0.4)
     >>> eom.n_dof, len(eom.contacts), round(eom.flight_speed, 3)
     (28, 2, 78.4)
+    >>> [b.cage_speed for b in equations_of_motion(rl.paper_rotor("table3"), 1000.0, cage="frozen").contacts]
+    [0.0, 0.0]
     """
     return equations_at(resolve(rotor, speed, H=H, yaw_rate=yaw_rate, maneuver=maneuver,
-                                maneuver_on_shaft=maneuver_on_shaft))
+                                maneuver_on_shaft=maneuver_on_shaft, cage=cage))
 
 
 def equations_at(point) -> EquationsOfMotion:

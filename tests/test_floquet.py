@@ -7,7 +7,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 import rotorlab as rl
-from rotorlab.floquet import (duffing_equations, follow, frozen_cage, lyapunov_exponents, name_crossing,
+from rotorlab.floquet import (duffing_equations, follow, lyapunov_exponents, name_crossing,
                               period_map, shoot)
 from rotorlab.jeffcott import JeffcottRotor, paper_jeffcott
 
@@ -30,7 +30,7 @@ def scaled_fd_jacobian(eom, z, h, **kw):
 
 def test_monodromy_matches_finite_differences_of_the_map_paper_rotor():
     rotor = rl.paper_rotor("table3", clearance=5e-6)
-    eom = frozen_cage(rl.equations_of_motion(rotor, 1010.0))
+    eom = rl.equations_of_motion(rotor, 1010.0, cage="frozen")
     st = rl.static_equilibrium(rotor).state
     z, _ = period_map(eom, np.concatenate([st.q, st.v]), periods=100, jacobian=False)
     errors = []
