@@ -29,7 +29,7 @@ Examples
 >>> terms = maneuver_terms(rotor, level_turn(H=1.0), speed=1000.0)
 >>> round(float(terms.force[rotor.dofs.index("disc1", "x")]), 9)   # -m H g
 -147.0
->>> terms = maneuver_terms(rotor, roll(rate=1.0), speed=1000.0)
+>>> terms = maneuver_terms(rotor, roll(roll_rate=1.0), speed=1000.0)
 >>> i, j = rotor.dofs.index("disc1", "x"), rotor.dofs.index("disc1", "y")
 >>> float(terms.damping[i, j]), float(terms.damping[j, i])          # -2 m omega_z, +2 m omega_z
 (-30.0, 30.0)
@@ -41,6 +41,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from . import _checks
+from ._errors import renamed_options
 
 KINDS = ("custom", "level_turn", "pull_up", "roll", "entering_turn")
 #: Gravity used to turn a load factor ``H`` into a flight speed (the paper's preset value), m/s^2.
@@ -232,16 +233,19 @@ def load_case(H: float = 0.0, yaw_rate: float = None, gravity: float = GRAVITY) 
     return turn
 
 
-def roll(rate: float, flight_speed: float = 0.0, rotation_centre_z: float = 0.0) -> Maneuver:
-    """A steady roll at ``rate`` (rad/s) about the shaft axis ``z`` (the flight speed along it adds no load).
+@renamed_options(rate="roll_rate")
+def roll(roll_rate: float, flight_speed: float = 0.0, rotation_centre_z: float = 0.0) -> Maneuver:
+    """A steady roll at ``roll_rate`` (rad/s) about the shaft axis ``z`` (the flight speed along it adds
+    no load); the rate is named as a sweep names it (``bifurcation(rotor, "roll_rate", ...)``), like
+    ``yaw_rate`` of :func:`level_turn` and ``pitch_rate`` of :func:`pull_up`.
 
     Examples
     --------
-    >>> roll(rate=1.0).angular_velocity
+    >>> roll(roll_rate=1.0).angular_velocity
     (0.0, 0.0, 1.0)
     """
-    rate = _checks.plausible("rate", rate)
-    return Maneuver((0.0, 0.0, rate), flight_speed, rotation_centre_z, 0.0, "roll")
+    roll_rate = _checks.plausible("roll_rate", roll_rate, "rate")
+    return Maneuver((0.0, 0.0, roll_rate), flight_speed, rotation_centre_z, 0.0, "roll")
 
 
 def entering_turn(H: float, yaw_rate: float = 0.05, ramp_time: float = 0.5,
