@@ -87,7 +87,16 @@ def checked_state(name: str, value, n_dof: int) -> State:
 class Orbit:
     """Axis trajectory ``(x(t), y(t))`` of one part, m (:meth:`TimeResponse.orbit`).
 
-    It unpacks as its two coordinates, ``x, y = resp.orbit("disc1")``.
+    It is also the pair ``(x, y)`` the record held before there was an Orbit: it unpacks as
+    ``x, y = resp.orbit("disc1")``, ``orbit[0]`` is ``x``, and ``np.array(orbit)`` has shape ``(2, n)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> o = Orbit(np.arange(3.0), np.zeros(3), np.ones(3), "disc1", 1000.0)
+    >>> x, y = o
+    >>> len(o), o[1].tolist(), np.array(o).shape
+    (2, [1.0, 1.0, 1.0], (2, 3))
     """
 
     t: np.ndarray
@@ -99,6 +108,13 @@ class Orbit:
     def __iter__(self):
         """``x, y = orbit``: the two coordinates, m."""
         return iter((self.x, self.y))
+
+    def __len__(self):
+        return 2
+
+    def __getitem__(self, index):
+        """``orbit[0]`` is ``x``, ``orbit[1]`` is ``y`` (as the pair they were)."""
+        return (self.x, self.y)[index]
 
     @property
     def centre(self) -> tuple:
