@@ -29,11 +29,12 @@ FIGURES = sorted((PACKAGE / "figures").glob("*.py"))
 LAYERS = {
     "model": ["_checks", "_errors", "_version", "cache", "beam_derivation", "elements", "bearing", "assembly",
               "presets", "maneuver_derivation", "maneuvers", "operating_point", "loads", "response",
-              "model", "jeffcott", "fluid_film", "rigid_rotor"],
+              "model", "jeffcott", "fluid_film", "rigid_rotor", "load_distribution", "uniform_beam"],
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
                 "floquet", "ode_reference", "runup"],
     "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper",
-                    "identification", "exercises", "design_margins", "balancing"],
+                    "identification", "exercises", "design_margins", "balancing", "newmark_accuracy",
+                    "modal_checks"],
     "figures": ["figures.*", "rotorlab"],
 }
 #: Upward imports that are allowed, each inside a ``plot`` method only: the result objects'

@@ -1,4 +1,4 @@
-"""Matplotlib figures of the linear model: rotor schematic, Campbell diagram, mode shapes
+"""Matplotlib figures of the linear model: the rotor drawn to scale, Campbell diagram, mode shapes
 and unbalance response. (The nonlinear instruments plot from :mod:`rotorlab.figures.plotting_nonlinear`.)
 
 Every function takes an optional ``ax`` and returns the axes it drew on, so the
@@ -22,28 +22,107 @@ def _axes(ax, projection=None, figsize=(6.4, 4.0)):
 
 
 def plot_rotor(rotor, ax=None):
-    """Side view of the rotor: shaft elements, discs, bearings and node numbers."""
-    ax = _axes(ax, figsize=(7.0, 2.6))
+    """Side view (``y``-``z`` plane) of the rotor, to scale, from its model data.
+
+    The shaft elements (grey), each disc as a thin uniform disc of radius ``R = 2 sqrt(J_d / m)``
+    (blue, the radius that gives its diametral inertia ``J_d = m R^2 / 4``), the balls and outer
+    rings of the ball bearings (orange) on their support springs and dampers, labelled with their
+    data; node numbers and element lengths on a dimension line; the axes, gravity and the spin.
+    A linear bearing is drawn as a triangle under its node. The labels are placed for a rotor of
+    the paper's size (a shaft some 0.6 m long and tens of mm thick).
+
+    Parameters
+    ----------
+    rotor : Rotor
+    ax : matplotlib Axes, optional
+        Drawn on a new figure (10 x 5 in) if not given.
+
+    Returns
+    -------
+    Axes
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import rotorlab as rl
+    >>> ax = plot_rotor(rl.paper_rotor("table3"))
+    >>> len(ax.patches) > 10, ax.get_aspect()
+    (True, 1.0)
+    """
+    from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
+
+    ax = _axes(ax, figsize=(10, 5))
     z = rotor.node_positions
+    r = rotor.elements[0].outer_radius
+    ground = -0.27
     for el, z0 in zip(rotor.elements, z[:-1]):
-        ax.add_patch(_rect(z0, -el.outer_radius, el.length, 2 * el.outer_radius, "0.75"))
+        ax.add_patch(Rectangle((z0, -el.outer_radius), el.length, 2 * el.outer_radius, fc="0.82", ec="0.3", lw=0.8))
+    ax.plot([z[0] - 0.04, z[-1] + 0.04], [0, 0], "-.", color="0.5", lw=0.7)
     for d in rotor.discs:
+        R = 2 * np.sqrt(d.diametral_inertia / d.mass)      # a thin uniform disc: J_d = m R^2 / 4
         zd = z[d.node - 1]
-        h = 0.1 * np.sqrt(d.mass / 15.0)
-        ax.add_patch(_rect(zd - 0.01, -h, 0.02, 2 * h, "tab:gray"))
-        ax.annotate(d.name, (zd, h), xytext=(0, 4), textcoords="offset points", ha="center", fontsize=8)
-    for b in list(rotor.linear_bearings) + list(rotor.ball_bearings):
+        ax.add_patch(Rectangle((zd - 0.012, -R), 0.024, 2 * R, fc="tab:blue", ec="k", lw=0.8, alpha=0.85))
+        ax.annotate(f"{d.name}\n{d.mass:g} kg, node {d.node}", (zd, R), xytext=(0, 4), textcoords="offset points",
+                    ha="center", va="bottom", fontsize=8)
+    rings = {ring.name: ring for ring in rotor.rings}
+    for b in rotor.ball_bearings:
         zb = z[b.node - 1]
-        ax.plot([zb], [-0.035], marker="^", ms=12, color="k")
-        ax.annotate(b.name, (zb, -0.06), ha="center", va="top", fontsize=8)
+        ring = rings[b.ring]
+        ball = 0.008
+        for s in (1, -1):
+            ax.add_patch(Circle((zb, s * (r + ball)), ball, fc="w", ec="k", lw=0.8))
+            y_ring = s * (r + 2 * ball) - (0.012 if s < 0 else 0)
+            ax.add_patch(Rectangle((zb - 0.018, y_ring), 0.036, 0.012, fc="tab:orange", ec="k", lw=0.8))
+        # spring and damper from the lower part of the ring to the housing
+        top = -(r + 2 * ball + 0.012)
+        ys = np.linspace(top, ground, 13)
+        zig = np.array([0, 0] + [(-1) ** k for k in range(9)] + [0, 0])
+        ax.plot(zb - 0.010 + 0.006 * zig, ys, color="k", lw=0.8)
+        zd, mid = zb + 0.012, 0.5 * (top + ground)
+        ax.plot([zd, zd], [top, mid + 0.012], color="k", lw=0.8)
+        ax.plot([zd - 0.006, zd + 0.006], [mid + 0.012] * 2, color="k", lw=1.6)
+        ax.plot([zd - 0.008, zd - 0.008, zd + 0.008, zd + 0.008], [mid + 0.022, mid - 0.005, mid - 0.005, mid + 0.022],
+                color="k", lw=0.8)
+        ax.plot([zd, zd], [mid - 0.005, ground], color="k", lw=0.8)
+        ax.plot([zb - 0.03, zb + 0.03], [ground, ground], color="k", lw=1.2)
+        for h in np.linspace(zb - 0.028, zb + 0.026, 7):
+            ax.plot([h, h - 0.008], [ground, ground - 0.010], color="k", lw=0.6)
+        side = -1 if b.node == 1 else 1
+        label = (f"{b.name}: {b.n_balls} balls\n"
+                 f"{ring.name}: {ring.mass:g} kg\n"
+                 f"$k_s$ = {ring.support_stiffness:.1e} N/m\n"
+                 f"$c_s$ = {ring.support_damping:g} N s/m")
+        ax.annotate(label, (zb + side * 0.032, mid), va="center", ha="left" if side > 0 else "right", fontsize=7.5)
+    for b in rotor.linear_bearings:
+        zb = z[b.node - 1]
+        ax.plot([zb], [-r - 0.02], marker="^", ms=12, color="k")
+        ax.annotate(b.name, (zb, -r - 0.045), ha="center", va="top", fontsize=8)
+    # node numbers and element lengths on a dimension line
+    yd = ground - 0.05
+    ax.plot([z[0], z[-1]], [yd, yd], color="0.3", lw=0.6)
     for i, zi in enumerate(z, 1):
-        ax.annotate(str(i), (zi, 0.0), xytext=(0, -2), textcoords="offset points", ha="center", va="top",
-                    fontsize=7, color="tab:purple")
-    ax.set_xlim(z[0] - 0.05, z[-1] + 0.05)
-    ax.set_ylim(-0.16, 0.16)
-    ax.set_xlabel("z (m)")
-    ax.set_yticks([])
+        ax.plot([zi, zi], [yd - 0.008, yd + 0.008], color="0.3", lw=0.6)
+        ax.annotate(str(i), (zi, yd + 0.012), ha="center", va="bottom", fontsize=8, color="tab:purple")
+    for el, z0 in zip(rotor.elements, z[:-1]):
+        ax.annotate(f"{el.length:g} m", (z0 + el.length / 2, yd - 0.012), ha="center", va="top", fontsize=7)
+    # axes, gravity and spin
+    o = np.array([z[0] - 0.02, 0.17])
+    for tip in ([0.06, 0], [0, 0.06]):
+        ax.add_patch(FancyArrowPatch(o, o + tip, arrowstyle="->", mutation_scale=10))
+    ax.annotate("z", o + [0.064, 0], va="center", fontsize=9)
+    ax.annotate("y", o + [0, 0.064], ha="center", fontsize=9)
+    ax.plot(*o, marker="o", ms=7, mfc="w", mec="k")
+    ax.plot(*o, marker="x", ms=5, color="k")
+    ax.annotate("x (into page)", o, xytext=(-4, -10), ha="right", textcoords="offset points", fontsize=7)
+    zg = z[-1] + 0.14
+    ax.add_patch(FancyArrowPatch((zg, 0.20), (zg, 0.12), arrowstyle="->", mutation_scale=12))
+    ax.annotate("$g$", (zg + 0.008, 0.16), fontsize=9)
+    ax.annotate("spin $\\Omega$\nabout $+z$", (z[-1] + 0.035, 0.0), va="center", fontsize=8)
     ax.set_aspect("equal")
+    ax.set_xlim(z[0] - 0.19, z[-1] + 0.20)
+    ax.set_ylim(ground - 0.09, 0.27)
+    ax.axis("off")
     return ax
 
 
