@@ -310,3 +310,65 @@ def timoshenko_matrices_numeric(length, area, second_moment, polar_moment, densi
               Phi: shear_parameter}
     mats = timoshenko_matrices_symbolic()
     return {k: np.array(v.subs(values).evalf(), dtype=float) for k, v in mats.items()}
+
+
+def parse_printed_entry(entry: str):
+    """A matrix entry as the paper prints it (``"22l"``, ``"-3l^2"``, ``"0"``) as a sympy expression in ``l``.
+
+    Examples
+    --------
+    >>> parse_printed_entry("-3l^2"), parse_printed_entry("22l"), parse_printed_entry("156")
+    (-3*l**2, 22*l, 156)
+    """
+    import re
+
+    if not isinstance(entry, str) or not re.fullmatch(r"[-+]?\d*l?(\^\d+)?", entry.strip()) or not entry.strip():
+        raise ValueError(f"entry must be a printed matrix entry such as '22l' or '-3l^2', got {entry!r}")
+    text = re.sub(r"(\d)l", r"\1*l", entry.strip()).replace("^", "**")
+    return sp.sympify(text, locals={"l": l})
+
+
+def compare_printed(printed_rows, derived, row_of) -> tuple:
+    """Compare a printed matrix with a derived one, entry by entry.
+
+    Parameters
+    ----------
+    printed_rows : list of list
+        The printed rows, each a list of entries (sympy expressions, see
+        :func:`parse_printed_entry`); a row may be short (the missing entries count as wrong).
+    derived : sympy.Matrix
+        The matrix it should be (8 x 8 for an element), divided by the same scalar factor.
+    row_of : list of int or None
+        For each printed row, the row of ``derived`` it stands for (``None``: a printed row that
+        belongs to no row of the matrix).
+
+    Returns
+    -------
+    rows : list of (int or None, list of (printed, derived, agrees))
+        Per printed row, its derived row index and, per column, the printed entry (``None`` where
+        the printed row is short), the derived one (``None`` for a row that belongs nowhere), and
+        whether they are equal.
+    n_wrong : int
+        Entries that disagree (every entry of a row that belongs nowhere counts).
+
+    Examples
+    --------
+    >>> derived = sp.Matrix([[1, l], [l, 2]])
+    >>> rows, n_wrong = compare_printed([[1, l], [l, 3]], derived, [0, 1])
+    >>> n_wrong, rows[1][1][1]
+    (1, (3, 2, False))
+    """
+    if len(printed_rows) != len(row_of):
+        raise ValueError(f"row_of must name a row for each of the {len(printed_rows)} printed rows, got {len(row_of)}")
+    n_cols = derived.shape[1]
+    out, n_wrong = [], 0
+    for printed_row, i in zip(printed_rows, row_of):
+        if i is None:
+            cells = [(value, None, False) for value in printed_row]
+        else:
+            padded = list(printed_row) + [None] * (n_cols - len(printed_row))
+            cells = [(value, derived[i, j], value is not None and sp.simplify(value - derived[i, j]) == 0)
+                     for j, value in enumerate(padded)]
+        n_wrong += sum(not ok for _, _, ok in cells)
+        out.append((i, cells))
+    return out, n_wrong

@@ -31,10 +31,9 @@ LAYERS = {
               "presets", "maneuver_derivation", "maneuvers", "operating_point", "loads", "response",
               "model", "jeffcott", "fluid_film", "rigid_rotor", "load_distribution", "uniform_beam"],
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
-                "floquet", "ode_reference", "runup"],
+                "floquet", "ode_reference", "runup", "modal_checks"],
     "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper",
-                    "identification", "exercises", "design_margins", "balancing", "newmark_accuracy",
-                    "modal_checks"],
+                    "identification", "exercises", "design_margins", "balancing", "newmark_accuracy"],
     "figures": ["figures.*", "rotorlab"],
 }
 #: Upward imports that are allowed, each inside a ``plot`` method only: the result objects'

@@ -25,7 +25,8 @@ def source_without_docstring(func, *, drop_decorators=("lru_cache",)) -> str:
     Parameters
     ----------
     func : function
-        A Python function (not a builtin or a compiled kernel's dispatcher).
+        A Python function, possibly wrapped by a decorator such as :func:`functools.lru_cache`
+        (not a builtin or a compiled kernel's dispatcher).
     drop_decorators : tuple of str, keyword-only
         Decorator lines that start with ``@`` followed by one of these names are left out.
 
@@ -38,9 +39,9 @@ def source_without_docstring(func, *, drop_decorators=("lru_cache",)) -> str:
     def f(x):
         return 2 * x
     """
-    if not inspect.isfunction(func):
+    if not inspect.isfunction(inspect.unwrap(func)):
         raise ValueError(f"func must be a Python function, got {func!r}")
-    lines = textwrap.dedent(inspect.getsource(func)).splitlines()
+    lines = textwrap.dedent(inspect.getsource(inspect.unwrap(func))).splitlines()
     body = ast.parse("\n".join(lines)).body[0].body
     first = body[0]
     if isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant) and isinstance(first.value.value, str):

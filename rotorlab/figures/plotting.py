@@ -126,6 +126,47 @@ def plot_rotor(rotor, ax=None):
     return ax
 
 
+def plot_sparsity(rotor, matrix, ax=None, title: str = ""):
+    """Where a global matrix of ``rotor`` is non-zero, on its DOF grid: red positive, blue negative.
+
+    Entries below ``1e-12`` of the largest count as zero. Grey lines separate the shaft nodes (four
+    DOFs each, labelled ``n1``...), an orange band holds the outer rings (``r1``...); the title
+    ends with the number of non-zeros.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import rotorlab as rl
+    >>> rotor = rl.paper_rotor("table3")
+    >>> plot_sparsity(rotor, rotor.G, title="G").get_title()
+    'G: 112 non-zeros'
+    """
+    A = np.asarray(matrix, dtype=float)
+    if A.shape != (rotor.n_dof, rotor.n_dof):
+        raise ValueError(f"matrix must be {rotor.n_dof} x {rotor.n_dof} (the rotor's DOFs), got shape {A.shape}")
+    ax = _axes(ax, figsize=(4, 4))
+    i, j = np.nonzero(np.abs(A) > 1e-12 * np.abs(A).max())
+    for sign, color in ((1, "tab:red"), (-1, "tab:blue")):
+        keep = np.sign(A[i, j]) == sign
+        ax.scatter(j[keep], i[keep], s=16, marker="s", color=color, lw=0)
+    n, n_shaft = A.shape[0], 4 * rotor.n_nodes
+    for k in range(0, n_shaft + 1, 4):
+        ax.axhline(k - 0.5, color="0.85", lw=0.6)
+        ax.axvline(k - 0.5, color="0.85", lw=0.6)
+    for span in (ax.axhspan, ax.axvspan):
+        span(n_shaft - 0.5, n - 0.5, color="tab:orange", alpha=0.12, lw=0)
+    ax.set_xlim(-0.5, n - 0.5)
+    ax.set_ylim(n - 0.5, -0.5)
+    ax.set_aspect("equal")
+    ticks = list(range(0, n_shaft, 4)) + list(range(n_shaft, n, 2))
+    labels = [f"n{k // 4 + 1}" for k in range(0, n_shaft, 4)] + [f"r{k + 1}" for k in range((n - n_shaft) // 2)]
+    ax.set_xticks(ticks, labels, fontsize=8)
+    ax.set_yticks(ticks, labels, fontsize=8)
+    ax.set_title(f"{title}: {len(i)} non-zeros" if title else f"{len(i)} non-zeros", fontsize=10)
+    return ax
+
+
 def _rect(x, y, w, h, color):
     from matplotlib.patches import Rectangle
 
