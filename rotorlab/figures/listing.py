@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import ast
 import inspect
+import re
 import textwrap
 
 
@@ -28,7 +29,8 @@ def source_without_docstring(func, *, drop_decorators=("lru_cache",)) -> str:
         A Python function, possibly wrapped by a decorator such as :func:`functools.lru_cache`
         (not a builtin or a compiled kernel's dispatcher).
     drop_decorators : tuple of str, keyword-only
-        Decorator lines that start with ``@`` followed by one of these names are left out.
+        Decorator lines that start with ``@`` followed by one of these names (``@lru_cache``,
+        ``@functools.lru_cache(...)``) are left out.
 
     Examples
     --------
@@ -46,8 +48,9 @@ def source_without_docstring(func, *, drop_decorators=("lru_cache",)) -> str:
     first = body[0]
     if isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant) and isinstance(first.value.value, str):
         lines = lines[:first.lineno - 1] + lines[first.end_lineno:]
-    dropped = tuple(f"@{name}" for name in drop_decorators)
-    return "\n".join(line for line in lines if not (dropped and line.strip().startswith(dropped)))
+    names = "|".join(re.escape(name) for name in drop_decorators)
+    dropped = re.compile(rf"@(\w+\.)*({names})\b") if names else None
+    return "\n".join(line for line in lines if not (dropped and dropped.match(line.strip())))
 
 
 def code_listing(*functions, docstrings: bool = False) -> str:
