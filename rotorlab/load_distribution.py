@@ -42,8 +42,8 @@ def relative_displacement(state, bearing) -> tuple:
 
     Parameters
     ----------
-    state : Equilibrium or TimeResponse-like
-        Anything with ``displacement(part, dof)`` in m (a :class:`rotorlab.Equilibrium`).
+    state : Equilibrium
+        A :class:`rotorlab.Equilibrium`, or anything else with ``displacement(part, dof)`` in m.
     bearing : BallBearing
         One of the rotor's ball bearings (its ``name`` and ``ring`` are parts of the state).
 

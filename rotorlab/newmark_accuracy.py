@@ -135,15 +135,15 @@ def oscillator_run(beta, gamma, steps_per_period, n_periods, *, damping=0.0, for
         tabulates the forcing phase over one of its periods).
     n_periods : int
         Periods run (of the same period as the steps).
-    damping : float, keyword-only
+    damping : float, optional
         ``c``, 1/s (>= 0).
-    force, frequency : float, keyword-only
+    force, frequency : float, optional
         Forcing amplitude ``F`` (per unit mass, m/s^2) and frequency ``w`` (rad/s, > 0 if ``F`` is).
-    u0, v0 : float, keyword-only
+    u0, v0 : float, optional
         Initial displacement (m) and velocity (m/s).
-    natural_frequency : float, keyword-only
+    natural_frequency : float, optional
         ``omega``, rad/s (default 2 pi: a period of 1 s).
-    solver : {"fast", "reference"}, keyword-only
+    solver : {"fast", "reference"}, optional
 
     Returns
     -------

@@ -61,13 +61,13 @@ def uniform_beam_frequencies(length: float, outer_radius: float, *, ends: str, r
     ----------
     length, outer_radius : float
         m (> 0, in rotorlab's plausible ranges).
-    ends : {"pinned", "free"}, keyword-only
+    ends : {"pinned", "free"}
         Both ends pinned, or both free (the rigid-body modes left out).
-    rotary_inertia : bool, keyword-only
+    rotary_inertia : bool
         Rayleigh beam (``True``, pinned ends only: free ends have no simple closed form) or
         Euler-Bernoulli beam (``False``).
-    n_modes : int, keyword-only
-    density, youngs_modulus : float, keyword-only
+    n_modes : int, optional
+    density, youngs_modulus : float, optional
         kg/m^3 and Pa (rotorlab's steel by default).
 
     Examples

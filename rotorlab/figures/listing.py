@@ -1,7 +1,7 @@
 """Source listings of rotorlab's own functions, for the book to show the code it runs.
 
 A chapter that teaches an algorithm shows the function that computes it, read from the
-installed package with :mod:`inspect`, so that the text and the code cannot drift apart.
+installed package with ``inspect``, so that the text and the code cannot drift apart.
 :func:`source_without_docstring` drops the docstring (the chapter's prose explains it) and any
 decorator line named in ``drop_decorators``; :func:`code_listing` joins several into one fenced
 Markdown block.
@@ -25,10 +25,10 @@ def source_without_docstring(func, *, drop_decorators=("lru_cache",)) -> str:
 
     Parameters
     ----------
-    func : function
-        A Python function, possibly wrapped by a decorator such as :func:`functools.lru_cache`
+    func : callable
+        A Python function, possibly wrapped by a decorator such as ``functools.lru_cache``
         (not a builtin or a compiled kernel's dispatcher).
-    drop_decorators : tuple of str, keyword-only
+    drop_decorators : tuple of str, optional
         Decorator lines that start with ``@`` followed by one of these names (``@lru_cache``,
         ``@functools.lru_cache(...)``) are left out.
 
@@ -58,8 +58,8 @@ def code_listing(*functions, docstrings: bool = False) -> str:
 
     Parameters
     ----------
-    *functions : function
-    docstrings : bool, keyword-only
+    *functions : callable
+    docstrings : bool, optional
         Keep the docstrings (default: leave them out, see :func:`source_without_docstring`).
 
     Examples
