@@ -80,7 +80,7 @@ def ball_loads_at(state, bearing):
     """
     x, y = relative_displacement(state, bearing)
     cage = _checks.finite("state.cage_angle", getattr(state, "cage_angle", 0.0))
-    return bearing.ball_loads(x, y, cage_angle0=cage)
+    return bearing.ball_loads(x, y, cage_angle=cage)
 
 
 def load_share(bearing, radial_load: float) -> tuple:
@@ -114,9 +114,9 @@ def load_share(bearing, radial_load: float) -> tuple:
     bearing = _bearing(bearing)
     F_r = _checks.positive("radial_load", radial_load, "N")
     cage = 1.5 * math.pi                                              # ball 1 at 270 degrees
-    gap = lambda s: bearing.force(0.0, -s, cage_angle0=cage)[1] - F_r
+    gap = lambda s: bearing.force(0.0, -s, cage_angle=cage)[1] - F_r
     d = optimize.brentq(gap, bearing.clearance, bearing.clearance + 1e-3, xtol=1e-15)
-    _, Q = bearing.ball_loads(0.0, -d, cage_angle0=cage)
+    _, Q = bearing.ball_loads(0.0, -d, cage_angle=cage)
     return float(bearing.n_balls * Q.max() / F_r), int(np.sum(Q > 0))
 
 
