@@ -66,6 +66,7 @@ from .fluid_film import FluidFilmBearing, ShortJournalBearing, on_fluid_film_bea
 from .design_margins import amplification_factor, half_power_band, required_separation_margin, separation_margin
 from .balancing import correction_masses, influence_coefficients
 from .runup import RunUp, runup
+from .rational import continued_fraction, convergents, phase_miss, semiconvergents
 
 #: The public names: everything above, and nothing else, is rotorlab's top-level API
 #: (``tests/test_boundaries.py`` checks that the list and the imports agree).
@@ -85,4 +86,5 @@ __all__ = [
     "FluidFilmBearing", "ShortJournalBearing", "on_fluid_film_bearings", "amplification_factor",
     "half_power_band", "required_separation_margin", "separation_margin", "correction_masses",
     "influence_coefficients", "RunUp", "runup",
+    "continued_fraction", "convergents", "phase_miss", "semiconvergents",
 ]

@@ -33,7 +33,7 @@ LAYERS = {
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
                 "floquet", "ode_reference", "runup"],
     "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper",
-                    "identification", "exercises", "design_margins", "balancing"],
+                    "identification", "exercises", "design_margins", "balancing", "rational"],
     "figures": ["figures.*", "rotorlab"],
 }
 #: Upward imports that are allowed, each inside a ``plot`` method only: the result objects'
