@@ -67,6 +67,7 @@ from .design_margins import amplification_factor, half_power_band, required_sepa
 from .balancing import correction_masses, influence_coefficients
 from .runup import RunUp, runup
 from .rational import continued_fraction, convergents, phase_miss, semiconvergents
+from .spectrum import WhirlRadii, synchronous_amplitude, whirl_radii
 
 #: The public names: everything above, and nothing else, is rotorlab's top-level API
 #: (``tests/test_boundaries.py`` checks that the list and the imports agree).
@@ -86,5 +87,6 @@ __all__ = [
     "FluidFilmBearing", "ShortJournalBearing", "on_fluid_film_bearings", "amplification_factor",
     "half_power_band", "required_separation_margin", "separation_margin", "correction_masses",
     "influence_coefficients", "RunUp", "runup",
-    "continued_fraction", "convergents", "phase_miss", "semiconvergents",
+    "continued_fraction", "convergents", "phase_miss", "semiconvergents", "WhirlRadii", "synchronous_amplitude",
+    "whirl_radii",
 ]

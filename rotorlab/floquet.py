@@ -58,6 +58,7 @@ import math
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.optimize import brentq
 
 from . import _checks
 from .cache import cached
@@ -261,6 +262,60 @@ def period_map(eom, z, periods: int = 1, steps_per_rev: int = DEFAULT_STEPS_PER_
     expect = {"z": z.shape, "Phi": (z.size, z.size)} if jacobian else {"z": z.shape}
     out = cached("floquet", inputs, compute, expect=expect, enabled=cache)
     return out["z"], out.get("Phi")
+
+
+def monodromy_by_differences(eom, z, step: float, *, scale=None, periods: int = 1,
+                             steps_per_rev: int = DEFAULT_STEPS_PER_REV, cage_angles=0.0, cache: bool = False):
+    """The monodromy matrix by central differences of the map: the check of :func:`newmark_tangent`.
+
+    Column ``j`` is ``W (P(z + h e_j / W) - P(z - h e_j / W)) / (2 h)``: the derivative of the map in
+    the coordinates ``W z`` (``W = scale``; ``(1, ..., 1 / Omega, ...)`` puts displacements and
+    velocities in metres alike). It agrees with ``W Phi W^-1`` from :func:`period_map` to
+    ``O(h^2)`` until round-off, ``O(eps / h)``, takes over. Each column costs two runs of the
+    map (``4 n_dof`` runs in all); with ``cache=True`` the whole matrix is one cache entry.
+
+    Parameters
+    ----------
+    eom, z, periods, steps_per_rev, cage_angles
+        As :func:`period_map`.
+    step : float
+        ``h``, in the scaled coordinates (m), > 0.
+    scale : array_like, optional
+        ``W``, one positive entry per state (default all ones).
+    cache : bool
+        Keep the matrix in rotorlab's cache (namespace ``"floquet"``).
+
+    Returns
+    -------
+    ndarray, shape (2 n_dof, 2 n_dof)
+
+    Examples
+    --------
+    >>> eom = duffing_equations(0.3, -1.0, 1.0, 0.2, 1.2)
+    >>> z = np.array([0.5, 0.3])
+    >>> Phi = period_map(eom, z, steps_per_rev=64)[1]
+    >>> bool(np.max(np.abs(monodromy_by_differences(eom, z, 1e-6, steps_per_rev=64) - Phi)) < 1e-8)
+    True
+    """
+    _equations(eom)
+    z = _checks.finite_array("z", z, ndim=1)
+    if z.shape != (2 * eom.n_dof,):
+        raise ValueError(f"z must hold 2 n_dof = {2 * eom.n_dof} entries, got {z.size}")
+    step = _checks.positive("step", step, "m")
+    W = np.ones(z.size) if scale is None else _checks.finite_array("scale", scale, ndim=1)
+    if W.shape != z.shape or np.any(W <= 0):
+        raise ValueError(f"scale must hold {z.size} positive entries (one per state), got {W!r}")
+    cache = _checks.flag("cache", cache)
+    settings = dict(periods=periods, steps_per_rev=steps_per_rev, cage_angles=cage_angles, jacobian=False)
+
+    def compute():
+        cols = [W * (period_map(eom, z + step * e / W, **settings)[0]
+                     - period_map(eom, z - step * e / W, **settings)[0]) / (2 * step)
+                for e in np.eye(z.size)]
+        return {"Phi": np.column_stack(cols)}
+
+    inputs = {"function": monodromy_by_differences, "eom": eom, "z": z, "step": step, "scale": W, **settings}
+    return cached("floquet", inputs, compute, expect={"Phi": (z.size, z.size)}, enabled=cache)["Phi"]
 
 
 # ------------------------------------------------------------------ shooting
@@ -483,6 +538,107 @@ def follow(make_equations, values, z0, periods: int = 1, steps_per_rev: int = DE
         if orbit.converged:
             z = orbit.z
     return Continuation(values, orbits)
+
+
+#: What :func:`locate_crossing` looks for: a real multiplier through -1, or any through the circle.
+CROSSING_KINDS = ("period doubling", "unit circle")
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """Where a continued orbit's multiplier crosses the unit circle (:func:`locate_crossing`).
+
+    Attributes
+    ----------
+    value : float
+        The parameter at the crossing.
+    z : ndarray
+        The state of the last orbit computed, at a parameter within ``xtol`` of ``value``: a
+        starting guess for orbits on either side.
+    multipliers : ndarray of complex
+        That orbit's multipliers.
+    """
+
+    value: float
+    z: np.ndarray
+    multipliers: np.ndarray
+
+
+def locate_crossing(make_equations, low: float, high: float, z0, *, kind: str = "period doubling",
+                    orbit=None, xtol: float = 1e-10, **orbit_kw) -> Crossing:
+    """The parameter at which a periodic orbit's multiplier crosses the unit circle, by Brent's method.
+
+    Between ``low`` and ``high`` the orbit is found again at each trial value, starting from
+    the orbit of the previous trial (continuation inside the root finder), and the margin is
+
+    * ``kind="period doubling"``: ``min Re mu + 1``, zero when a real multiplier passes -1;
+    * ``kind="unit circle"``: ``max |mu| - 1``, zero when any multiplier leaves the circle
+      (a Neimark-Sacker pair or a fold; :func:`name_crossing` tells which).
+
+    Its root is found by :func:`scipy.optimize.brentq` to ``xtol``.
+
+    Parameters
+    ----------
+    make_equations : callable
+        ``value -> equations`` for the orbit finder (an :class:`EquationsOfMotion` for :func:`shoot`).
+    low, high : float
+        A bracket of the parameter: the margin must change sign between them.
+    z0 : array_like
+        Starting guess for the orbit at the first trial (``low``).
+    kind : {"period doubling", "unit circle"}
+    orbit : callable, optional
+        ``(equations, z, **orbit_kw) -> PeriodicOrbit`` or ``(z, multipliers)``; default :func:`shoot`.
+        Another finder, such as :func:`rotorlab.oracles.periodic_orbit` on the exact flow of an
+        oscillator, checks the Newmark answer.
+    xtol : float
+        Absolute tolerance on the parameter (> 0).
+    **orbit_kw
+        Passed to ``orbit`` (``steps_per_rev``, ``cache``, ...).
+
+    Returns
+    -------
+    Crossing
+
+    Examples
+    --------
+    >>> make = lambda force: duffing_equations(0.3, -1.0, 1.0, force, 1.2)
+    >>> c = locate_crossing(make, 0.255, 0.27, [0.42, 0.33], steps_per_rev=128, xtol=1e-6)
+    >>> round(c.value, 4), bool(abs(np.min(c.multipliers.real) + 1) < 1e-4)     # a real multiplier at -1
+    (0.2657, True)
+    """
+    if not callable(make_equations):
+        raise ValueError("make_equations must be a callable value -> equations of motion")
+    kind = _checks.choice("kind", kind, CROSSING_KINDS)
+    low, high = _checks.finite("low", low), _checks.finite("high", high)
+    if not low < high:
+        raise ValueError(f"low must be below high (a bracket of the parameter), got low={low!r}, high={high!r}")
+    xtol = _checks.positive("xtol", xtol)
+    if orbit is None:
+        orbit = shoot
+    elif not callable(orbit):
+        raise ValueError(f"orbit must be a callable (equations, z, **kw) -> PeriodicOrbit or (z, multipliers), "
+                         f"got {orbit!r}")
+    last = {"z": _checks.finite_array("z0", z0, ndim=1), "multipliers": None}
+
+    def margin(value):
+        found = orbit(make_equations(value), last["z"], **orbit_kw)
+        if isinstance(found, PeriodicOrbit):
+            z, mu = found.z, found.multipliers
+            size = abs(found.leading)
+        else:
+            z, mu = found
+            size = float(np.max(np.abs(mu)))
+        last["z"], last["multipliers"] = z, mu
+        return float(np.min(mu.real)) + 1.0 if kind == "period doubling" else size - 1.0
+
+    try:
+        value = brentq(margin, low, high, xtol=xtol)
+    except ValueError as error:
+        if "different signs" not in str(error):
+            raise
+        raise ValueError(f"low, high must bracket a crossing ({kind}): the margin has the same sign at "
+                         f"low={low!r} and high={high!r}") from None
+    return Crossing(float(value), last["z"], last["multipliers"])
 
 
 # ------------------------------------------------------------------ Lyapunov exponents (QR)

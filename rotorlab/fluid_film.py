@@ -38,7 +38,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize
+from scipy import integrate, linalg, optimize
 
 from . import _checks
 
@@ -254,6 +254,58 @@ class ShortJournalBearing:
         scale = self.load / self.radial_clearance
         return scale * a, scale / speed * b
 
+    def film_force(self, speed: float, x: float, y: float, vx: float = 0.0, vy: float = 0.0, *,
+                   n_points: int = 40001) -> np.ndarray:
+        """The film's force on the journal, N, by quadrature of the short-bearing pressure: the readable reference.
+
+        The closed forms above come from integrating the short-bearing Reynolds equation over
+        ``theta`` by hand; this does that integral numerically instead. The pressure, parabolic
+        over the length in short-bearing theory, integrates over ``z`` to
+        ``-(eta L^3 / (2 h^3)) (Omega (x sin theta - y cos theta) - 2 (vx cos theta + vy sin theta))``
+        with the film thickness ``h = c - x cos theta - y sin theta``; negative values are set to
+        zero (the pi-film, as in the closed forms), and the force ``-R int (cos theta, sin theta) p d theta``
+        follows by the trapezoidal rule on ``n_points`` points. At :meth:`journal_position` it
+        balances the load, and its central differences are :meth:`coefficients`
+        (``tests/test_fluid_film.py``).
+
+        Parameters
+        ----------
+        speed : float
+            Spin speed ``Omega``, rad/s (> 0).
+        x, y : float
+            Journal centre in the bearing, m, inside the clearance circle (``x^2 + y^2 < c^2``).
+        vx, vy : float
+            Journal velocity, m/s.
+        n_points : int
+            Quadrature points over ``0 <= theta <= 2 pi`` (>= 101).
+
+        Returns
+        -------
+        ndarray, shape (2,)
+            ``(F_x, F_y)`` on the journal, N.
+
+        Examples
+        --------
+        >>> b = ShortJournalBearing(diameter=0.04, length=0.02, radial_clearance=5e-5, viscosity=0.02, load=171.5)
+        >>> F = b.film_force(800.0, *b.journal_position(800.0))
+        >>> abs(round(float(F[0]), 3)), round(float(F[1]), 3)        # holds the journal up against the load
+        (0.0, 171.5)
+        """
+        speed = self._speed(speed)
+        x, y = _checks.finite("x", x), _checks.finite("y", y)
+        vx, vy = _checks.finite("vx", vx), _checks.finite("vy", vy)
+        n_points = _checks.integer("n_points", n_points, minimum=101)
+        c = self.radial_clearance
+        if not x * x + y * y < c * c:
+            raise ValueError(f"x, y must lie inside the clearance circle of radius {c:g} m, got "
+                             f"({x!r}, {y!r}) m at {np.hypot(x, y):g} m from the centre")
+        R, L, eta = self.diameter / 2, self.length, self.viscosity
+        theta = np.linspace(0.0, 2 * np.pi, n_points)
+        cos, sin = np.cos(theta), np.sin(theta)
+        h = c - x * cos - y * sin
+        p = np.maximum(-(eta * L**3 / (2 * h**3)) * (speed * (x * sin - y * cos) - 2 * (vx * cos + vy * sin)), 0.0)
+        return -R * np.array([integrate.trapezoid(p * cos, theta), integrate.trapezoid(p * sin, theta)])
+
 
 @dataclass(frozen=True)
 class FluidFilmBearing:
@@ -296,6 +348,57 @@ class FluidFilmBearing:
     def coefficients(self, speed: float):
         """``(K, C)``, each 2 x 2 on ``(x, y)`` of the node, N/m and N s/m, at ``speed`` (rad/s)."""
         return self.film.coefficients(speed)
+
+
+def jeffcott_on_films_eigenvalues(bearing: ShortJournalBearing, speed: float, *, shaft_stiffness: float,
+                                  disc_mass: float) -> np.ndarray:
+    """Eigenvalues (1/s) of a Jeffcott rotor on two identical short bearings, massless journals: an independent model.
+
+    A disc of mass ``m`` at mid-span of a massless shaft of mid-span stiffness ``k`` (so
+    ``k / 2`` to each journal), the journals massless and held by the film's ``K, C``
+    (:meth:`ShortJournalBearing.coefficients`). With the disc displacement ``u``, its velocity
+    ``u'`` and the journal displacement ``w`` the motion is first order in ``(u, u', w)``::
+
+        m u''  = -k (u - w)
+        C w'   = (k / 2)(u - w) - K w
+
+    six eigenvalues. It is written by hand, apart from the finite-element rotor, so that the
+    onset of oil whirl of :func:`on_fluid_film_bearings` on a Jeffcott-like rotor can be checked
+    against it (``book/fluid_film.ipynb``, ``tests/test_fluid_film.py``).
+
+    Parameters
+    ----------
+    bearing : ShortJournalBearing
+        One of the two bearings; its ``load`` is half the disc's weight.
+    speed : float
+        Spin speed, rad/s (> 0).
+    shaft_stiffness : float
+        ``k``, the shaft's stiffness at the disc with the ends held, N/m (> 0).
+    disc_mass : float
+        ``m``, kg (> 0).
+
+    Returns
+    -------
+    ndarray of complex, shape (6,)
+        By descending real part: the first is the least stable mode.
+
+    Examples
+    --------
+    >>> b = ShortJournalBearing(diameter=0.04, length=0.02, radial_clearance=5e-5, viscosity=0.02, load=49.0)
+    >>> lam = jeffcott_on_films_eigenvalues(b, 3000.0, shaft_stiffness=8.3e6, disc_mass=10.0)
+    >>> bool(lam[0].real > 0)                 # far above the onset: oil whip grows
+    True
+    """
+    if not isinstance(bearing, ShortJournalBearing):
+        raise ValueError(f"bearing must be a ShortJournalBearing, got {type(bearing).__name__}")
+    k = _checks.positive("shaft_stiffness", shaft_stiffness, "N/m")
+    m = _checks.positive("disc_mass", disc_mass, "kg")
+    K, Cb = bearing.coefficients(speed)
+    Ci, I, Z = np.linalg.inv(Cb), np.eye(2), np.zeros((2, 2))
+    A = np.block([[Z, I, Z], [-k / m * I, Z, k / m * I],
+                  [Ci * k / 2, Z, -Ci @ (k / 2 * I + K)]])
+    lam = linalg.eigvals(A)
+    return lam[np.argsort(-lam.real, kind="stable")]
 
 
 def bearing_loads(rotor) -> np.ndarray:

@@ -263,6 +263,21 @@ class JeffcottRotor:
         lam = np.linalg.eigvals(A)
         return lam[np.argsort(-lam.real, kind="stable")]
 
+    def growth_rate(self, speed: float) -> float:
+        """The largest real part of :meth:`eigenvalues` at ``speed``, 1/s: > 0 when a free whirl grows.
+
+        The orbit radius of the least stable mode changes as ``exp(growth_rate * t)``; the rate
+        passes zero at :meth:`stability_threshold`.
+
+        Examples
+        --------
+        >>> r = JeffcottRotor(mass=10.0, stiffness=1e6, damping_ratio=0.01, eccentricity=0.0, rotating_damping=100.0)
+        >>> w = r.stability_threshold()
+        >>> r.growth_rate(0.8 * w) < 0 < r.growth_rate(1.2 * w), abs(r.growth_rate(w)) < 1e-9
+        (True, True)
+        """
+        return float(self.eigenvalues(speed)[0].real)
+
     def _linear_isotropic(self, what, isotropic=True):
         if self.bearing is not None:
             raise ValueError(f"{what} needs the linear rotor (bearing=None), got a rotor on a ball bearing")

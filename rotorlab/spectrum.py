@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -233,6 +234,60 @@ def spectrum(resp, part: str, direction: str = "x", window: str = "hann") -> Spe
     return amplitude_spectrum(x, dt, resp.speed / (2.0 * math.pi), window, label=f"{part} {direction}")
 
 
+class WhirlRadii(NamedTuple):
+    """An elliptic orbit split into a forward and a backward circle: their radii, m.
+
+    ``x + i y = W_f e^{i w t} + W_b e^{-i w t}``; ``forward = |W_f|``, ``backward = |W_b|``
+    (arrays when the orbit is given at several speeds).
+    """
+
+    forward: float
+    backward: float
+
+    @property
+    def whirl(self) -> str:
+        """``"forward"`` when the forward circle is the larger (or equal), else ``"backward"``."""
+        if np.ndim(self.forward):
+            raise ValueError("whirl needs one orbit (scalar radii), got arrays: compare forward and backward instead")
+        return "forward" if self.forward >= self.backward else "backward"
+
+
+def whirl_radii(X, Y) -> WhirlRadii:
+    """The forward and backward circles of the orbit ``x = Re(X e^{i w t})``, ``y = Re(Y e^{i w t})``.
+
+    Writing the cosines as exponentials, ``x + i y = (X + i Y)/2 e^{i w t} + (X* + i Y*)/2 e^{-i w t}``:
+    the radii are ``|X + i Y| / 2`` (forward, in the sense of rotation, x towards y) and
+    ``|conj(X) + i conj(Y)| / 2`` (backward). The same split is what :func:`directional_spectrum`
+    finds at a line of the full spectrum. ``X, Y`` may be the complex amplitudes of an unbalance
+    response or two entries of a mode shape.
+
+    Parameters
+    ----------
+    X, Y : complex or array_like of complex
+        Complex amplitudes of ``x`` and ``y``, m (finite; equal shapes).
+
+    Returns
+    -------
+    WhirlRadii
+        ``(forward, backward)``, m; ``.whirl`` names the larger.
+
+    Examples
+    --------
+    >>> r = whirl_radii(2e-5, -1e-5j)      # x = 2e-5 cos wt, y = 1e-5 sin wt: forward
+    >>> round(float(r.forward) * 1e6, 6), round(float(r.backward) * 1e6, 6), r.whirl
+    (15.0, 5.0, 'forward')
+    >>> whirl_radii(1.0, 1.0j).whirl       # y = -sin: the same ellipse the other way round
+    'backward'
+    """
+    Xa, Ya = np.asarray(X), np.asarray(Y)
+    if Xa.shape != Ya.shape:
+        raise ValueError(f"X and Y must have the same shape, got {Xa.shape} and {Ya.shape}")
+    for name, v in (("X", Xa), ("Y", Ya)):
+        if not np.issubdtype(v.dtype, np.number) or np.issubdtype(v.dtype, np.bool_) or not np.all(np.isfinite(v)):
+            raise ValueError(f"{name} must be finite (complex) amplitudes in m, got {v!r}")
+    return WhirlRadii(abs(X + 1j * Y) / 2, abs(np.conj(X) + 1j * np.conj(Y)) / 2)
+
+
 @dataclass(frozen=True)
 class DirectionalSpectrum:
     """The full (directional) spectrum of an orbit: forward and backward whirl apart.
@@ -274,6 +329,50 @@ class DirectionalSpectrum:
         fwd = float(self.forward.amplitude[window].max())
         bwd = float(self.backward.amplitude[window].max())
         return "forward" if fwd >= bwd else "backward"
+
+    def radii(self, order: float) -> WhirlRadii:
+        """The forward and backward radii (m) at the bin nearest to ``order``.
+
+        Examples
+        --------
+        >>> dt = 2 * np.pi / 64
+        >>> t = np.arange(64 * 64) * dt
+        >>> d = directional_spectrum(2e-5 * np.cos(t), 1e-5 * np.sin(t), dt, 1 / (2 * np.pi))
+        >>> r = d.radii(1.0)
+        >>> round(r.forward * 1e6, 9), round(r.backward * 1e6, 9), r.whirl
+        (15.0, 5.0, 'forward')
+        """
+        order = _checks.positive("order", order)
+        k = int(np.argmin(abs(self.forward.order - order)))
+        return WhirlRadii(float(self.forward.amplitude[k]), float(self.backward.amplitude[k]))
+
+    def band_radii(self, order: float, *, relative_width: float) -> WhirlRadii:
+        """The rms forward and backward radii (m) of the lines within ``order (1 ± relative_width)``.
+
+        A line that wanders a little with the amplitude (a nonlinear mode) or falls between bins
+        still counts whole: ``sqrt(sum a_k^2)`` over the band, forward and backward apart.
+
+        Parameters
+        ----------
+        order : float
+            Centre of the band, orders of ``f_r`` (> 0).
+        relative_width : float
+            Half-width of the band as a fraction of ``order`` (0 < width < 1).
+
+        Examples
+        --------
+        >>> dt = 2 * np.pi / 64
+        >>> t = np.arange(64 * 64) * dt
+        >>> x, y = np.cos(t) + 0.3 * np.cos(0.4 * t), np.sin(t) - 0.3 * np.sin(0.4 * t)
+        >>> b = directional_spectrum(x, y, dt, 1 / (2 * np.pi)).band_radii(0.4, relative_width=0.05)
+        >>> b.whirl, bool(b.backward > 100 * b.forward)
+        ('backward', True)
+        """
+        order = _checks.positive("order", order)
+        width = _checks.in_range("relative_width", relative_width, 0.0, 1.0, low_open=True, high_open=True)
+        sel = abs(self.forward.order / order - 1) < width
+        return WhirlRadii(float(np.sqrt(np.sum(self.forward.amplitude[sel] ** 2))),
+                          float(np.sqrt(np.sum(self.backward.amplitude[sel] ** 2))))
 
     def plot(self, ax=None, max_order: float = 5.0, **kw):
         """Forward whirl to the right, backward to the left (``rotorlab.figures.plotting_nonlinear``)."""
@@ -351,6 +450,43 @@ def response_directional_spectrum(resp, part: str, *, window: str = "hann") -> D
     y = _whole_revolutions(resp, resp.displacement(part, "y"))
     return directional_spectrum(x, y, resp.dt * resp.decimate, resp.speed / (2.0 * math.pi), window=window,
                                 label=part)
+
+
+def synchronous_amplitude(resp, part: str, direction: str = "x") -> complex:
+    """The complex amplitude ``X`` of the 1x motion ``Re(X e^{i Omega t})`` of a response, fitted by least squares, m.
+
+    Over all recorded samples, ``x(t) ~ a cos(Omega t) - b sin(Omega t)`` with ``X = a + i b``:
+    ``|X|`` is the synchronous amplitude and ``-arg X`` the phase lag behind the unbalance force
+    (90 degrees at the critical speed of a damped linear rotor). On a steady linear orbit the fit
+    is exact; a static offset or other frequencies leave their own part of the residual.
+
+    Parameters
+    ----------
+    resp : TimeResponse
+        A run; its ``speed`` sets ``Omega``.
+    part : str
+        A recorded part (``"disc"``, ``"disc1"``, ...).
+    direction : {"x", "y"}
+
+    Returns
+    -------
+    complex
+
+    Examples
+    --------
+    >>> import rotorlab as rl
+    >>> rotor = rl.paper_jeffcott(bearing=None, gravity=0.0)
+    >>> speed = rotor.critical_speeds()[0]
+    >>> resp = rl.simulate(rotor, speed, revolutions=200, discard=190)
+    >>> X = synchronous_amplitude(resp, "disc")
+    >>> bool(abs(np.degrees(-np.angle(X)) - 90.0) < 1.0)    # about 90 degrees behind at the critical speed
+    True
+    """
+    direction = _checks.choice("direction", direction, ("x", "y"))
+    t = resp.t
+    A = np.column_stack([np.cos(resp.speed * t), -np.sin(resp.speed * t)])
+    c, *_ = np.linalg.lstsq(A, resp.displacement(part, direction), rcond=None)
+    return complex(c[0] + 1j * c[1])
 
 
 def combination_orders(ratios, max_combination: int = 2, max_order: float = 10.0) -> np.ndarray:

@@ -179,3 +179,60 @@ def test_bad_input():
         follow(None, [1.0], [0.0, 0.0])
     with pytest.raises(ValueError, match="n_exponents"):
         lyapunov_exponents(eom, [0.0], [0.0], n_exponents=3)
+
+
+def test_locate_crossing_is_the_continued_bisection_and_agrees_with_the_exact_flow():
+    from rotorlab.floquet import locate_crossing
+    from rotorlab.oracles import Duffing, periodic_orbit
+    make = lambda force: duffing_equations(DAMPING, STIFFNESS, CUBIC, force, FREQUENCY)
+    # the same bisection written out by hand: the same trials, so the same root to the last bit
+    state = {"z": np.array([0.42, 0.33])}
+
+    def margin(force):
+        orbit = shoot(make(force), state["z"], steps_per_rev=256)
+        state["z"] = orbit.z
+        return float(np.min(orbit.multipliers.real)) + 1.0
+
+    by_hand = brentq(margin, 0.255, 0.27, xtol=1e-10)
+    found = locate_crossing(make, 0.255, 0.27, [0.42, 0.33], steps_per_rev=256)
+    assert found.value == by_hand and np.array_equal(found.z, state["z"])
+    assert abs(np.min(found.multipliers.real) + 1) < 1e-6
+    # the exact flow (solve_ivp's period map) puts the doubling within O(dt^2) of Newmark's
+    exact = locate_crossing(lambda g: Duffing(DAMPING, STIFFNESS, CUBIC, g, FREQUENCY), 0.255, 0.27, [0.42, 0.33],
+                            orbit=periodic_orbit)
+    assert abs(exact.value - _ode_period_doubling()) < 1e-8 and abs(found.value - exact.value) < 3e-5
+    # a Neimark-Sacker-like crossing: |mu| = 1 of the linear oscillator as its damping changes sign
+    from rotorlab.newmark import oscillator_equations
+    osc = lambda c: oscillator_equations(1.0, c, 4.0, force=1.0, frequency=1.0)
+    circle = locate_crossing(osc, -0.05, 0.1, np.zeros(2), kind="unit circle", steps_per_rev=64, xtol=1e-12)
+    assert abs(circle.value) < 1e-10 and name_crossing(circle.multipliers[0]) == "Neimark-Sacker"
+
+
+@pytest.mark.parametrize("kw, word", [(dict(low=0.27, high=0.255), "low"), (dict(kind="fold"), "kind"),
+                                      (dict(low=0.2, high=0.21), "bracket"), (dict(xtol=0.0), "xtol"),
+                                      (dict(orbit=3), "orbit")])
+def test_locate_crossing_bad_input(kw, word):
+    from rotorlab.floquet import locate_crossing
+    args = dict(low=0.255, high=0.27, steps_per_rev=64) | kw
+    with pytest.raises(ValueError, match=word):
+        locate_crossing(lambda g: duffing_equations(DAMPING, STIFFNESS, CUBIC, g, FREQUENCY),
+                        args.pop("low"), args.pop("high"), [0.42, 0.33], **args)
+
+
+def test_monodromy_by_differences_is_the_central_difference_of_the_map(tmp_path, monkeypatch):
+    from rotorlab.floquet import monodromy_by_differences
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    eom = duffing_equations(DAMPING, STIFFNESS, CUBIC, 0.3, FREQUENCY)
+    z, W = np.array([0.4, 0.3]), np.array([1.0, 1.0 / FREQUENCY])
+    errors = []
+    for h in (1e-3, 1e-4):
+        fd, Phi = scaled_fd_jacobian(eom, z, h, steps_per_rev=128)
+        ours = monodromy_by_differences(eom, z, h, scale=W, steps_per_rev=128, cache=True)
+        assert np.array_equal(ours, fd)               # the columns written out by hand, to the last bit
+        assert np.array_equal(monodromy_by_differences(eom, z, h, scale=W, steps_per_rev=128, cache=True), ours)
+        errors.append(np.max(np.abs(ours - Phi)) / np.max(np.abs(Phi)))
+    assert errors[-1] < 1e-7 and errors[0] / errors[1] > 50      # O(h^2) towards the tangent's Phi
+    for kw, word in ((dict(step=0.0), "step"), (dict(step=1e-4, scale=[1.0, -1.0]), "scale"),
+                     (dict(step=1e-4, scale=[1.0]), "scale")):
+        with pytest.raises(ValueError, match=word):
+            monodromy_by_differences(eom, z, **kw)

@@ -154,3 +154,47 @@ def test_jeffcott_stability_threshold_against_an_independent_eigenproblem():
     k = int(np.argmax(modes.eigenvalues.real))
     assert modes.whirl[k] == "FW"
     assert modes.frequencies_hz[k] * 2 * np.pi / onset_fe == pytest.approx(0.5, abs=0.05)
+
+
+@pytest.mark.parametrize("speed", [150.0, 800.0, 4000.0])
+def test_film_force_reference_balances_the_load_and_differentiates_to_the_coefficients(speed):
+    # ShortJournalBearing.film_force, the package's readable reference, against the closed forms
+    b = BEARING
+    x0, y0 = b.journal_position(speed)
+    assert np.allclose(b.film_force(speed, x0, y0), [0.0, b.load], atol=1e-5 * b.load)
+    assert np.allclose(b.film_force(speed, x0, y0, 1e-4, -2e-4), film_force(b, speed, x0, y0, 1e-4, -2e-4),
+                       rtol=1e-12, atol=1e-9 * b.load)
+    K, C = b.coefficients(speed)
+    d = 1e-5 * b.radial_clearance
+    K_num = np.column_stack([-(b.film_force(speed, x0 + e[0], y0 + e[1]) - b.film_force(speed, x0 - e[0], y0 - e[1]))
+                             / (2 * d) for e in d * np.eye(2)])
+    C_num = np.column_stack([-(b.film_force(speed, x0, y0, *v) - b.film_force(speed, x0, y0, *(-v))) / (2 * d * speed)
+                             for v in d * speed * np.eye(2)])
+    assert np.allclose(K, K_num, rtol=2e-5, atol=2e-5 * np.abs(K).max())
+    assert np.allclose(C, C_num, rtol=2e-5, atol=2e-5 * np.abs(C).max())
+
+
+def test_film_force_bad_input():
+    for kw, word in ((dict(x=1e-4, y=0.0), "clearance"), (dict(x=float("nan"), y=0.0), "x"),
+                     (dict(x=0.0, y=0.0, n_points=10), "n_points")):
+        with pytest.raises(ValueError, match=word):
+            BEARING.film_force(800.0, **kw)
+
+
+def test_jeffcott_on_films_eigenvalues_give_the_finite_element_onset():
+    from rotorlab.fluid_film import jeffcott_on_films_eigenvalues
+    m, span, radius = 10.0, 0.5, 0.02
+    base, r = jeffcott_on_films(m, span, radius)
+    k_shaft = 48 * 209e9 * np.pi * radius**4 / 4 / span**3
+    film = r.fluid_film_bearings[0].film
+    lam = jeffcott_on_films_eigenvalues(film, 1000.0, shaft_stiffness=k_shaft, disc_mass=m)
+    assert lam.shape == (6,) and np.all(np.diff(lam.real) <= 0)
+    assert lam[0].real == growth_rate_independent(m, k_shaft, film, 1000.0)
+    growth = lambda w: float(jeffcott_on_films_eigenvalues(film, w, shaft_stiffness=k_shaft, disc_mass=m)[0].real)
+    onset = optimize.brentq(growth, 200.0, 3000.0, xtol=1e-6)
+    onset_fe = optimize.brentq(lambda w: growth_rate_fe(r, w), 200.0, 3000.0, xtol=1e-6)
+    assert onset == pytest.approx(onset_fe, rel=2e-3)
+    with pytest.raises(ValueError, match="shaft_stiffness"):
+        jeffcott_on_films_eigenvalues(film, 1000.0, shaft_stiffness=-1.0, disc_mass=m)
+    with pytest.raises(ValueError, match="bearing"):
+        jeffcott_on_films_eigenvalues(r, 1000.0, shaft_stiffness=k_shaft, disc_mass=m)

@@ -79,3 +79,21 @@ def test_bad_input():
         JeffcottRotor(mass=1.0, stiffness=1.0, stiffness_y=2.0, rotating_damping=1.0).unbalance_response(1.0)
     with pytest.raises(ValueError, match="linear rotor"):
         rl.paper_jeffcott(rotating_damping=1.0).eigenvalues(100.0)
+
+
+@pytest.mark.parametrize("factor", [0.5, 1.0, 1.5])
+def test_growth_rate_is_the_real_part_of_the_forward_root(factor):
+    # the forward root of m s^2 + (c_n + c_r) s + k - i c_r Omega = 0, by the quadratic formula
+    r = JeffcottRotor(mass=10.0, stiffness=1e6, damping_ratio=0.01, eccentricity=0.0, rotating_damping=100.0)
+    w = factor * r.stability_threshold()
+    m, k, c_r = r.mass, r.stiffness, r.rotating_damping
+    c = r.shaft_damping()[0] + c_r
+    roots = (-c + np.array([1, -1]) * np.sqrt(complex(c * c - 4 * m * (k - 1j * c_r * w)))) / (2 * m)
+    forward = roots[np.argmax(roots.imag)]
+    assert r.growth_rate(w) == pytest.approx(forward.real, abs=1e-9 * abs(forward))
+    if factor == 1.0:                            # zero at the closed-form threshold
+        assert abs(r.growth_rate(w)) < 1e-9
+    else:
+        assert np.sign(r.growth_rate(w)) == np.sign(factor - 1.0)
+    with pytest.raises(ValueError, match="speed"):
+        r.growth_rate(-1.0)

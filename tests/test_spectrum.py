@@ -171,3 +171,51 @@ def test_directional_bad_input():
         directional_spectrum(np.ones(16), np.ones(16), 0.0, 1.0)
     with pytest.raises(ValueError, match="y"):
         directional_spectrum(np.ones(16), np.full(16, np.nan), 0.1, 1.0)
+
+
+def test_whirl_radii_are_the_lines_of_the_directional_spectrum():
+    """The closed-form split of X, Y against the FFT of x + i y of the same ellipse (rect window, on a bin)."""
+    from rotorlab.spectrum import directional_spectrum, whirl_radii
+    t, dt = _revolutions()
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        X, Y = complex(*rng.normal(size=2)) * 1e-6, complex(*rng.normal(size=2)) * 1e-6
+        x, y = (X * np.exp(1j * t)).real, (Y * np.exp(1j * t)).real
+        d = directional_spectrum(x, y, dt, 1 / (2 * np.pi), window="rect")
+        split, line = whirl_radii(X, Y), d.radii(1.0)
+        assert split.forward == pytest.approx(line.forward, rel=1e-10)
+        assert split.backward == pytest.approx(line.backward, rel=1e-10)
+        assert split.whirl == line.whirl == d.whirl(1.0)
+        # the band holds the whole line: with the rectangular window on a bin, the line itself
+        band = d.band_radii(1.0, relative_width=0.05)
+        assert band.forward == pytest.approx(line.forward, rel=1e-10)
+        # the signed area swept, mean(x y' - y x'), has the sign of the whirl (an independent reading)
+        assert (np.mean(x * np.gradient(y, dt) - y * np.gradient(x, dt)) > 0) == (split.whirl == "forward")
+    arrays = whirl_radii(np.array([1.0, 1.0]), np.array([-1j, 1j]))
+    assert np.allclose(arrays.forward, [1.0, 0.0]) and np.allclose(arrays.backward, [0.0, 1.0])
+    with pytest.raises(ValueError, match="scalar"):
+        arrays.whirl
+    with pytest.raises(ValueError, match="same shape"):
+        whirl_radii(np.ones(2), np.ones(3))
+    with pytest.raises(ValueError, match="X"):
+        whirl_radii(np.nan, 1.0)
+    with pytest.raises(ValueError, match="relative_width"):
+        d.band_radii(1.0, relative_width=1.5)
+    with pytest.raises(ValueError, match="order"):
+        d.radii(-1.0)
+
+
+def test_synchronous_amplitude_is_the_closed_form_unbalance_response():
+    from rotorlab.spectrum import synchronous_amplitude
+    rotor = rl.paper_jeffcott(bearing=None, gravity=0.0)
+    wn = rotor.critical_speeds()[0]
+    errors = {}
+    for n in (128, 256):
+        resp = simulate(rotor, 1.3 * wn, revolutions=200, discard=190, steps_per_rev=n)
+        X = synchronous_amplitude(resp, "disc")
+        Y = synchronous_amplitude(resp, "disc", "y")
+        X0, Y0 = rotor.unbalance_response(1.3 * wn)
+        errors[n] = max(abs(X / X0 - 1), abs(Y / Y0 - 1))
+    assert errors[256] < 2e-3 and 3.0 < errors[128] / errors[256] < 5.0     # Newmark's O(dt^2), towards it
+    with pytest.raises(ValueError, match="direction"):
+        synchronous_amplitude(resp, "disc", "z")
