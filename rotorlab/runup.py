@@ -27,13 +27,20 @@ Examples
 """
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from . import _checks
+from .cache import cached
 from .operating_point import OperatingPoint
+
+#: This module's source, in the cache key of :func:`runup` (the cache's own fingerprint covers only
+#: the computing modules, :func:`rotorlab.cache.computing_modules`, and this one is not among them).
+_SOURCE = hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
 
 
 @dataclass(frozen=True)
@@ -133,8 +140,33 @@ def _unbalance_force(lin, speed, accel, angle):
     return speed**2 * (lin.u_cos * c + lin.u_sin * s) + accel * (lin.u_cos * s - lin.u_sin * c)
 
 
+def _integrate(lin, w0, alpha, dt, n_steps, keep):
+    """Newmark (average acceleration) from rest; the displacements at the steps ``keep``."""
+    beta, gamma = 0.25, 0.5
+    M, n = lin.M, lin.M.shape[0]
+    q, v = np.zeros(n), np.zeros(n)
+    a = np.linalg.solve(M, _unbalance_force(lin, w0, alpha, 0.0))
+    Q = np.empty((len(keep), n))
+    Q[0] = q
+    j = 1
+    for k in range(1, n_steps + 1):
+        t = k * dt
+        speed = w0 + alpha * t
+        C, K = lin.C0 + speed * lin.C1, lin.K0 + speed * lin.K1
+        f = _unbalance_force(lin, speed, alpha, w0 * t + 0.5 * alpha * t * t)
+        # predict, then solve the equation of motion at t_{k} for the new acceleration
+        q_p = q + dt * v + dt * dt * (0.5 - beta) * a
+        v_p = v + dt * (1.0 - gamma) * a
+        a = np.linalg.solve(M + gamma * dt * C + beta * dt * dt * K, f - C @ v_p - K @ q_p)
+        q, v = q_p + beta * dt * dt * a, v_p + gamma * dt * a
+        if j < len(keep) and keep[j] == k:
+            Q[j] = q
+            j += 1
+    return Q
+
+
 def runup(model, start_speed: float, end_speed: float, acceleration: float, *, steps_per_rev: int = 64,
-          record_every: int = 4) -> RunUp:
+          record_every: int = 4, cache: bool = False) -> RunUp:
     """Run a linear model up from ``start_speed`` to ``end_speed`` at ``acceleration``, from rest.
 
     Parameters
@@ -150,6 +182,10 @@ def runup(model, start_speed: float, end_speed: float, acceleration: float, *, s
         Time steps per revolution at ``end_speed`` (>= 16); the step is fixed.
     record_every : int
         Keep every ``record_every``-th step (>= 1).
+    cache : bool
+        Keep the run in rotorlab's on-disk cache (:mod:`rotorlab.cache`, namespace ``"runup"``),
+        keyed by the model, the settings and this module's source (it is outside the computing
+        modules the cache's fingerprint covers). Default off.
 
     Returns
     -------
@@ -178,27 +214,15 @@ def runup(model, start_speed: float, end_speed: float, acceleration: float, *, s
         raise ValueError(f"acceleration must be large enough for at most 5e6 steps; {alpha:g} rad/s^2 needs "
                          f"{n_steps:.2g} (raise it, or lower steps_per_rev)")
     dt = duration / n_steps
-    beta, gamma = 0.25, 0.5
-    M, n = lin.M, lin.M.shape[0]
-    q, v = np.zeros(n), np.zeros(n)
-    a = np.linalg.solve(M, _unbalance_force(lin, w0, alpha, 0.0))
     keep = np.arange(0, n_steps + 1, every)
-    Q = np.empty((len(keep), n))
-    Q[0] = q
-    j = 1
-    for k in range(1, n_steps + 1):
-        t = k * dt
-        speed = w0 + alpha * t
-        C, K = lin.C0 + speed * lin.C1, lin.K0 + speed * lin.K1
-        f = _unbalance_force(lin, speed, alpha, w0 * t + 0.5 * alpha * t * t)
-        # predict, then solve the equation of motion at t_{k} for the new acceleration
-        q_p = q + dt * v + dt * dt * (0.5 - beta) * a
-        v_p = v + dt * (1.0 - gamma) * a
-        a = np.linalg.solve(M + gamma * dt * C + beta * dt * dt * K, f - C @ v_p - K @ q_p)
-        q, v = q_p + beta * dt * dt * a, v_p + gamma * dt * a
-        if j < len(keep) and keep[j] == k:
-            Q[j] = q
-            j += 1
+
+    def compute():
+        return {"q": _integrate(lin, w0, alpha, dt, n_steps, keep)}
+
+    inputs = {"function": runup, "source": _SOURCE, "model": model, "start_speed": w0, "end_speed": w1,
+              "acceleration": alpha, "steps_per_rev": n_rev, "record_every": every}
+    Q = cached("runup", inputs, compute, expect={"q": (len(keep), lin.M.shape[0])},
+               enabled=_checks.flag("cache", cache))["q"]
     time = keep * dt
     return RunUp(time=time, speed=w0 + alpha * time, angle=w0 * time + 0.5 * alpha * time**2, q=Q,
                  acceleration=alpha, model=model)

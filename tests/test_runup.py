@@ -106,3 +106,19 @@ def test_bad_input():
         runup(r, 10.0, 50.0, 0.0)
     with pytest.raises(ValueError, match="linear"):
         runup(rl.paper_jeffcott(), 10.0, 50.0, 10.0)
+
+
+def test_a_cached_runup_is_the_run_it_stored(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    rotor = JeffcottRotor(mass=1.0, stiffness=1e4, damping_ratio=0.05, eccentricity=1e-3)
+    plain = runup(rotor, 50.0, 150.0, 100.0)
+    first = runup(rotor, 50.0, 150.0, 100.0, cache=True)
+    again = runup(rotor, 50.0, 150.0, 100.0, cache=True)
+    assert list(tmp_path.rglob("*")), "nothing was stored"
+    for run in (first, again):
+        assert np.array_equal(run.q, plain.q) and np.array_equal(run.time, plain.time)
+        assert np.array_equal(run.speed, plain.speed) and run.model is rotor
+    other = runup(rotor, 50.0, 150.0, 200.0, cache=True)          # another acceleration: another entry
+    assert other.q.shape != plain.q.shape or not np.array_equal(other.q, plain.q)
+    with pytest.raises(ValueError, match="cache"):
+        runup(rotor, 50.0, 150.0, 100.0, cache="yes")
