@@ -57,8 +57,8 @@ def continued_fraction(value) -> list:
 
     Parameters
     ----------
-    value : int or fractions.Fraction
-        The rational, > 0 (a float is refused: its binary expansion would give a long tail of
+    value : scalar
+        The rational, > 0: an ``int`` or a ``fractions.Fraction`` (a float is refused: its binary expansion would give a long tail of
         terms; convert with ``Fraction(x).limit_denominator(n)``).
 
     Returns
@@ -92,8 +92,8 @@ def convergents(terms) -> list:
 
     Returns
     -------
-    list of fractions.Fraction
-        One per term; the last is the value of the whole continued fraction.
+    list
+        ``fractions.Fraction`` values, one per term; the last is the value of the whole continued fraction.
 
     Examples
     --------
@@ -123,7 +123,8 @@ def semiconvergents(terms) -> list:
 
     Returns
     -------
-    list of fractions.Fraction
+    list
+        ``fractions.Fraction`` values.
 
     Examples
     --------
@@ -148,8 +149,9 @@ def phase_miss(ratio, revolutions: int) -> float:
 
     Parameters
     ----------
-    ratio : float or fractions.Fraction
-        Cycles per revolution (for the VC phase, ``f_vc / f_r``), finite and > 0.
+    ratio : scalar
+        Cycles per revolution (for the VC phase, ``f_vc / f_r``), finite and > 0: a float, or a
+        ``fractions.Fraction`` for exact arithmetic.
     revolutions : int
         ``p`` >= 1.
 

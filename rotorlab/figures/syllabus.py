@@ -43,7 +43,7 @@ def chapter_text(book, name: str) -> str:
 
     Parameters
     ----------
-    book : str or pathlib.Path
+    book : str or Path
         The folder of the chapters (``book/`` of the repository).
     name : str
         The chapter's file name without its suffix; ``name.ipynb`` is read first, then ``name.md``.
