@@ -575,7 +575,7 @@ def locate_crossing(make_equations, low: float, high: float, z0, *, kind: str = 
     * ``kind="unit circle"``: ``max |mu| - 1``, zero when any multiplier leaves the circle
       (a Neimark-Sacker pair or a fold; :func:`name_crossing` tells which).
 
-    Its root is found by :func:`scipy.optimize.brentq` to ``xtol``.
+    Its root is found by ``scipy.optimize.brentq`` to ``xtol``.
 
     Parameters
     ----------

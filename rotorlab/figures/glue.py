@@ -9,8 +9,9 @@ MyST-NB reads a glued value from the cell's outputs: a display whose MIME types 
 :func:`glue` writes exactly that output, as ``myst_nb.glue`` does (``tests/test_glue.py`` checks
 the two give the same display, call for call). It exists for its cost: ``myst_nb.glue`` imports
 ``nbformat`` on its first call, and with it ``jsonschema``'s format checkers, which build a grammar
-parser (``rfc3987_syntax``) at import; that first call took 1-4 s per notebook on the book's
-build machine, once in every chapter, while this one imports nothing but IPython's display.
+parser (``rfc3987_syntax``) at import; that first call took about 4 s on the loaded 2-core build
+machine (3.5 s of it in ``rfc3987_syntax``), once in every chapter, while this one imports nothing
+but IPython's display.
 
 Examples
 --------
