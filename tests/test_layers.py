@@ -33,7 +33,8 @@ LAYERS = {
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
                 "floquet", "ode_reference", "runup", "modal_checks"],
     "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper",
-                    "identification", "exercises", "design_margins", "balancing", "newmark_accuracy"],
+                    "identification", "exercises", "design_margins", "balancing", "newmark_accuracy",
+                    "rational"],
     "figures": ["figures.*", "rotorlab"],
 }
 #: Upward imports that are allowed, each inside a ``plot`` method only: the result objects'
