@@ -47,6 +47,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import tempfile
 import time
 import warnings
@@ -121,8 +122,27 @@ COMPUTING_ROOTS = ("elements", "bearing", "assembly", "presets", "maneuvers", "l
                    "classify_rotor", "sweeps")
 
 
+#: A relative import of one level, ``from .x import ...`` or ``from . import a, b`` (names in
+#: parentheses may run over several lines), at the start of a line.
+_RELATIVE_IMPORT = re.compile(r"^[ \t]*from[ \t]+\.(?!\.)(\w*)[\w.]*[ \t]+import[ \t]+(\([^)]*\)|[^\n#]*)", re.M)
+
+
 def _imports(path: Path) -> set:
-    """The top-level rotorlab modules that ``path`` imports (``from .x import``, ``from . import x``)."""
+    """The top-level rotorlab modules that ``path`` imports (``from .x import``, ``from . import x``),
+    read by a scan of its lines: what :func:`_imports_by_ast` finds (the tests check both agree on
+    every module), in a hundredth of its time, which every kernel pays once for the cache key."""
+    found = set()
+    for module, names in _RELATIVE_IMPORT.findall(path.read_text()):
+        if module:
+            found.add(module)
+        else:
+            found.update(n.split(" as ")[0].strip() for n in names.strip("()").replace("\n", " ").split(",")
+                         if n.strip())
+    return found
+
+
+def _imports_by_ast(path: Path) -> set:
+    """:func:`_imports` read from the syntax tree: the readable reference."""
     found = set()
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom) and node.level == 1:

@@ -319,3 +319,16 @@ def test_derivations_are_stored_as_text_and_read_without_eval(tmp_path, monkeypa
                 "Matrix([[lambda: 1]])", "Symbol('x', **{'real': True})"):
         with pytest.raises((ValueError, SyntaxError)):
             md._from_srepr(bad)
+
+
+def test_the_import_scan_finds_what_the_syntax_tree_finds(tmp_path):
+    """The cache key's closure reads imports by a line scan; the AST reading is the reference."""
+    from pathlib import Path
+    from rotorlab.cache import _imports, _imports_by_ast
+    package = Path(rl.__file__).parent
+    for path in sorted(package.glob("*.py")) + sorted((package / "figures").glob("*.py")):
+        assert _imports(path) == _imports_by_ast(path), path.name
+    odd = tmp_path / "odd.py"
+    odd.write_text("from . import (alpha,\n    beta as b,  # a comment\n)\nfrom .gamma.sub import x\n"
+                   "def f():\n    from . import delta\n    from ..up import nothing\n")
+    assert _imports(odd) == _imports_by_ast(odd) == {"alpha", "beta", "gamma", "delta"}
