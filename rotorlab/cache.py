@@ -136,8 +136,8 @@ def _imports(path: Path) -> set:
         if module:
             found.add(module)
         else:
-            found.update(n.split(" as ")[0].strip() for n in names.strip("()").replace("\n", " ").split(",")
-                         if n.strip())
+            names = re.sub(r"#[^\n]*", "", names).strip("()")
+            found.update(n.split(" as ")[0].strip() for n in names.split(",") if n.strip())
     return found
 
 
