@@ -1,4 +1,4 @@
-"""The study chapters' explorer, driven as a reader drives it: set a slider, read the figure.
+"""The study chapters' explorer, driven as a reader drives it: set a slider, read the figure's data.
 
 Oracles:
 
@@ -24,9 +24,8 @@ import pytest
 
 import rotorlab as rl
 from rotorlab.figures.explorers_study import StudyExplorer
-from rotorlab.figures.widgets import LIVE_KERNEL_NOTE
+from rotorlab.figures.explorers_web import LIVE_ONLY_NOTE
 
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 UM = 1e6
 R_INNER, R_OUTER = 0.0201, 0.0439          # Table 3
 REVOLUTIONS, DISCARD = 120, 60              # shorter than the default: the tests only compare
@@ -38,8 +37,14 @@ def explorer():
     return StudyExplorer(speed=800.0, H=0.0, clearance=5e-6, revolutions=REVOLUTIONS, discard=DISCARD, run_on=0)
 
 
+def _series(ex, name):
+    """Series ``name`` of the drawn state, as (x, y) in micrometres."""
+    data = ex.state["series"][name]
+    return np.asarray(data["x"]), np.asarray(data["y"])
+
+
 def _centre(ex):
-    x, y = ex.orbit_line.get_data()
+    x, y = _series(ex, "orbit")
     return np.mean(x) / UM, np.mean(y) / UM
 
 
@@ -53,25 +58,26 @@ def test_figure_shows_the_public_solver_and_classifier(explorer):
     ex.update(speed=1100.0, H=0.2, clearance=8e-6, contact_stiffness=3e9, n_balls=11)
     rotor = rl.paper_rotor("table3", clearance=8e-6, contact_stiffness=3e9, n_balls=11)
     resp = rl.simulate(rotor, 1100.0, H=0.2, revolutions=REVOLUTIONS, discard=DISCARD, record=["disc1"])
-    n = 10 * resp.steps_per_rev                                 # the orbit panel: last 10 revolutions
-    x, y = ex.orbit_line.get_data()
-    np.testing.assert_array_equal(x, resp.displacement("disc1", "x")[-n:] * UM)
-    np.testing.assert_array_equal(y, resp.displacement("disc1", "y")[-n:] * UM)
-    sx, sy = ex.section_points.get_data()
+    n = 10 * resp.steps_per_rev                                 # the orbit panel: last 10 revolutions,
+    step = resp.steps_per_rev // 64                             # 64 points per revolution
+    x, y = _series(ex, "orbit")
+    np.testing.assert_array_equal(x, resp.displacement("disc1", "x")[-n:][::step] * UM)
+    np.testing.assert_array_equal(y, resp.displacement("disc1", "y")[-n:][::step] * UM)
+    sx, sy = _series(ex, "section")
     np.testing.assert_array_equal(np.c_[sx, sy], resp.poincare("disc1") * UM)
+    np.testing.assert_allclose(ex.sources["section"].data["x"], sx, rtol=1e-6)     # what the browser draws
     label = rl.classify_response(resp, "disc1", lyapunov=True).label
-    assert ex.motion.label == label and label in ex.figure._suptitle.get_text()
-    assert ex.png().startswith(PNG_SIGNATURE)
+    assert ex.motion.label == label and label in ex.heading.text
 
 
 def test_unbalance_line_dominates_the_spectrum_below_the_period_doubling(explorer):
     ex = explorer
     ex.update(speed=700.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_balls=9)
     assert ex.response.speed == 700.0
-    order, amplitude = ex.spectrum_line.get_data()
+    order, amplitude = _series(ex, "spectrum")
     assert order[np.argmax(amplitude)] == pytest.approx(1.0, abs=0.5 / (REVOLUTIONS - DISCARD))
     ex.update(speed=900.0)
-    order2, _ = ex.spectrum_line.get_data()
+    order2, _ = _series(ex, "spectrum")
     assert ex.response.speed == 900.0 and order2.shape == order.shape   # same record length in orders
 
 
@@ -111,18 +117,20 @@ def test_vc_lines_follow_the_ball_number(explorer, n_balls):
     ex.update(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9, n_balls=n_balls)
     ratio = n_balls * R_INNER / (R_INNER + R_OUTER)
     assert ex.vc_ratio == pytest.approx(ratio, rel=1e-12)
-    drawn = sorted(line.get_xdata()[0] for line in ex.vc_lines)
+    x, _ = _series(ex, "vc")                                     # vertical lines, NaN between them
+    drawn = np.unique(x[np.isfinite(x)])
     m = np.arange(-40, 41)
     expected = sorted(o for o in np.abs(np.r_[m + ratio, m - ratio]) if 0 < o <= 5.0)
     np.testing.assert_allclose(drawn, np.unique(np.round(expected, 12)), atol=1e-9)
     assert ex.response.steps_per_rev >= rl.min_steps_per_rev(ex.rotor)
 
 
-def test_static_page_gets_the_figure_and_the_live_kernel_note(explorer):
+def test_a_static_page_gets_the_live_kernel_note(explorer):
     bundle = explorer._repr_mimebundle_()
-    assert LIVE_KERNEL_NOTE in bundle["text/html"]
-    assert bundle["image/png"]
+    assert LIVE_ONLY_NOTE in bundle["text/html"]
     assert "application/vnd.jupyter.widget-view+json" in bundle
+    # the checkbox is shown beside the sliders
+    assert explorer.controls["continuation"] in explorer.widget().children[0].children
 
 
 def test_bad_values_are_value_errors_naming_the_parameter(explorer):
@@ -144,7 +152,7 @@ def test_continuation_starts_from_the_last_final_state(explorer):
     rotor = rl.paper_rotor("table3", clearance=5e-6)
     resp = rl.simulate(rotor, 1025.0, revolutions=REVOLUTIONS, discard=DISCARD, initial_state=previous,
                        record=["disc1"])
-    sx, sy = ex.section_points.get_data()
+    sx, sy = _series(ex, "section")
     np.testing.assert_array_equal(np.c_[sx, sy], resp.poincare("disc1") * UM)
     ex.update(continuation=False)                 # back to the static equilibrium: a fresh run
     fresh = rl.simulate(rotor, 1025.0, revolutions=REVOLUTIONS, discard=DISCARD, record=["disc1"])
@@ -163,11 +171,11 @@ def test_an_unsettled_run_runs_on_from_its_own_end():
     again = rl.simulate(rotor, 1325.0, revolutions=300, discard=200, record=["disc1"],
                         initial_state=first.final_state)
     np.testing.assert_array_equal(ex.response.poincare("disc1"), again.poincare("disc1"))
-    assert "revolutions 500-600" in ex.figure._suptitle.get_text()
+    assert "revolutions 500-600" in ex.heading.text
 
 
 def test_motion_words_name_every_class_and_hide_no_long_period():
-    from rotorlab.figures.explorers_study import motion_words
+    from rotorlab.figures.explorers_states import motion_words
 
     assert "period-1" in motion_words(rl.MotionClass("vc-quasi-periodic", period=1))
     assert "not a period of the rotor" in motion_words(rl.MotionClass("periodic", period=26))

@@ -1,9 +1,8 @@
 """The browser explorers (rotorlab.figures.explorers_web) hold what the book's explorers draw.
 
 Each grid state, computed through the cache, is checked at a few grid points
-against a direct run of the corresponding matplotlib explorer (rotorlab.figures.widgets,
-explorers_model, explorers_study), whose artists are what a live reader sees, and
-against closed forms where there is one. The packing for the browser must give
+against a direct call of its state function or an independent computation with the public
+solvers, and against closed forms where there is one. The packing for the browser must give
 back every state, and the live figure must draw the direct state of its sliders.
 """
 import json
@@ -12,12 +11,10 @@ import re
 import numpy as np
 import pytest
 
-from rotorlab.figures import explorers_maneuver
-from rotorlab.figures.explorers_jeffcott import JeffcottExplorer
-from rotorlab.figures.explorers_model import BearingExplorer, LevelTurnExplorer, NewmarkExplorer
+import rotorlab as rl
+from rotorlab.figures.explorers_states import bearing_state, jeffcott_state, newmark_state
 from rotorlab.figures.explorers_study import StudyExplorer
 from rotorlab.figures.explorers_web import STATIC_NOTE, web_explorer
-from rotorlab.figures.widgets import ModalExplorer
 
 
 @pytest.fixture(scope="module")
@@ -40,10 +37,13 @@ def test_newmark_states_match_the_explorer_and_the_closed_form(cache_dir):
     assert ex.n_states == 8
     for beta, gamma, n in ((0.25, 0.5, 20), (1 / 6, 0.6, 8)):
         state = ex.state_data(beta=beta, gamma=gamma, steps_per_period=n)
-        direct = NewmarkExplorer(beta=min(max(beta, 0.01), 0.5), gamma=gamma, steps_per_period=n)
-        np.testing.assert_allclose(state["series"]["computed"]["y"], direct.computed_line.get_ydata(), rtol=1e-12)
+        direct = newmark_state(beta, gamma, n, max_points=10**6)        # every step's error
+        np.testing.assert_allclose(state["series"]["computed"]["y"], direct["series"]["computed"]["y"], rtol=1e-12)
+        t, u = (np.asarray(state["series"]["computed"][c]) for c in ("x", "y"))   # the error: to cos(2 pi t)
+        np.testing.assert_allclose(np.asarray(direct["series"]["error"]["y"])[-len(t):],
+                                   np.maximum(np.abs(u - np.cos(2 * np.pi * t)), 1e-17), rtol=1e-9, atol=1e-15)
         # the envelope keeps the largest error of every block, so its maximum is the run's
-        assert max(state["series"]["error"]["y"]) == pytest.approx(direct.error.max(), rel=1e-12)
+        assert max(state["series"]["error"]["y"]) == pytest.approx(max(direct["series"]["error"]["y"]), rel=1e-12)
     # beta = 1/4, gamma = 1/2 conserves the oscillator's energy: amplitude 1 after 20 periods
     assert "amplitude 1," in ex.state_data(beta=0.25, gamma=0.5, steps_per_period=8)["texts"]["heading"]
 
@@ -53,13 +53,12 @@ def test_bearing_states_match_the_explorer(cache_dir):
     ex = web_explorer("bearing", grid=grid, cache=cache_dir, clearance=5e-5, n_balls=9, offset=6e-5)
     for clearance, n_balls, offset in ((5e-5, 9, 6e-5), (0.0, 12, 2e-5)):
         state = ex.state_data(clearance=clearance, n_balls=n_balls, offset=offset)
-        direct = BearingExplorer(clearance=clearance, n_balls=n_balls, offset=offset)
-        assert state["series"]["force_now"]["y"][0] == pytest.approx(direct.force[1], rel=1e-12)
-        # 61 points over the same range as the explorer's 121: every other one of them
-        np.testing.assert_allclose(state["series"]["force"]["y"], direct.force_line.get_ydata()[::2], rtol=1e-12)
-        np.testing.assert_allclose(state["series"]["stiffness"]["y"], direct.stiffness_line.get_ydata()[::2],
-                                   rtol=1e-12)
-        n_loaded = int((direct.ball_loads > 0).sum())
+        bearing = rl.BallBearing(1, "ring1", n_balls, 5e9, clearance, 0.0201, 0.0439)
+        assert state["series"]["force_now"]["y"][0] == pytest.approx(bearing.force(0.0, -offset)[1], rel=1e-12)
+        direct = bearing_state(clearance, n_balls, offset)
+        for name in ("force", "stiffness"):
+            np.testing.assert_allclose(state["series"][name]["y"], direct["series"][name]["y"], rtol=1e-12)
+        n_loaded = int((bearing.ball_loads(0.0, -offset)[1] > 0).sum())
         assert state["texts"]["balls"].startswith(f"{n_loaded} of {n_balls} balls loaded")
     # inside the clearance no ball touches: zero force
     assert ex.state_data(clearance=5e-5, n_balls=12, offset=2e-5)["series"]["force_now"]["y"][0] == 0.0
@@ -68,23 +67,31 @@ def test_bearing_states_match_the_explorer(cache_dir):
 def test_modal_states_match_the_explorer(cache_dir):
     grid = {"support_stiffness": [2.5e6, 1e8], "speed": [0.0, 1000.0]}
     ex = web_explorer("modal", grid=grid, cache=cache_dir, support_stiffness=2.5e6, speed=1000.0)
-    direct = ModalExplorer(support_stiffness=2.5e6, speed=1000.0)
     for k_b, speed in ((2.5e6, 1000.0), (1e8, 0.0)):
-        direct.update(support_stiffness=k_b, speed=speed)
         state = ex.state_data(support_stiffness=k_b, speed=speed)
-        np.testing.assert_allclose(state["series"]["markers"]["y"], direct.modes.frequencies_hz, rtol=1e-10)
-        lines = direct.ax_shapes[0].get_lines()
-        np.testing.assert_allclose(state["series"]["shape0"]["x"], lines[0].get_ydata(), rtol=1e-9, atol=1e-12)
+        rotor = rl.paper_rotor("table1", support_stiffness=k_b)
+        modes = rl.modal(rotor, speed, n_modes=6)
+        np.testing.assert_allclose(state["series"]["markers"]["y"], modes.frequencies_hz, rtol=1e-10)
+        # the first shape at the nodes (the start of each element's 11 points): the real part of the mode's x
+        # turned by one phase, so never above its modulus, and (a nearly real mode) reaching it at the peak
+        ix = [rotor.dofs.index(f"node{i}", "x") for i in range(1, rotor.n_nodes)]
+        x, drawn = np.abs(modes.shapes[ix, 0]), np.abs(state["series"]["shape0"]["x"][::11])
+        assert np.all(drawn <= x * (1 + 1e-9) + 1e-12)
+        assert drawn.max() == pytest.approx(x.max(), rel=1e-3)
 
 
 def test_maneuver_states_match_the_explorer(cache_dir):
     grid = {"H": [0.0, 2.0], "yaw_rate": [0.05]}
     ex = web_explorer("maneuver", grid=grid, cache=cache_dir, H=0.0, yaw_rate=0.05)
-    direct = LevelTurnExplorer(H=2.0, yaw_rate=0.05)
     state = ex.state_data(H=2.0, yaw_rate=0.05)
-    np.testing.assert_allclose(state["series"]["shaft_x"]["y"], direct.x_line.get_ydata(), rtol=1e-9)
-    np.testing.assert_allclose(state["series"]["shaft_y"]["y"], direct.y_line.get_ydata(), rtol=1e-9)
-    orbit_x = direct.orbit_line.get_xdata()
+    rotor = rl.paper_rotor("table3")
+    eq = rl.static_equilibrium(rotor, H=2.0, speed=1500.0, yaw_rate=0.05)
+    for d in ("x", "y"):
+        np.testing.assert_allclose(state["series"][f"shaft_{d}"]["y"],
+                                   [eq.displacement(f"node{i}", d) * 1e6 for i in range(1, 7)], rtol=1e-9)
+    resp = rl.simulate(rotor, 1500.0, H=2.0, yaw_rate=0.05, revolutions=200, discard=160, initial_state=eq.state,
+                       record=["disc1"])
+    orbit_x = resp.orbit("disc1")[0] * 1e6
     step = len(orbit_x) // (len(state["series"]["orbit"]["x"]))
     np.testing.assert_allclose(state["series"]["orbit"]["x"], orbit_x[::step], rtol=1e-9)
     # H > 0 pushes the shaft along -x (the side load of the maneuver)
@@ -99,7 +106,9 @@ def test_study_states_match_the_explorer_and_the_grid_is_the_union_of_its_blocks
     for values in ({"speed": 1100.0}, {"clearance": 5e-5, "H": 0.4}):
         state = ex.state_data(**values)
         direct = StudyExplorer(**{"speed": 1000.0, "clearance": 5e-6, **values})
-        np.testing.assert_allclose(state["series"]["section"]["x"], direct.section_points.get_xdata(), rtol=1e-9)
+        np.testing.assert_allclose(state["series"]["section"]["x"], direct.response.poincare("disc1")[:, 0] * 1e6,
+                                   rtol=1e-9)
+        assert state["texts"] == direct.state["texts"]
         assert state["texts"]["kind"] == direct.motion.kind
         assert direct.motion.label in state["texts"]["heading"]
     with pytest.raises(ValueError, match="not a point of the grid"):
@@ -181,8 +190,8 @@ def test_live_figure_draws_the_direct_state_of_its_sliders(cache_dir):
                       cache=cache_dir, steps_per_period=8)
     live = ex.live()
     live.update(steps_per_period=37, beta=0.3)          # off the grid: computed directly
-    direct = NewmarkExplorer(beta=0.3, gamma=0.5, steps_per_period=37)
-    np.testing.assert_allclose(live.sources["computed"].data["y"], direct.computed_line.get_ydata(), rtol=1e-6)
+    direct = newmark_state(0.3, 0.5, 37)
+    np.testing.assert_allclose(live.sources["computed"].data["y"], direct["series"]["computed"]["y"], rtol=1e-6)
     assert live.heading.text.startswith("β = 0.300")
     with pytest.raises(ValueError, match="steps_per_period"):
         live.update(steps_per_period=500)
@@ -194,26 +203,27 @@ def test_jeffcott_states_match_the_explorer_and_the_cage_is_a_choice(cache_dir):
     assert ex.n_states == 2 + 1                    # speed x clearance, then the other cage
     for speed, cage in ((750.0, "frozen"), (750.0, "running"), (500.0, "frozen")):
         state = ex.state_data(speed=speed, cage=cage)
-        direct = JeffcottExplorer(speed=speed, clearance=2e-5, damping_ratio=0.02, cage=cage)
-        np.testing.assert_allclose(state["series"]["section"]["x"], direct.section_points.get_xdata(), rtol=1e-9)
-        np.testing.assert_allclose(state["series"]["spectrum"]["y"], direct.spectrum_line.get_ydata(), rtol=1e-9)
-        assert state["texts"]["orbit"] == f"orbit: {direct.motion.label}"
+        resp = rl.simulate(rl.paper_jeffcott(clearance=2e-5, damping_ratio=0.02), speed, revolutions=300,
+                           discard=200, cage=cage)
+        np.testing.assert_allclose(state["series"]["section"]["x"], resp.poincare("disc")[:, 0] * 1e6, rtol=1e-9)
+        assert state["texts"]["orbit"] == f"orbit: {rl.classify_response(resp, 'disc').label}"
     live = ex.live()
     live.update(cage="running", speed=740.0)           # off the grid: computed directly
-    direct = JeffcottExplorer(speed=740.0, clearance=2e-5, damping_ratio=0.02, cage="running")
-    np.testing.assert_allclose(live.sources["section"].data["y"], direct.section_points.get_ydata(), rtol=1e-6)
-    assert live.titles["orbit"].text == f"orbit: {direct.motion.label}"
+    direct = jeffcott_state(740.0, 2e-5, 0.02, "running")
+    np.testing.assert_allclose(live.sources["section"].data["y"], direct["series"]["section"]["y"], rtol=1e-6)
+    assert live.titles["orbit"].text == direct["texts"]["orbit"]
 
 
 def test_maneuvers_states_match_the_explorer(cache_dir):
     grid = {"kind": ["level_turn", "pull_up", "roll"], "H": [0.0, 2.0], "rate": [0.05], "speed": [1000.0]}
     ex = web_explorer("maneuvers", grid=grid, cache=cache_dir, kind="pull_up", H=2.0, rate=0.05, speed=1000.0)
     assert ex.n_states == 3 * 2
-    direct = explorers_maneuver.GeneralManeuverExplorer(kind="pull_up", H=2.0, rate=0.05, speed=1000.0)
+    rotor = rl.paper_rotor("table3")
     for kind, H in (("pull_up", 2.0), ("level_turn", 0.0), ("roll", 2.0)):
-        direct.update(kind=kind, H=H)
+        maneuver = {"pull_up": rl.pull_up(H, pitch_rate=0.05), "level_turn": rl.level_turn(H, yaw_rate=0.05),
+                    "roll": rl.roll(0.05)}[kind]
         state = ex.state_data(kind=kind, H=H)
-        forces = np.array(list(direct.equilibrium.contact_forces.values()))
+        forces = np.array(list(rl.static_equilibrium(rotor, speed=1000.0, maneuver=maneuver).contact_forces.values()))
         np.testing.assert_allclose(state["series"]["load_y"]["top"], forces[:, 1], rtol=1e-12)
         np.testing.assert_allclose(state["series"]["load_x"]["top"], forces[:, 0], rtol=1e-12, atol=1e-9)
     # a pull-up at H = 2 loads the bearings (1 + H) = 3 times as much as straight flight would

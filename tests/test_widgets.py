@@ -1,20 +1,17 @@
-"""The book's explorers, driven as a reader drives them: set a slider, read the figure.
+"""The modal chapter's explorer, driven as a reader drives it: set a slider, read the figure's data.
 
 Oracles: the figure must show what rotorlab's modal analysis gives for the slider
 values (computed here independently of the explorer), the Campbell curves must
 move with the support stiffness and stay put when only the speed moves, and a
 stiffer support must raise the first natural frequency (Rayleigh's quotient: K
-grows, M does not).
+grows, M does not). The explorer is the live Bokeh explorer of ``modal_state``: its figure's
+data sources are what the browser draws.
 """
-import base64
-
 import numpy as np
 import pytest
 
 import rotorlab as rl
 from rotorlab.figures.widgets import ModalExplorer
-
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
 @pytest.fixture(scope="module")
@@ -22,74 +19,75 @@ def explorer():
     return ModalExplorer(support_stiffness=2.5e6, speed=200.0, n_speeds=6)
 
 
-def _campbell_ydata(ex):
-    """The Campbell curves, without the marks of the current speed."""
-    return [np.array(line.get_ydata(), dtype=float) for line in ex.ax_campbell.lines
-            if line is not ex.markers and line is not ex.speed_line]
+def _drawn(ex, name, column="y"):
+    """The data of source ``name`` as the figure holds it (float32, what the browser gets)."""
+    return np.asarray(ex.sources[name].data[column], dtype=float)
 
 
-def _shape_ydata(ex):
-    return [np.array(line.get_ydata(), dtype=float) for ax in ex.ax_shapes for line in ax.lines]
+def _campbell(ex):
+    return [_drawn(ex, "campbell_fw"), _drawn(ex, "campbell_bw")]
+
+
+def _shapes(ex):
+    return [_drawn(ex, f"shape{k}", c) for k in range(4) for c in ("x", "y")]
+
+
+def _modes(support_stiffness, speed, n_modes=6):
+    return rl.modal(rl.paper_rotor("table1", support_stiffness=support_stiffness), speed, n_modes=n_modes)
 
 
 def test_initial_figure_shows_the_modes_of_the_slider_values(explorer):
-    expected = rl.modal(rl.paper_rotor("table1", support_stiffness=2.5e6), 200.0,
-                        n_modes=explorer.n_modes).frequencies_hz
-    np.testing.assert_allclose(explorer.markers.get_ydata(), expected, rtol=1e-9)
-    np.testing.assert_allclose(explorer.markers.get_xdata(), 200.0)
-    assert explorer.png().startswith(PNG_SIGNATURE)
+    expected = _modes(2.5e6, 200.0).frequencies_hz
+    np.testing.assert_allclose(explorer.frequencies_hz, expected, rtol=1e-9)
+    np.testing.assert_allclose(_drawn(explorer, "markers"), expected, rtol=1e-6)      # float32 in the figure
+    np.testing.assert_allclose(_drawn(explorer, "markers", "x"), 200.0)
 
 
 def test_support_stiffness_slider_redraws_campbell_and_shapes(explorer):
     explorer.update(support_stiffness=2.5e6, speed=200.0)
-    campbell_before, shapes_before, png_before = (_campbell_ydata(explorer), _shape_ydata(explorer),
-                                                  explorer.png())
-    f1_before = explorer.markers.get_ydata()[0]
+    campbell_before, shapes_before = _campbell(explorer), _shapes(explorer)
+    f1_before = explorer.frequencies_hz[0]
 
     explorer.controls["support_stiffness"].value = 2.5e7
 
-    campbell_after = _campbell_ydata(explorer)
-    assert len(campbell_after) == len(campbell_before)
+    campbell_after = _campbell(explorer)
     assert any(not np.allclose(a, b, equal_nan=True) for a, b in zip(campbell_before, campbell_after))
-    assert any(not np.allclose(a, b, equal_nan=True) for a, b in zip(shapes_before, _shape_ydata(explorer)))
-    assert explorer.png() != png_before
-    expected = rl.modal(rl.paper_rotor("table1", support_stiffness=2.5e7), 200.0,
-                        n_modes=explorer.n_modes).frequencies_hz
-    np.testing.assert_allclose(explorer.markers.get_ydata(), expected, rtol=1e-9)
-    assert explorer.markers.get_ydata()[0] > f1_before
+    assert any(not np.allclose(a, b) for a, b in zip(shapes_before, _shapes(explorer)))
+    np.testing.assert_allclose(explorer.frequencies_hz, _modes(2.5e7, 200.0).frequencies_hz, rtol=1e-9)
+    assert explorer.frequencies_hz[0] > f1_before
+    # the Campbell curves at speed 0 are the natural frequencies at rest of the new supports
+    x, fw, bw = _drawn(explorer, "campbell_fw", "x"), _drawn(explorer, "campbell_fw"), _drawn(explorer, "campbell_bw")
+    at_rest = np.where(np.isnan(fw), bw, fw)[x == 0.0]
+    np.testing.assert_allclose(np.sort(at_rest), np.sort(_modes(2.5e7, 0.0).frequencies_hz), rtol=1e-6)
 
 
 def test_speed_slider_moves_the_marker_but_not_the_campbell_curves(explorer):
     explorer.update(support_stiffness=2.5e6, speed=200.0)
-    campbell_before, shapes_before = _campbell_ydata(explorer), _shape_ydata(explorer)
+    campbell_before, shapes_before = _campbell(explorer), _shapes(explorer)
 
     explorer.controls["speed"].value = 1500.0
 
-    np.testing.assert_allclose(explorer.speed_line.get_xdata(), 1500.0)
-    for a, b in zip(campbell_before, _campbell_ydata(explorer)):
+    np.testing.assert_allclose(_drawn(explorer, "speed_line", "x"), 1500.0)
+    for a, b in zip(campbell_before, _campbell(explorer)):
         np.testing.assert_array_equal(a, b)
-    assert any(not np.allclose(a, b) for a, b in zip(shapes_before, _shape_ydata(explorer)))
-    expected = rl.modal(rl.paper_rotor("table1", support_stiffness=2.5e6), 1500.0,
-                        n_modes=explorer.n_modes).frequencies_hz
-    np.testing.assert_allclose(explorer.markers.get_ydata(), expected, rtol=1e-9)
+    assert any(not np.allclose(a, b) for a, b in zip(shapes_before, _shapes(explorer)))
+    np.testing.assert_allclose(explorer.frequencies_hz, _modes(2.5e6, 1500.0).frequencies_hz, rtol=1e-9)
 
 
 def test_mode_shapes_drawn_at_their_peak_deflection(explorer):
-    """Each x-z curve reaches the normalised peak |x| of its mode (not a zero crossing)."""
+    """Each x-z curve reaches the peak |x| of its mode at the nodes (not a zero crossing)."""
     explorer.update(support_stiffness=2.5e6, speed=200.0)
-    rotor, modes = explorer.rotor, explorer.modes
+    rotor = rl.paper_rotor("table1", support_stiffness=2.5e6)
+    modes = _modes(2.5e6, 200.0)
     ix = [rotor.dofs.index(f"node{i}", "x") for i in range(1, rotor.n_nodes + 1)]
-    for k, ax in enumerate(explorer.ax_shapes):
-        x_curve = np.array(ax.lines[0].get_ydata(), dtype=float)
+    for k in range(4):
         peak = np.max(np.abs(modes.shapes[ix, k]))
-        assert np.max(np.abs(x_curve)) >= 0.999 * peak
+        assert np.max(np.abs(_drawn(explorer, f"shape{k}", "x"))) >= 0.999 * peak
 
 
-def test_mimebundle_offers_the_live_widget_and_the_static_png(explorer):
+def test_mimebundle_offers_the_live_widget(explorer):
     bundle = explorer._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
-    assert base64.b64decode(bundle["image/png"]) == explorer.png()
-    assert bundle["image/png"] in bundle["text/html"]
     assert "make lab" in bundle["text/html"]
 
 
@@ -107,17 +105,14 @@ def test_constructor_validates_its_arguments():
         ModalExplorer(support_stiffness=10.0)
     with pytest.raises(ValueError, match="n_speeds"):
         ModalExplorer(n_speeds=1)
+    with pytest.raises(ValueError, match="speed"):
+        ModalExplorer(speed=3000.0)
 
 
 def test_mode_shape_axes_are_symmetric_and_the_same_for_every_mode(explorer):
     # a rigid bounce (all nodes in phase, one sign) must not fill the axis like a bending mode:
     # every shape panel has the same symmetric range, and the normalised shapes stay inside it
     explorer.update(support_stiffness=1e6, speed=0.0)
-    limits = {ax.get_ylim() for ax in explorer.ax_shapes}
+    limits = {(f.y_range.start, f.y_range.end) for name, f in explorer.figures.items() if name.startswith("shape")}
     assert limits == {(-1.15, 1.15)}
-    assert all(np.max(np.abs(y)) <= 1.15 for y in _shape_ydata(explorer))
-    # the web explorer's shape panels share that range
-    from rotorlab.figures.explorers_states import SPECS
-
-    spec = SPECS["modal"]()
-    assert {p.y_range for p in spec.panels if p.name.startswith("shape")} == {(-1.15, 1.15)}
+    assert all(np.max(np.abs(y)) <= 1.15 for y in _shapes(explorer))

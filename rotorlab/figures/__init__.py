@@ -3,9 +3,15 @@
 - :mod:`rotorlab.figures.plotting`, :mod:`rotorlab.figures.plotting_nonlinear` - matplotlib figures
   of the model and of the nonlinear instruments (the result objects' ``.plot()`` methods import them
   lazily);
-- :mod:`rotorlab.figures.widgets` and the ``explorers_*`` modules - the book's live explorers
-  (ipywidgets), and :mod:`rotorlab.figures.explorers_web` - their precomputed Bokeh versions for the
-  static HTML book;
+- the book's explorers: :mod:`rotorlab.figures.explorers_states` describes each explorer of the model
+  and study chapters once (its sliders, its state function, its panels), and
+  :mod:`rotorlab.figures.explorers_web` draws it with Bokeh, precomputed on a grid for the static HTML
+  book and live in a kernel (:class:`~rotorlab.figures.widgets.ModalExplorer` and
+  :class:`~rotorlab.figures.explorers_study.StudyExplorer` are two of these live explorers, for code);
+  the core-course chapters' explorers (:mod:`rotorlab.figures.explorers_core`,
+  :mod:`rotorlab.figures.explorers_design`) redraw a matplotlib figure
+  (:class:`rotorlab.figures.widgets.Explorer`); all share the controls of
+  :mod:`rotorlab.figures.explorers_controls`;
 - :mod:`rotorlab.figures.booktables` - the study chapters' tables and claim checks.
 
 Nothing outside this sub-package imports it at module level (``tests/test_layers.py`` checks), so

@@ -1,7 +1,7 @@
 """The explorers of the core rotordynamics chapters: rigid rotor, rotating damping, run-up, full spectra.
 
 Each is a :class:`rotorlab.figures.widgets.Explorer`: sliders that recompute with rotorlab and
-redraw one matplotlib figure (a test or a reader moves them with :meth:`~rotorlab.figures.widgets.ControlPanel.update`).
+redraw one matplotlib figure (a test or a reader moves them with :meth:`~rotorlab.figures.explorers_controls.ControlPanel.update`).
 
 - :class:`RigidRotorExplorer`: the inertia ratio ``J_p / J_d`` and the stiffness ratio of the two
   supports -> the closed-form Campbell diagram of the rigid rotor and its critical speeds.
@@ -35,7 +35,7 @@ from ..spectrum import response_directional_spectrum
 from .widgets import Explorer
 from .widgets import slider as _slider
 
-#: Okabe-Ito colours (colour-blind safe) used by these explorers.
+#: Okabe-Ito colours (colour-blind safe) used by these explorers and those of :mod:`rotorlab.figures.explorers_design`.
 OKABE_ITO = {"orange": "#E69F00", "sky": "#56B4E9", "green": "#009E73", "yellow": "#F0E442",
              "blue": "#0072B2", "vermillion": "#D55E00", "purple": "#CC79A7", "black": "#000000"}
 UM = 1e6   # metres -> micrometres

@@ -30,11 +30,9 @@ from ..design_margins import half_power_band, separation_check
 from ..fluid_film import on_fluid_film_bearings
 from ..modal import critical_speeds, modal, unbalance_response
 from ..presets import paper_rotor
+from .explorers_core import OKABE_ITO
 from .widgets import Explorer, slider
 
-#: Okabe-Ito colours (colour-blind safe), by role.
-OKABE_ITO = {"blue": "#0072B2", "orange": "#E69F00", "green": "#009E73", "vermillion": "#D55E00",
-             "purple": "#CC79A7", "sky": "#56B4E9", "yellow": "#F0E442", "black": "#000000"}
 UM = 1e6       # m -> micrometres
 
 

@@ -6,10 +6,12 @@ arrays and the texts that its panels draw) and a layout (:class:`Panel` figures 
 :class:`Glyph` series drawn in them). :mod:`rotorlab.figures.explorers_web` evaluates a spec on
 its grid and draws it with Bokeh, in the static book and in a live kernel.
 
-Each state function does what the matplotlib explorer of the same name does
-(:mod:`rotorlab.figures.widgets`, :mod:`rotorlab.figures.explorers_model`, :mod:`rotorlab.figures.explorers_study`,
-:mod:`rotorlab.figures.explorers_jeffcott`, :mod:`rotorlab.figures.explorers_maneuver`), and
-``tests/test_explorers_web.py`` checks that they agree.
+This is the one description of each of these explorers: the static book's grid, the live
+explorer of a kernel (:class:`rotorlab.figures.explorers_web.LiveExplorer`) and the two explorers
+the book drives from code (:class:`rotorlab.figures.widgets.ModalExplorer`,
+:class:`rotorlab.figures.explorers_study.StudyExplorer`) all compute through the state functions
+here and draw the same panels. ``tests/test_explorers_web.py`` and ``tests/test_explorers_model.py``
+hold the states against independent computations and closed forms.
 
 Examples
 --------
@@ -27,11 +29,12 @@ import functools
 import hashlib
 import inspect
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from matplotlib.colors import to_hex
 
+from .. import _checks
 from .._errors import ConvergenceError
 from ..bearing import BallBearing
 from ..classify_rotor import classify_response, vc_ratios
@@ -46,7 +49,6 @@ from ..operating_point import DEFAULT_BETA, DEFAULT_GAMMA, DEFAULT_STEPS_PER_REV
 from ..presets import paper_rotor, preset_parameters
 from ..simulate import min_steps_per_rev, simulate
 from ..spectrum import combination_orders, orbit, spectrum
-from .explorers_study import motion_words, settled_run
 from .plotting import _interpolated_shape
 from .plotting_nonlinear import KIND_COLORS as _MATPLOTLIB_KIND_COLORS
 from .plotting_nonlinear import KIND_MARKERS_BOKEH as _KIND_MARKERS_BOKEH
@@ -165,7 +167,8 @@ def _campbell(support_stiffness, max_speed, n_speeds, n_modes):
 
 
 def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes=6):
-    """Campbell diagram and the first four mode shapes (as :class:`rotorlab.figures.widgets.ModalExplorer`)."""
+    """Campbell diagram over ``0 ... max_speed`` and the first four mode shapes at ``speed`` of ``paper_rotor("table1")``
+    on supports of stiffness ``support_stiffness`` (N/m)."""
 
     rotor = _table1_rotor(float(support_stiffness))
     speeds = np.linspace(0.0, max_speed, n_speeds)
@@ -193,7 +196,12 @@ def modal_state(support_stiffness, speed, max_speed=2500.0, n_speeds=26, n_modes
 
 
 def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_deg=0.0, n_points=61, n_cage=16):
-    """Ball loads, force and stiffness curves (as :class:`rotorlab.figures.explorers_model.BearingExplorer`)."""
+    """One ball bearing with the paper's raceways (Table 3), the shaft ``offset`` (m) below the ring's centre.
+
+    The load on each ball (as radial spokes), and the bearing's vertical force and tangent
+    stiffness ``k_yy`` against the downward displacement, at the cage angle ``cage_angle_deg``
+    (line) and over all cage angles of one ball pitch (band: the varying compliance).
+    """
 
     p = preset_parameters("table3")
     b = BallBearing(1, "ring1", int(n_balls), contact_stiffness, clearance, p["inner_race_radius"],
@@ -211,7 +219,7 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
     cages = cage0 + pitch * np.arange(n_cage + 1) / n_cage
     F, K = b.vertical_curves(d, cages)
     n_loaded = int((loads > 0).sum())
-    series = {"balls": {"x": np.cos(angles), "y": np.sin(angles)},
+    series = {"balls": {"x": np.cos(angles), "y": np.sin(angles), "load": np.asarray(loads, dtype=float)},
               "spokes": {"x": spokes_x, "y": spokes_y},
               "force": {"x": d * UM, "y": F[0], "lo": F.min(axis=0), "hi": F.max(axis=0)},
               "stiffness": {"x": d * UM, "y": K[0], "lo": K.min(axis=0), "hi": K.max(axis=0)},
@@ -219,14 +227,20 @@ def bearing_state(clearance, n_balls, offset, contact_stiffness=5e9, cage_angle_
               "stiffness_now": {"x": np.array([offset * UM]), "y": np.array([k_now])},
               "gap": {"x": np.array([0.0, clearance * UM]), "lo": np.zeros(2), "hi": np.full(2, 1.0)}}
     texts = {"heading": f"k_c = {contact_stiffness:.2e} N/m^1.5, δ₀ = {clearance * UM:.0f} µm, {n_balls} balls, "
-                        f"offset {offset * UM:.0f} µm down",
+                        f"offset {offset * UM:.0f} µm down, cage angle {cage_angle_deg:.0f}° (ball 1 from +x)",
              "balls": f"{n_loaded} of {n_balls} balls loaded, largest {float(np.max(loads)):.0f} N",
              "force": f"bearing force {force[1]:.0f} N up", "stiffness": f"k_yy = {k_now / 1e6:.0f} MN/m"}
     return {"series": series, "texts": texts}
 
 
 def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, points_per_rev=32):
-    """Static deflection and the orbit of disc 1 (as :class:`rotorlab.figures.explorers_model.LevelTurnExplorer`)."""
+    """A level turn: the static deflection of ``paper_rotor("table3")`` and the orbit of disc 1.
+
+    The static equilibrium under gravity and the maneuver load, as the shaft's deflected line in
+    ``x`` and in ``y``; the orbit of disc 1 from a run that starts at that equilibrium, with its
+    once-per-revolution points, and the class of its motion. ``H = 0`` keeps the yaw rate (a yaw
+    on the spot), unlike :func:`maneuvers_state`, whose ``H = 0`` is straight flight.
+    """
 
     rotor = paper_rotor("table3")
     eq = static_equilibrium(rotor, H=H, speed=speed, yaw_rate=yaw_rate)
@@ -258,7 +272,7 @@ def maneuver_state(H, yaw_rate, speed=1500.0, revolutions=200, discard=160, poin
 
 
 def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
-    """Newmark against ``cos(omega t)`` (as :class:`rotorlab.figures.explorers_model.NewmarkExplorer`).
+    """Newmark-beta on ``u'' + omega^2 u = 0`` (period 1 s, from ``u = 1, u' = 0``) against ``cos(omega t)``.
 
     The error curve is reduced to at most ``max_points`` points by keeping the
     largest error of each block of steps (the envelope the eye reads).
@@ -293,29 +307,145 @@ def newmark_state(beta, gamma, steps_per_period, n_periods=20, max_points=400):
     return {"series": series, "texts": texts}
 
 
-def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300, discard=200,
-                steps_per_rev=DEFAULT_STEPS_PER_REV, orbit_revolutions=10, points_per_rev=64, part="disc1",
-                max_order=5.0):
-    """Orbit, Poincare section, spectrum and class (as :class:`rotorlab.figures.explorers_study.StudyExplorer`).
+#: Revolutions a run may add, 300 at a time, while its verdict says it is still settling (as the
+#: sweeps' run-on, :data:`rotorlab.sweeps.MAX_EXTENSION`, shorter: an explorer state must stay cheap).
+RUN_ON = 900
 
-    The run goes on until its verdict has settled (:func:`rotorlab.figures.explorers_study.settled_run`),
-    and the heading names the class in words (:func:`rotorlab.figures.explorers_study.motion_words`).
+
+def settled_run(rotor, speed, H, *, revolutions=300, discard=200, steps_per_rev=DEFAULT_STEPS_PER_REV,
+                part="disc1", initial_state=None, run_on=RUN_ON):
+    """One explorer run, run on until its verdict has settled: ``(response, motion)``.
+
+    The run is classified with the Lyapunov exponent where the strobe points are neither
+    periodic nor a VC torus (:func:`rotorlab.classify_response` with ``lyapunov=True``).
+    While the verdict is *transient* (still settling: a decaying free line, a drifting
+    exponent, an aliased long period) the rotor runs on from its final state,
+    ``revolutions`` at a time, as a sweep does (:func:`rotorlab.sweeps.run_chunk`), while the
+    added revolutions stay within ``run_on``; the verdict's ``extension`` says how many were added.
+
+    Examples
+    --------
+    >>> rotor = paper_rotor("table3", clearance=5e-5)
+    >>> resp, motion = settled_run(rotor, 1000.0, 0.0)
+    >>> motion.kind, motion.extension               # chaos at Table 3's clearance, decided at once
+    ('chaotic', 0)
+    """
+    run_on = _checks.integer("run_on", run_on, minimum=0)
+    run = dict(H=H, revolutions=revolutions, discard=discard, steps_per_rev=steps_per_rev, record=[part])
+    resp = simulate(rotor, speed, initial_state=initial_state, **run)
+    extension = 0
+    while True:
+        may_run_on = extension + revolutions <= run_on
+        motion = classify_response(resp, part, lyapunov=True, settling_only=may_run_on)
+        if not (may_run_on and motion.transient):
+            break
+        resp = simulate(rotor, speed, initial_state=resp.final_state, **run)
+        extension += revolutions
+    return resp, replace(motion, extension=extension)
+
+
+def motion_words(motion, revolutions: int = 300) -> str:
+    """The class of an explorer state in words a reader of the book knows (the class name stays beside it).
+
+    Examples
+    --------
+    >>> from rotorlab import MotionClass
+    >>> motion_words(MotionClass("vc-quasi-periodic", period=2))
+    "two-branch VC torus (the paper's period-2)"
+    >>> motion_words(MotionClass("unsettled", extension=900))
+    'still settling after 1200 revolutions'
+    """
+    kind, period = str(motion.kind), motion.period or 1
+    if kind == "vc-quasi-periodic":
+        return ("VC torus, locked to the rotation and the ball passing (the paper's period-1)" if period == 1
+                else f"{'two' if period == 2 else period}-branch VC torus (the paper's period-{period})")
+    if kind == "periodic":
+        if period <= 4:
+            return f"periodic, repeats every {period} revolution{'s' if period > 1 else ''}"
+        return (f"repeats only every {period} revolutions: a long period that a VC torus mimics "
+                f"when f_vc is nearly a multiple of f_r, not a period of the rotor")
+    if kind == "quasi-periodic":
+        return "quasi-periodic: a free whirl beside the rotation"
+    if kind == "chaotic":
+        return "chaotic: a positive Lyapunov exponent"
+    if kind == "unsettled":
+        return f"still settling after {revolutions + (motion.extension or 0)} revolutions"
+    alias = getattr(motion, "alias_period", None)
+    reason = getattr(motion, "reason", "") or ""
+    if "disagree" in reason and "free line" in reason:
+        return "undecided: its spectrum shows a steady free whirl, its Lyapunov exponent says locked"
+    return ("undecided: not periodic, not a torus, not clearly chaotic"
+            + (f" (nearly repeats every {alias} revolutions)" if alias else ""))
+
+
+@dataclass(frozen=True)
+class StudyRun:
+    """One run of the study explorer (:func:`study_run`): the rotor, its response and the verdict.
+
+    ``response`` and ``motion`` are None, and ``error`` holds the solver's message, when the
+    Newton iteration of a step failed.
+    """
+
+    speed: float
+    H: float
+    rotor: object
+    response: object
+    motion: object
+    revolutions: int
+    discard: int
+    steps_per_rev: int
+    part: str
+    error: str = None
+
+    @property
+    def vc_ratio(self) -> float:
+        """``f_vc / f_r = N_b R_i / (R_i + R_o)`` of the rotor's first bearing."""
+        return float(vc_ratios(self.rotor)[0])
+
+
+def study_run(speed, H, clearance, contact_stiffness, n_balls, *, revolutions=300, discard=200,
+              steps_per_rev=DEFAULT_STEPS_PER_REV, part="disc1", initial_state=None, run_on=RUN_ON):
+    """Run ``paper_rotor("table3")`` with these bearing parameters at one operating point (:func:`settled_run`).
+
+    ``initial_state`` None starts at the static equilibrium; a state (a previous run's
+    ``final_state``) continues from it, as within a sweep chunk. The time step is raised to
+    :func:`rotorlab.min_steps_per_rev` where a large ball number needs it.
+
+    Examples
+    --------
+    >>> run = study_run(1100.0, 0.0, 5e-6, 5e9, 9)
+    >>> run.motion.label, round(run.vc_ratio, 4)       # a period-doubled VC torus; 9 R_i / (R_i + R_o)
+    ('vc-quasi-periodic, period-2', 2.8266)
     """
     rotor = paper_rotor("table3", clearance=clearance, contact_stiffness=contact_stiffness, n_balls=int(n_balls))
-    vc = vc_ratios(rotor)[0]
-    setting = (f"Ω = {speed:.0f} rad/s, H = {H:.2f}, δ₀ = {clearance * UM:g} µm, "
-               f"k_c = {contact_stiffness / 1e9:g}·10⁹ N/m^1.5, N_b = {int(n_balls)} (f_vc = {vc:.4f} f_r)")
     steps = max(steps_per_rev, min_steps_per_rev(rotor))
-    empty = {"x": np.zeros(0), "y": np.zeros(0)}
+    common = dict(speed=speed, H=H, rotor=rotor, revolutions=revolutions, discard=discard, steps_per_rev=steps,
+                  part=part)
     try:
         resp, motion = settled_run(rotor, speed, H, revolutions=revolutions, discard=discard, steps_per_rev=steps,
-                                   part=part)
+                                   part=part, initial_state=initial_state, run_on=run_on)
     except ConvergenceError as exc:
+        return StudyRun(response=None, motion=None, error=str(exc), **common)
+    return StudyRun(response=resp, motion=motion, **common)
+
+
+def study_view(run, orbit_revolutions=10, points_per_rev=64, max_order=5.0):
+    """What the study explorer draws of a :class:`StudyRun`: orbit, Poincare section, spectrum and class.
+
+    The heading names the class in words (:func:`motion_words`) beside the classifier's label.
+    """
+    b = run.rotor.ball_bearings[0]
+    vc, part, revolutions, discard = run.vc_ratio, run.part, run.revolutions, run.discard
+    setting = (f"Ω = {run.speed:.0f} rad/s, H = {run.H:.2f}, δ₀ = {b.clearance * UM:g} µm, "
+               f"k_c = {b.contact_stiffness / 1e9:g}·10⁹ N/m^1.5, N_b = {int(b.n_balls)} (f_vc = {vc:.4f} f_r)")
+    if run.response is None:
+        empty = {"x": np.zeros(0), "y": np.zeros(0)}
         return {"series": {"orbit": empty, "section": empty, "spectrum": empty, "vc": empty},
-                "texts": {"heading": f"{setting}: the solver failed ({str(exc)[:120]})", "kind": "indeterminate"}}
+                "texts": {"heading": f"{setting}: the solver failed ({run.error[:120]})", "kind": "indeterminate"}}
+    resp, motion = run.response, run.motion
     spec = spectrum(resp, part, "x")
     orb = orbit(resp, part, revolutions=min(orbit_revolutions, revolutions - discard))
-    step = max(1, steps // points_per_rev)
+    step = max(1, run.steps_per_rev // points_per_rev)
     pts = resp.poincare(part) * UM
     sel = spec.order <= max_order
     amp = spec.amplitude[sel] * UM
@@ -334,9 +464,24 @@ def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300
     return {"series": series, "texts": texts}
 
 
+def study_state(speed, H, clearance, contact_stiffness, n_balls, revolutions=300, discard=200,
+                steps_per_rev=DEFAULT_STEPS_PER_REV, orbit_revolutions=10, points_per_rev=64, part="disc1",
+                max_order=5.0, initial_state=None, run_on=RUN_ON):
+    """Orbit, Poincare section, spectrum and class at one operating point: :func:`study_view` of :func:`study_run`.
+
+    The run goes on until its verdict has settled (:func:`settled_run`); ``initial_state``
+    continues from a previous run's final state (:class:`rotorlab.figures.explorers_study.StudyExplorer`'s
+    "continue from the last run"), None starts at the static equilibrium (every grid state).
+    """
+    run = study_run(speed, H, clearance, contact_stiffness, n_balls, revolutions=revolutions, discard=discard,
+                    steps_per_rev=steps_per_rev, part=part, initial_state=initial_state, run_on=run_on)
+    return study_view(run, orbit_revolutions=orbit_revolutions, points_per_rev=points_per_rev, max_order=max_order)
+
+
 def jeffcott_state(speed, clearance, damping_ratio, cage, revolutions=300, discard=200, orbit_revolutions=16,
                    points_per_rev=32, max_order=5.0):
-    """Orbit, spectrum and Poincare section (as :class:`rotorlab.figures.explorers_jeffcott.JeffcottExplorer`)."""
+    """The Jeffcott rotor on the paper's bearing (:func:`rotorlab.jeffcott.paper_jeffcott`): orbit, spectrum of the
+    disc's vertical motion on the order axis, and Poincare section."""
 
     rotor = paper_jeffcott(clearance=clearance, damping_ratio=damping_ratio)
     resp = simulate(rotor, speed, revolutions=revolutions, discard=discard, cage=cage)
@@ -361,8 +506,18 @@ def _table3_rotor():
 
 
 def maneuvers_state(kind, H, rate, speed):
-    """Static deflection and bearing loads under a maneuver (as
-    :class:`rotorlab.figures.explorers_maneuver.GeneralManeuverExplorer`)."""
+    """Static deflection and bearing loads of ``paper_rotor("table3")`` under a level turn, a pull-up or a roll.
+
+    ``rate`` is the yaw rate of a level turn, the pitch rate of a pull-up or the roll rate (rad/s);
+    a roll ignores ``H`` (a roll about the shaft axis has no load), and ``H = 0`` is straight flight
+    whatever the rate. The static equilibrium only: no vibration, so no motion class.
+
+    Examples
+    --------
+    >>> state = maneuvers_state("pull_up", 2.0, 0.05, 1000.0)
+    >>> round(float(state["series"]["load_y"]["top"][0]), 1)      # (1 + H) times the weight it carries
+    465.5
+    """
 
     rotor = _table3_rotor()
     g = rotor.gravity
@@ -424,14 +579,19 @@ def modal_spec(support_stiffness=2.5e6, speed=2000 * 2 * np.pi / 60, grid=None):
     return Spec("modal", modal_state, axes, panels, glyphs, [["campbell"], ["shape0", "shape1"], ["shape2", "shape3"]])
 
 
-def bearing_spec(clearance=5e-5, n_balls=9, offset=6e-5, contact_stiffness=5e9, grid=None):
+def bearing_spec(clearance=5e-5, n_balls=9, offset=6e-5, contact_stiffness=5e9, cage_angle_deg=0.0, grid=None):
     grid = grid or {}
     axes = [Axis("clearance", "clearance δ₀ (m)", grid.get("clearance", _with(np.arange(0, 101, 10) * 1e-6, clearance)),
                  clearance, "{:.1e}"),
             Axis("n_balls", "balls N_b", grid.get("n_balls", sorted({4, 6, 8, 9, 12, 16, 20, 24, 30, int(n_balls)})),
                  n_balls, "{:d}"),
             Axis("offset", "shaft offset, down (m)", grid.get("offset", _with(np.arange(0, 151, 10) * 1e-6, offset)),
-                 offset, "{:.1e}")]
+                 offset, "{:.1e}"),
+            Axis("contact_stiffness", "contact constant k_c (10⁹ N/m^1.5)",
+                 grid.get("contact_stiffness", _with([1e8, 3e8, 1e9, 2.5e9, 1e10], contact_stiffness)),
+                 contact_stiffness, "{:g}", step=0.05, log=True, scale=1e-9),
+            Axis("cage_angle_deg", "cage angle (°)", grid.get("cage_angle_deg", _with(np.arange(-40, 41, 5), cage_angle_deg)),
+                 cage_angle_deg, "{:.0f}", step=1.0)]
     band = {"fill_alpha": 0.25, "fill_color": "#1f77b4"}
     panels = [Panel("balls", "", "", width=340, height=340, match_aspect=True, title="balls",
                     x_range=(-2.1, 2.1)),
@@ -446,8 +606,11 @@ def bearing_spec(clearance=5e-5, n_balls=9, offset=6e-5, contact_stiffness=5e9, 
         glyphs += [Glyph(name, name, "varea", {"x": "x", "y1": "lo", "y2": "hi"}, band),
                    Glyph(name, name, "line", {"x": "x", "y": "y"}, {"color": "#1f77b4"}),
                    Glyph(name, f"{name}_now", "scatter", {"x": "x", "y": "y"}, {"size": 7, "color": "black"})]
+    # the bearing's shape (clearance x balls x offset), then the contact constant and the cage angle,
+    # each against the offset, at the base bearing
     return Spec("bearing", bearing_state, axes, panels, glyphs, [["balls", ("force", "stiffness")]],
-                blocks=None)
+                blocks=[["clearance", "n_balls", "offset"], ["contact_stiffness", "offset"],
+                        ["cage_angle_deg", "offset"]])
 
 
 def maneuver_spec(H=0.4, yaw_rate=0.05, grid=None):
@@ -592,7 +755,8 @@ SPECS = {"modal": modal_spec, "bearing": bearing_spec, "maneuver": maneuver_spec
 
 #: The helpers each state function calls (their source is part of its cache key).
 _HELPERS = {"modal_state": ("_nan_join", "_table1_rotor", "_campbell"), "bearing_state": ("_nan_join",),
-            "study_state": ("_nan_join", "settled_run", "motion_words"), "maneuvers_state": ("_table3_rotor",)}
+            "study_state": ("_nan_join", "settled_run", "motion_words", "StudyRun", "study_run", "study_view"),
+            "maneuvers_state": ("_table3_rotor",)}
 
 
 @functools.lru_cache(maxsize=None)

@@ -10,6 +10,8 @@ evaluates the state function on a grid of slider values, through rotorlab's cach
 browser) switch between the precomputed states with a short ``CustomJS`` callback. The same layout serves a live kernel:
 :meth:`WebExplorer.live` computes the state for any slider value and replaces the
 figure's data in place (``jupyter_bokeh``), so one figure definition draws both.
+The explorers the book drives from code (:class:`rotorlab.figures.widgets.ModalExplorer`,
+:class:`rotorlab.figures.explorers_study.StudyExplorer`) are live explorers of the same kind.
 
 A grid is a union of *blocks*: each block is the tensor product of some axes
 with every other axis at its base value (for the studies: speed x load factor at
@@ -42,7 +44,11 @@ import numpy as np
 from .. import _checks
 from ..cache import Cache
 from .explorers_states import KIND_COLORS, KIND_MARKERS, SPECS, Spec, _state_code  # noqa: F401  (Spec: the description)
-from .widgets import CONTROL_STYLE, ControlPanel
+from .explorers_controls import CONTROL_STYLE, ControlPanel
+
+#: What a static page shows of a live explorer that has no precomputed grid.
+LIVE_ONLY_NOTE = ("A live explorer: its figure is computed by a Python kernel. Run this notebook with "
+                  "<code>make lab</code> to move its sliders.")
 
 #: The sentence under every static explorer.
 STATIC_NOTE = ("Precomputed grid of {n} states, drawn in your browser: the sliders step between "
@@ -325,6 +331,23 @@ class WebExplorer:
         return f"<WebExplorer {self.spec.name!r}: {self.n_states} states>"
 
 
+def single_state(spec: Spec, state: dict) -> WebExplorer:
+    """A :class:`WebExplorer` that holds only ``state``, the state at the base point of ``spec``
+    (each axis's base a value of its grid): what a live explorer starts from without a grid.
+
+    Examples
+    --------
+    >>> from rotorlab.figures.explorers_states import newmark_spec, newmark_state
+    >>> web = single_state(newmark_spec(), newmark_state(0.25, 0.5, 20))
+    >>> web.n_states, web.state_data()["texts"]["heading"][:9]
+    (1, 'β = 0.250')
+    """
+    for a in spec.axes:
+        if a.index_of(a.base) is None:
+            raise ValueError(f"the base {a.name} = {a.base!r} must be one of its grid values {a.values}")
+    return WebExplorer(spec, [tuple(a.base_index for a in spec.axes)], [state])
+
+
 _BOKEHJS_LOADED = False
 
 
@@ -407,8 +430,21 @@ class LiveExplorer(ControlPanel):
     """The figure of a :class:`WebExplorer` with ipywidgets sliders that recompute its state.
 
     Each slider move calls the explorer's state function for the exact slider values
-    (no grid, no cache) and replaces the data of the Bokeh figure's sources in place
-    (``jupyter_bokeh`` sends only the new arrays to the browser).
+    (no cache; a state of the grid is read from the grid) and replaces the data of the Bokeh
+    figure's sources in place (``jupyter_bokeh`` sends only the new arrays to the browser).
+    A subclass may start from a one-state explorer (:func:`single_state`), add controls
+    (``extra_controls``, e.g. a checkbox) and compute its states with options of its own
+    (:meth:`compute`): :class:`rotorlab.figures.widgets.ModalExplorer` and
+    :class:`rotorlab.figures.explorers_study.StudyExplorer` do, so that the explorers the book
+    drives from code draw the same figure, through the same state function, as its web explorers.
+
+    Parameters
+    ----------
+    web : WebExplorer
+        The explorer's description and its stored states (the base point's is drawn first).
+    extra_controls : dict, optional
+        Controls beside the sliders of the axes (ipywidgets value widgets, by name); moving one
+        redraws, and :meth:`compute` reads it.
 
     Attributes
     ----------
@@ -424,7 +460,7 @@ class LiveExplorer(ControlPanel):
     #: notebook keeps) is brought up to date.
     SAVE_DELAY = 1.5
 
-    def __init__(self, web: WebExplorer):
+    def __init__(self, web: WebExplorer, extra_controls: dict = None):
         import ipywidgets as widgets
 
         self.web, spec = web, web.spec
@@ -460,6 +496,7 @@ class LiveExplorer(ControlPanel):
                                         step=a.step or (float(hi) - float(lo)) / 40,
                                         readout_format=".2e" if float(hi) < 1e-3 else ".3g", **common)  # 5.0e-06 m, not 0.00000500
             controls[a.name] = c
+        controls.update(extra_controls or {})
         super().__init__(controls)
         # an axis with one value (k_c and N_b in Studies 1 and 2) keeps its control, so that the
         # state always gets every value, but shows no slider: moving it could change nothing
@@ -493,17 +530,36 @@ class LiveExplorer(ControlPanel):
         import time
 
         tic = time.perf_counter()
-        v = self.values()
-        for a in self.web.spec.axes:
-            if all(isinstance(x, (int, np.integer)) for x in a.values):
-                v[a.name] = int(v[a.name])
-            elif a.scale != 1.0:                   # the slider shows the label's unit; the state takes SI
-                v[a.name] = float(v[a.name]) / a.scale
-        self.state = self._grid_state(v) or self.web.spec.state(**v)
+        self.state = self.compute(self.axis_values())
         with self._one_patch():
             self._set_data()
         self.update_seconds = time.perf_counter() - tic
         self._schedule_save()
+
+    def axis_values(self) -> dict:
+        """The value of each slider of the explorer's axes, in SI units, as its state function takes them."""
+        v = {}
+        for a in self.web.spec.axes:
+            x = self.controls[a.name].value
+            if all(isinstance(g, (int, np.integer)) for g in a.values):
+                x = int(x)
+            elif a.scale != 1.0:                   # the slider shows the label's unit; the state takes SI,
+                x = float(f"{float(x) / a.scale:.12g}")   # to 12 digits (1.0 / 1e-9 is 999999999.9999999)
+            v[a.name] = x
+        return v
+
+    def compute(self, values: dict) -> dict:
+        """The state at ``values`` (SI): the stored grid state when every value is on the grid, else
+        the explorer's state function (a subclass may add options or a starting point)."""
+        return self._grid_state(values) or self.web.spec.state(**values)
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        """The live widget; a static page (no kernel) gets a sentence saying that it needs one."""
+        _load_bokehjs_in_jupyterlab()
+        bundle = self.widget()._repr_mimebundle_()
+        bundle["text/html"] = f"<p><em>{LIVE_ONLY_NOTE}</em></p>"
+        bundle["text/plain"] = f"<{type(self).__name__}: {self.axis_values()}>"
+        return bundle
 
     def _one_patch(self):
         import contextlib
