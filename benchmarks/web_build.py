@@ -1,4 +1,4 @@
-"""Build time the static (web) explorers add to the book, against the PNG explorers they replaced, in one run.
+"""Build time of the book's explorers (static and live Bokeh), per explorer cell, in one run.
 
 For every explorer cell of the book (``browser_tests/test_browser.py::LIVE_EXPLORERS``: the same call
 on the same base point as its chapter), as the build's kernel runs it, with rotorlab's cache as the
@@ -6,15 +6,14 @@ build left it (``ROTORLAB_CACHE_DIR``, warm after a ``make book``):
 
 * ``web_seconds``      - ``web_explorer(...)`` (the grid read from the cache; computed if missing),
   its static figure (``html()``: packing and the Bokeh document) and its live widget (``live().widget()``),
-  i.e. what ``_repr_mimebundle_`` does in the build;
-* ``baseline_seconds`` - the matplotlib explorer that the chapter displayed before the static
-  explorers (:mod:`rotorlab.figures.widgets` / ``explorers_*``: its first figure and its PNG bundle), the
-  "PNG fallback" of the issue;
-* ``added_seconds``    - the difference, per explorer and in total (median of ``--repeats`` runs each,
-  interleaved);
+  i.e. what ``_repr_mimebundle_`` does in the build (median of ``--repeats`` runs);
 * ``states``, ``data_bytes`` (packed float32 arrays), ``html_bytes`` (the fragment in the page, base64),
   and ``page_mb``: the built chapter page (``_build/html``) with the BokehJS and MathJax files it loads,
   when the book is built.
+
+The matplotlib (PNG) explorers that the static explorers replaced were retired (issue 19: one
+explorer per concept), so there is no baseline to time against any more; the comparison made when
+they still existed is in this file's history (``git log benchmarks/web_build.py``).
 
 ``--cold`` also times each grid computed from an empty cache (one core): minutes for the studies.
 It is not a test and has no thresholds. Usage::
@@ -59,35 +58,6 @@ def _namespace():
     return {"np": np, "bt": bt, "web_explorer": web_explorer}
 
 
-def _baseline(chapter, ns):
-    """The PNG explorer the chapter displayed before the static explorers, built and rendered."""
-    from rotorlab.figures import explorers_maneuver
-    from rotorlab.figures.explorers_jeffcott import JeffcottExplorer
-    from rotorlab.figures.explorers_model import BearingExplorer, ManeuverExplorer, NewmarkExplorer
-    from rotorlab.figures.explorers_study import StudyExplorer
-    from rotorlab.figures.widgets import ModalExplorer
-
-    makers = {
-        "modal_verification": lambda: ModalExplorer(support_stiffness=2.5e6, speed=2000 * 2 * np.pi / 60),
-        "bearing": lambda: BearingExplorer(clearance=5e-5, n_balls=9, contact_stiffness=5e9, offset=6e-5),
-        "maneuver": lambda: ManeuverExplorer(H=0.4, yaw_rate=0.05),
-        "newmark": lambda: NewmarkExplorer(beta=0.25, gamma=0.5, steps_per_period=20),
-        "jeffcott": lambda: JeffcottExplorer(speed=750.0, clearance=2e-5, damping_ratio=0.02, cage="frozen"),
-        "other_maneuvers": lambda: explorers_maneuver.ManeuverExplorer(kind="pull_up", H=1.0, rate=0.05,
-                                                                       speed=1000.0),
-        "study1_global": lambda: StudyExplorer(speed=1000.0, H=0.0, clearance=5e-6, contact_stiffness=5e9,
-                                               n_balls=9),
-        "study2_load_factor": lambda: StudyExplorer(speed=1200.0, H=1.5, clearance=5e-6, contact_stiffness=5e9,
-                                                    n_balls=9),
-        "study3_bearing_parameters": lambda: StudyExplorer(speed=ns["bt"].STUDY3_SPEED, H=0.0,
-                                                           clearance=ns["bt"].SMALL, contact_stiffness=5e9,
-                                                           n_balls=24),
-    }
-    explorer = makers[chapter]()
-    explorer._repr_mimebundle_()
-    return explorer
-
-
 def _web(setup, call, ns, cache=True):
     code = f"{setup}\n" if setup else ""
     exec(code, ns)
@@ -122,20 +92,15 @@ def main(argv=None):
     rows = []
     load0 = os.getloadavg()
     for family, chapter, setup, call in _live_explorers():
-        web_t, base_t = [], []
+        web_t = []
         with contextlib.redirect_stdout(io.StringIO()):
             _web(setup, call, ns)                        # fills the cache if it was not warm
             for _ in range(args.repeats):
                 tic = time.perf_counter()
                 ex, page = _web(setup, call, ns)
                 web_t.append(time.perf_counter() - tic)
-                tic = time.perf_counter()
-                _baseline(chapter, ns)
-                base_t.append(time.perf_counter() - tic)
         row = {"chapter": chapter, "family": family, "states": ex.n_states, "data_bytes": ex.data_bytes(),
                "html_bytes": len(page.encode()), "web_seconds": round(statistics.median(web_t), 3),
-               "baseline_seconds": round(statistics.median(base_t), 3),
-               "added_seconds": round(statistics.median(web_t) - statistics.median(base_t), 3),
                "page_mb": None if _page_mb(chapter) is None else round(_page_mb(chapter), 2)}
         if args.cold:
             with tempfile.TemporaryDirectory() as tmp, contextlib.redirect_stdout(io.StringIO()):
@@ -146,9 +111,7 @@ def main(argv=None):
         if not args.json:
             print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
     load1 = os.getloadavg()
-    summary = {"added_seconds_total": round(sum(r["added_seconds"] for r in rows), 2),
-               "web_seconds_total": round(sum(r["web_seconds"] for r in rows), 2),
-               "baseline_seconds_total": round(sum(r["baseline_seconds"] for r in rows), 2),
+    summary = {"web_seconds_total": round(sum(r["web_seconds"] for r in rows), 2),
                "load_before": [round(x, 2) for x in load0], "load_after": [round(x, 2) for x in load1],
                "cores": os.cpu_count()}
     if args.json:

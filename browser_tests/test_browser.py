@@ -229,21 +229,26 @@ LIVE_EXPLORERS = [
     ("study", "study3_bearing_parameters", "SPEED, CLEARANCE = bt.STUDY3_SPEED, bt.SMALL",
      'web_explorer("study", study=3, n_jobs=2, speed=SPEED, H=0.0, clearance=CLEARANCE, contact_stiffness=5e9, n_balls=9)'),
 ]
+#: The explorers the chapters drive from code, live Bokeh explorers without a grid (every move computes):
+#: the modal chapter's, and the study chapters' with "continue from the last run" ticked, as Study 1's
+#: exercise runs it (family "code": no latency target, each move of the study explorer is a simulation).
+LIVE_EXPLORERS += [
+    ("code", "modal_verification", "from rotorlab.figures.widgets import ModalExplorer\nRPM = 2 * np.pi / 60",
+     "ModalExplorer(support_stiffness=2.5e6, speed=2000 * RPM)"),
+    ("code", "study1_global", "from rotorlab.figures.explorers_study import StudyExplorer",
+     "StudyExplorer(speed=1000.0, clearance=5e-6, continuation=True)"),
+]
 #: ROTORLAB_LIVE_BEFORE=<a checkout of older rotorlab code>: measure the same explorers as that code
-#: displays them (the Jeffcott and Other-maneuvers chapters' PNG explorers), latency only (for the
-#: before/after comparison; nothing is asserted, the reopening is not checked).
+#: displays them, latency only (for a before/after comparison; nothing is asserted, the reopening is
+#: not checked). The older code must have every explorer above.
 BEFORE = os.environ.get("ROTORLAB_LIVE_BEFORE")
-if BEFORE:
-    LIVE_EXPLORERS = [e if e[1] not in ("jeffcott", "other_maneuvers") else {
-        "jeffcott": ("model", "jeffcott", "from rotorlab.figures.explorers_jeffcott import JeffcottExplorer",
-                     'JeffcottExplorer(speed=750.0, clearance=2e-5, damping_ratio=0.02, cage="frozen")'),
-        "other_maneuvers": ("model", "other_maneuvers", "from rotorlab.figures.explorers_maneuver import GeneralManeuverExplorer",
-                            'GeneralManeuverExplorer(kind="pull_up", H=1.0, rate=0.05, speed=1000.0)')}[e[1]]
-        for e in LIVE_EXPLORERS]
 if os.environ.get("ROTORLAB_LIVE_ONLY"):        # a comma-separated list of chapters, to debug a few
     LIVE_EXPLORERS = [e for e in LIVE_EXPLORERS if e[1] in os.environ["ROTORLAB_LIVE_ONLY"].split(",")]
 #: Timed slider moves per explorer (after one untimed), cycling through its sliders.
 MOVES = 6
+#: Seconds a move may take before the test calls it lost, by family (a generous bound, not a target:
+#: a move of the code-driven study explorer runs the rotor, and the machine may be loaded).
+MOVE_SECONDS = {"model": 20, "study": 20, "code": 55, "baseline": 20}
 #: The baseline, last in the live notebook: a slider whose move sets a label through the same widget comm
 #: and kernel, with no computation, so that each explorer's latency can be read as a ratio to the round
 #: trip of this run (``benchmarks/live_latency.py``).
@@ -260,6 +265,12 @@ def test_the_live_notebook_builds_the_explorers_as_the_chapters_do():
     for family, chapter, setup, call in LIVE_EXPLORERS:
         source = (ROOT / "book" / f"{chapter}.ipynb").read_text()
         assert json.dumps(call)[1:-1] in source, f"{chapter} no longer calls {call}"
+
+
+def _name(family, chapter, call):
+    """An explorer's name in the timings and screenshots: its chapter, and its class if the chapter drives it
+    from code (a chapter may have both)."""
+    return f"{chapter}-{call.split('(')[0]}" if family == "code" else chapter
 
 
 def _live_notebook(path):
@@ -306,9 +317,10 @@ window.__figure = (i) => window.__areas()[i].querySelector('.widget-vbox').lastE
 
 # Press an arrow key on slider handle `k` of explorer `i` (right, unless the handle is at its end, or
 # `arguments[2]` says left and it can go left); resolve with the seconds until the figure's text (its
-# heading, which states every slider value, and is the last thing an update sets) changes.
+# heading, which states every slider value, and is the last thing an update sets) changes, or -1 after
+# `arguments[3]` seconds.
 _MOVE = """
-const [i, k, left] = arguments;
+const [i, k, left, cap] = arguments;
 const done = arguments[arguments.length - 1];
 const area = window.__areas()[i];
 const handles = area.querySelectorAll('.widget-slider .noUi-handle');
@@ -322,7 +334,7 @@ const t0 = performance.now();
 handle.dispatchEvent(new KeyboardEvent('keydown', {key: key, bubbles: true}));
 const poll = () => {
   if (window.__deepText(figure) !== before) { done((performance.now() - t0) / 1000); }
-  else if (performance.now() - t0 > 20000) { done(-1); }
+  else if (performance.now() - t0 > cap * 1000) { done(-1); }
   else { setTimeout(poll, 5); }
 };
 poll();
@@ -410,12 +422,14 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
     time.sleep(2)
     results = {}
     for i, (family, chapter, setup, call) in enumerate(timed):
+        chapter = _name(family, chapter, call)
         _show(browser, i)
         time.sleep(0.5)
-        browser.execute_async_script(_MOVE, i, 0, False)         # a first move, not timed
+        cap = MOVE_SECONDS[family]
+        browser.execute_async_script(_MOVE, i, 0, False, cap)    # a first move, not timed
         seconds = []
         for k in range(MOVES):                                   # each slider in turn, there and back
-            s = browser.execute_async_script(_MOVE, i, k, (k // 3) % 2 == 1)
+            s = browser.execute_async_script(_MOVE, i, k, (k // 3) % 2 == 1, cap)
             assert s > 0, f"{chapter}: moving slider {k} did not change the figure"
             seconds.append(round(s, 3))
             time.sleep(0.3)
@@ -460,7 +474,7 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
         if browser.execute_script("return window.__areas().length") > i:
             _show(browser, i)
             time.sleep(0.5)
-            browser.save_screenshot(str(SCREENS / f"reopened-{chapter}.png"))
+            browser.save_screenshot(str(SCREENS / f"reopened-{_name(family, chapter, call)}.png"))
     outputs = browser.execute_script("return [...document.querySelectorAll('.jp-Cell')].map((c, i) => "
                                      "[i, (c.querySelector('.jp-InputArea') || c).innerText.slice(0, 60), "
                                      "[...c.querySelectorAll('.jp-OutputArea-output')].map(o => "
@@ -471,4 +485,4 @@ def test_every_live_explorer_updates_in_place_and_a_reopened_notebook_shows_the_
     assert drawn, "the reopened notebook does not draw every explorer's figure"
     for i, (family, chapter, setup, call) in enumerate(LIVE_EXPLORERS):
         now = browser.execute_script("return window.__deepText(window.__figure(arguments[0]))", i)
-        assert now == last[i], f"{chapter}: the reopened figure is not the last one drawn: {now[:300]!r} != {last[i][:300]!r}"
+        assert now == last[i], f"{_name(family, chapter, call)}: the reopened figure is not the last one drawn: {now[:300]!r} != {last[i][:300]!r}"
