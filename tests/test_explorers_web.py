@@ -289,3 +289,14 @@ def test_a_grid_entry_that_does_not_hold_the_grid_is_recomputed(tmp_path, fault)
         for name, cols in good.states[i]["series"].items():
             for c, v in cols.items():
                 np.testing.assert_array_equal(again.states[i]["series"][name][c], v)
+
+
+def test_a_one_state_explorer_must_start_on_its_grid():
+    from rotorlab.figures.explorers_states import newmark_spec
+    from rotorlab.figures.explorers_web import single_state
+
+    web = single_state(newmark_spec(steps_per_period=37), newmark_state(0.25, 0.5, 37))
+    live = web.live()
+    assert live.state is web.states[0] and live.controls["steps_per_period"].value == 37
+    with pytest.raises(ValueError, match="base steps_per_period"):
+        single_state(newmark_spec(steps_per_period=37, grid={"steps_per_period": [8, 16]}), newmark_state(0.25, 0.5, 37))
