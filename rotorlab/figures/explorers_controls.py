@@ -9,8 +9,8 @@ imports the other.
 
 Examples
 --------
->>> panel_slider = slider(widgets.FloatSlider, "speed (rad/s)", value=1.0, min=0.0, max=2.0)
->>> panel_slider.continuous_update                # an explorer recomputes on release
+>>> speed = slider(widgets.FloatSlider, "speed (rad/s)", value=1.0, min=0.0, max=2.0)
+>>> speed.continuous_update               # an explorer recomputes on release
 False
 """
 from __future__ import annotations
