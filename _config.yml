@@ -62,9 +62,10 @@ sphinx:
     nb_execution_show_tb: true
     mathjax_path: mathjax/tex-chtml.js
     suppress_warnings: ["mystnb.unknown_mime_type"]
-    # An explorer (rotorlab.figures.widgets) offers a live widget view, and its figure with a note
-    # that the sliders need a live kernel (HTML, PNG): JupyterLab shows the widget, the
-    # static book the figure. A plain ipywidget (no HTML or PNG view) is unaffected.
+    # A matplotlib explorer of the core chapters (rotorlab.figures.widgets.Explorer) offers a live
+    # widget view, and its figure with a note that the sliders need a live kernel (HTML, PNG):
+    # JupyterLab shows the widget, the static book the figure. A plain ipywidget (no HTML or PNG
+    # view) is unaffected; the Bokeh explorers (explorers_web) carry their own HTML.
     nb_mime_priority_overrides:
       - ["html", "application/vnd.jupyter.widget-view+json", 55]
     # Markdown that a cell prints (the generated tables) is parsed as MyST, so tables work.
