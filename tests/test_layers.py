@@ -33,6 +33,7 @@ LAYERS = {
     "solvers": ["equilibrium", "newmark", "newmark_fast", "runner", "transient", "simulate", "modal",
                 "floquet", "ode_reference", "runup"],
     "instruments": ["spectrum", "chaos", "classify", "classify_rotor", "regions", "oracles", "sweeps", "paper",
+                    "paper_claims", "paper_rule", "paper_trends", "paper_audit",
                     "identification", "exercises", "design_margins", "balancing"],
     "figures": ["figures.*", "rotorlab"],
 }

@@ -29,6 +29,7 @@ from ..classify import Motion
 from ..classify_rotor import classify_response
 from ..operating_point import DEFAULT_STEPS_PER_REV
 from ..paper import paper_word
+from ..paper_audit import judge_claims, legacy_verdicts
 from ..presets import paper_rotor
 from ..simulate import simulate
 from ..spectrum import orbit
@@ -192,6 +193,70 @@ def longer_runs(clearance: float, H: float, speeds, revolutions: int = 1200, dis
         out[float(w)] = classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=lyapunov_revolutions,
                                           cache=True)
     return out
+
+
+def audit_sweeps() -> dict:
+    """Every sweep the audit judges on, from the cache: ``{"study1", "study2", "study3", "study3_stated",
+    "resonance": {key: Bifurcation}}`` (:func:`study1_sweeps` and the others)."""
+    return {"study1": study1_sweeps()[0], "study2": study2_sweeps()[0], "study3": study3_sweeps()[0],
+            "study3_stated": study3_stated_sweeps()[0], "resonance": resonance_sweeps()[0]}
+
+
+def _audit_bearing_sweeps(sweeps, clearance, name):
+    # {H: Bifurcation} of one bearing study; the clearance study sweeps the clearance itself (one sweep).
+    source = sweeps["study3"] if clearance == SMALL or name == "clearance" else sweeps["study3_stated"]
+    return {H: source[name, H] for H in STUDIES[name]["loads"]}
+
+
+def _audit_sweep_of(sweeps, clearance):
+    def sweep_of(c):
+        if c.source in ("Fig. 7", "Fig. 8", "Conclusions"):
+            return sweeps["study1"][clearance, c.H]
+        if c.source == "Table 4":
+            return sweeps["study2"][clearance, c.H]
+        return _audit_bearing_sweeps(sweeps, clearance, c.parameter)[c.H]
+    return sweep_of
+
+
+def _audit_trend_sweeps_of(sweeps, clearance):
+    s1, s2 = sweeps["study1"], sweeps["study2"]
+
+    def trend_sweeps_of(c):
+        if c.key == "F8-stable-high":
+            return {H: s1[clearance, H] for H in STUDY1_LOADS}
+        if c.key == "F9-resonance":
+            return {**{H: s1[clearance, H] for H in STUDY1_LOADS},
+                    **{H: sweeps["resonance"][clearance, H] for H in RESONANCE_LOADS}}
+        if c.key == "F10-half":
+            return {0.0: s2[clearance, 0.0]}
+        if c.key == "F19-round":
+            runs = round_orbit_runs(clearance)
+            return {k: (r.displacement("disc1", "x"), r.displacement("disc1", "y")) for k, r in runs.items()}
+        if c.parameter == "speed":
+            return {H: s2[clearance, H] for H in STUDY2_LOADS}
+        return _audit_bearing_sweeps(sweeps, clearance, c.parameter)
+    return trend_sweeps_of
+
+
+def audit_verdicts(sweeps: dict, clearance: float, *, legacy: bool = False):
+    """Every claim of :data:`rotorlab.paper.CLAIMS` judged at one clearance on the book's sweeps
+    (:func:`audit_sweeps`): ``{key: Verdict}`` from :func:`rotorlab.paper_audit.judge_claims`.
+
+    A claim of Figs. 7-8 and the conclusions is judged on Study 1's sweep at its ``H``, a row of
+    Table 4 on Study 2's, a claim of Figs. 11-19 and Tables 5-7 on its bearing study's (at 50 µm the
+    stiffness and ball studies of :data:`STATED_STUDIES`; the clearance study is one sweep for both);
+    the trend claims that :func:`rotorlab.paper.check_trend` does not decide take the verdicts of
+    :func:`load_factor_claims` and :func:`bearing_claims`. With ``legacy=True`` it returns
+    ``(verdicts, old)``, ``old`` the verdict strings under the first rule
+    (:func:`rotorlab.paper_audit.legacy_verdicts`).
+    """
+    sweep_of = _audit_sweep_of(sweeps, clearance)
+    chapter = list(load_factor_claims({H: sweeps["study2"][clearance, H] for H in STUDY2_LOADS}))
+    for name in STUDIES:
+        chapter += [(key, found, v) for key, _, found, v in
+                    bearing_claims(name, _audit_bearing_sweeps(sweeps, clearance, name)) if key]
+    judged = judge_claims(sweep_of, _audit_trend_sweeps_of(sweeps, clearance), chapter)
+    return (judged, legacy_verdicts(judged, sweep_of)) if legacy else judged
 
 
 # --- Markdown building blocks --------------------------------------------------------------------
