@@ -303,6 +303,61 @@ def score(sweeps: dict, claims) -> dict:
             "keys": [v.claim.key for v in verdicts]}
 
 
+#: The unit a setting is shown in: (factor from SI, unit).
+SETTING_UNITS = {"clearance": (1e6, "µm"), "damping_scale": (1.0, ""), "polar_ratio": (1.0, ""),
+                 "yaw_rate": (1.0, "rad/s"), "gravity": (1.0, "m/s²")}
+
+
+def setting_text(name: str, value: float) -> str:
+    """A setting's value in its unit (:data:`SETTING_UNITS`), three significant digits.
+
+    >>> setting_text("clearance", 5e-6), setting_text("polar_ratio", 2.0), setting_text("gravity", 9.8)
+    ('5 µm', '2', '9.8 m/s²')
+    """
+    _checks.choice("name", name, tuple(SETTING_UNITS))
+    f, unit = SETTING_UNITS[name]
+    return f"{f * _checks.finite('value', value):.3g}" + (f" {unit}" if unit else "")
+
+
+def counts_text(scored: dict) -> str:
+    """The counts of a :func:`score` in words: ``"3 agree, 1 partly, 2 disagree"`` (and the
+    under-resolved ones, when there are any).
+
+    >>> counts_text({"counts": {"agrees": 3, "partly": 1, "disagrees": 2, "under-resolved": 0}})
+    '3 agree, 1 partly, 2 disagree'
+    """
+    c = scored["counts"]
+    return (f"{c['agrees']} agree, {c['partly']} partly, {c['disagrees']} disagree"
+            + (f", {c['under-resolved']} under-resolved" if c["under-resolved"] else ""))
+
+
+def heldout_score(results: dict, sid: str, source: str, *, speed: float = None):
+    """:func:`score` of one setting on the held-out claims of ``source``, from :func:`load`'s ``results``.
+
+    ``source`` is ``"Table 4"`` (the speed sweeps at its four loads) or ``"Table 7"`` (the ball
+    sweeps at ``speed``, one of :data:`BEARING_SPEEDS`). Returns None when the setting ``sid``
+    (:func:`setting_id`) has no held-out sweeps, or lacks one of the loads the claims need.
+
+    Examples
+    --------
+    >>> heldout_score({"heldout": {}}, setting_id(CALIBRATED), "Table 4") is None
+    True
+    """
+    _checks.choice("source", source, ("Table 4", "Table 7"))
+    if source == "Table 7":
+        _checks.choice("speed", speed, BEARING_SPEEDS)
+    e = results["heldout"].get(sid)
+    if e is None:
+        return None
+    grid = "speed" if source == "Table 4" else "n_balls"
+    sweeps = {s.labels["H"]: s for s in e["sweeps"] if s.parameter == grid
+              and (grid == "speed" or s.labels.get("speed") == speed)}
+    held = [c for c in paper.claims(source=source) if c.how != "trend"]
+    if not sweeps or {c.H for c in held} - set(sweeps):
+        return None
+    return score(sweeps, [c for c in held if c.H in sweeps])
+
+
 # --- the plan of make identify -------------------------------------------------------------------
 
 def setting_id(setting: dict) -> str:

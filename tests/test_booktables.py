@@ -83,3 +83,21 @@ def test_claims_table_and_tallies_count_every_verdict():
     claims = [paper.claim(k) for k in ("F8-qp", "F8-p1-high")]
     _, verdicts = bt.claims_table(claims, {"A": {0.4: sweep}})
     assert bt.tallies(verdicts) == {"A": {"agrees": 0, "partly": 0, "disagrees": 1, "under-resolved": 1}}
+
+
+def test_transmitted_loads_carry_the_discs_by_the_lever_rule():
+    # Two supports make the static loads statically determinate: each bearing carries the weight of
+    # each disc in proportion to the disc's distance from the other bearing (the shaft's own weight is
+    # not applied, shaft_weight=False). At 400 rad/s the unbalance turns round and averages out over
+    # the kept revolutions, so the mean vertical force is the static one.
+    rotor = bt.paper_rotor("table3", clearance=bt.SMALL)
+    assert rotor.shaft_weight is False
+    x = rotor.node_positions
+    x1, x2 = (x[b.node - 1] for b in rotor.ball_bearings)
+    lever = [sum(d.mass * rotor.gravity * (x2 - x[d.node - 1]) / (x2 - x1) for d in rotor.discs),
+             sum(d.mass * rotor.gravity * (x[d.node - 1] - x1) / (x2 - x1) for d in rotor.discs)]
+    forces = bt.transmitted_loads(rotor, 400.0)
+    mean = [f.mean(axis=0) for f in forces]
+    np.testing.assert_allclose([m[1] for m in mean], lever, rtol=2e-3)
+    assert all(abs(m[0]) < 1e-3 * abs(m[1]) for m in mean)         # no mean side load without a maneuver
+    assert all(f.shape == (100 * 256, 2) for f in forces)          # revolutions 200-300, 256 steps each

@@ -121,3 +121,42 @@ def test_the_committed_results_have_their_shape(committed):
             assert np.array_equal(sweep.values, grid)
     if "sensitivity" in committed["stages"]:
         assert set(committed["sensitivity"]) == set(ident.ALTERNATIVES)
+
+
+def test_heldout_score_judges_each_table_on_its_own_sweeps(committed):
+    # an independent derivation: the held-out claims of one table judged one by one with paper.compare,
+    # each on the stored sweep of its load (and, for Table 7, of its speed)
+    sid = ident.setting_id(ident.CALIBRATED)
+    for source, speed in (("Table 4", None), ("Table 7", 1325.0), ("Table 7", 1000.0)):
+        s = ident.heldout_score(committed, sid, source, speed=speed)
+        assert s is not None
+        grid = "speed" if source == "Table 4" else "n_balls"
+        sweeps = {w.labels["H"]: w for w in committed["heldout"][sid]["sweeps"] if w.parameter == grid
+                  and (grid == "speed" or w.labels.get("speed") == speed)}
+        by_hand = [paper.compare(sweeps[c.H], c) for c in paper.claims(source=source) if c.how != "trend"]
+        assert s["keys"] == [v.claim.key for v in by_hand]
+        shares = [paper.share(v) for v in by_hand if paper.share(v) is not None]
+        assert s["mean"] == pytest.approx(sum(shares) / len(shares), rel=1e-12)
+    # a setting without held-out sweeps, or without one of the loads, has no score
+    assert ident.heldout_score(committed, "no such setting", "Table 4") is None
+    partial = {"heldout": {sid: {"sweeps": [w for w in committed["heldout"][sid]["sweeps"]
+                                            if not (w.parameter == "speed" and w.labels["H"] == 1.5)]}}}
+    assert ident.heldout_score(partial, sid, "Table 4") is None
+
+
+def test_setting_and_counts_texts():
+    assert [ident.setting_text(k, ident.CALIBRATED[k]) for k in ident.SETTINGS] == \
+        ["5 µm", "1", "2", "0.05 rad/s", "9.8 m/s²"]
+    assert ident.counts_text({"counts": {"agrees": 1, "partly": 0, "disagrees": 2, "under-resolved": 3}}) == \
+        "1 agree, 0 partly, 2 disagree, 3 under-resolved"
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: ident.setting_text("speed", 1.0), "name"),
+    (lambda: ident.setting_text("clearance", float("nan")), "value"),
+    (lambda: ident.heldout_score({"heldout": {}}, "x", "Table 5"), "source"),
+    (lambda: ident.heldout_score({"heldout": {}}, "x", "Table 7", speed=1200.0), "speed"),
+])
+def test_bad_texts_and_tables_are_refused(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()

@@ -18,13 +18,17 @@ Examples
 """
 from __future__ import annotations
 
+import hashlib
+import json
 import time
 from collections import Counter
+from pathlib import Path
 
 import numpy as np
 
 from .. import paper
-from ..bearing import BallBearing
+from ..bearing import BallBearing, hertz_ball_loads
+from ..cache import cached
 from ..classify import Motion
 from ..classify_rotor import classify_response
 from ..operating_point import DEFAULT_STEPS_PER_REV
@@ -257,6 +261,87 @@ def audit_verdicts(sweeps: dict, clearance: float, *, legacy: bool = False):
                     bearing_claims(name, _audit_bearing_sweeps(sweeps, clearance, name)) if key]
     judged = judge_claims(sweep_of, _audit_trend_sweeps_of(sweeps, clearance), chapter)
     return (judged, legacy_verdicts(judged, sweep_of)) if legacy else judged
+
+
+#: The modules whose code turns finished sweeps into the audit's verdicts. The cache's code
+#: fingerprint (:func:`rotorlab.cache.code_fingerprint`) covers the sweeps but leaves these out, so
+#: :func:`audit_judgement` puts their source into the key of its entry.
+JUDGING_MODULES = ("paper_claims.py", "paper_rule.py", "paper_trends.py", "paper_audit.py", "figures/booktables.py")
+
+
+def _source_code(names) -> str:
+    """SHA-256 of the source of the rotorlab modules ``names`` (paths below the package)."""
+    root = Path(__file__).resolve().parents[1]
+    h = hashlib.sha256()
+    for name in names:
+        h.update(name.encode())
+        h.update((root / name).read_bytes())
+    return h.hexdigest()
+
+
+def _plain(x):
+    # found values as JSON keeps them (tuples become lists), so that a hit and a miss return the same
+    return json.loads(json.dumps(x))
+
+
+def audit_judgement(*, cache: bool = True) -> dict:
+    """The audit's verdicts of every claim at both clearances, computed once and cached.
+
+    ``{SMALL: {key: Verdict}, STATED: {key: Verdict}, "old": {key: verdict}}``: :func:`audit_verdicts`
+    on :func:`audit_sweeps` at 5 µm (with the first rule's verdicts, ``"old"``) and at 50 µm. Loading
+    every sweep and judging 500 claims takes seconds; the verdicts are stored in the cache
+    (namespace ``"audit"``) under a key that covers the sweeps' code (the cache's fingerprint), the
+    judging code (:data:`JUDGING_MODULES`) and the claims, so that a change to any of them judges again.
+    """
+    def compute():
+        sweeps = audit_sweeps()
+        small, old = audit_verdicts(sweeps, SMALL, legacy=True)
+        stated = audit_verdicts(sweeps, STATED)
+        meta = {tag: {k: [v.verdict, v.reason, v.found] for k, v in judged.items()}
+                for tag, judged in (("small", small), ("stated", stated))}
+        meta["old"] = old
+        return {"n_claims": np.array(len(paper.CLAIMS))}, _plain(meta)
+
+    inputs = {"f": audit_judgement, "judging_code": _source_code(JUDGING_MODULES), "claims": [c.key for c in paper.CLAIMS],
+              "clearances": [SMALL, STATED]}
+    _, meta = cached("audit", inputs, compute, expect={"n_claims": ()}, meta=True, enabled=cache)
+    out = {c: {k: paper.Verdict(paper.claim(k), verdict, reason, found) for k, (verdict, reason, found) in
+               meta[tag].items()} for c, tag in ((SMALL, "small"), (STATED, "stated"))}
+    out["old"] = dict(meta["old"])
+    return out
+
+
+def study1_sweep(clearance: float, H: float):
+    """One of Study 1's sweeps (:func:`study1_sweeps`), from the cache."""
+    return bifurcation(paper_rotor("table3", clearance=clearance), "speed", STUDY1_SPEEDS, H=H, **STUDY1_SWEEP)
+
+
+def transmitted_loads(rotor, speed: float, *, H: float = 0.0, revolutions: int = 300, discard: int = 200) -> list:
+    """The ball forces on the shaft at each ball bearing over the kept revolutions of a cached run (N).
+
+    One ``(n_t, 2)`` array ``(F_x, F_y)`` per bearing of ``rotor.ball_bearings``: the sum over the
+    balls of the Hertz loads (:func:`rotorlab.bearing.hertz_ball_loads`) at the journal's displacement
+    relative to its ring, each along its ball's angle, with the sign of a force on the shaft
+    (upwards when the shaft rests on its bottom balls). Study 1 reads from it the static load (the
+    mean) and the rotating part (the largest excursion from it) that each bearing passes on.
+
+    Examples
+    --------
+    >>> rotor = paper_rotor("table3", clearance=SMALL)
+    >>> f1, f2 = transmitted_loads(rotor, 400.0)
+    >>> f1.shape[1], bool(f1[:, 1].mean() > 0 and f2[:, 1].mean() > 0)     # both bearings carry the rotor
+    (2, True)
+    """
+    record = [name for k in range(1, len(rotor.ball_bearings) + 1) for name in (f"bearing{k}", f"ring{k}")]
+    resp = simulate(rotor, speed, H=H, revolutions=revolutions, discard=discard, record=record, cache=True)
+    forces = []
+    for k, b in enumerate(rotor.ball_bearings, 1):
+        x = resp.displacement(f"bearing{k}", "x") - resp.displacement(f"ring{k}", "x")
+        y = resp.displacement(f"bearing{k}", "y") - resp.displacement(f"ring{k}", "y")
+        theta = np.array(b.ball_angles(resp.t, speed)).T                 # (n_t, n_balls)
+        load = hertz_ball_loads(x[:, None], y[:, None], theta, b.contact_stiffness, b.clearance)
+        forces.append(-np.stack([(load * np.cos(theta)).sum(1), (load * np.sin(theta)).sum(1)], 1))
+    return forces
 
 
 # --- Markdown building blocks --------------------------------------------------------------------
@@ -656,7 +741,8 @@ def orbit_runs(name: str, chosen, speed: float = STUDY3_SPEED, clearance: float 
                revolutions: int = 600, discard: int = 500) -> dict:
     """Runs of the rotor at three values of a bearing parameter, without and with the study's maneuver.
 
-    Each starts from the static equilibrium. Returns ``{(value, H): dict(response, motion, x, y)}``,
+    Each starts from the static equilibrium and is kept in the cache (``simulate(..., cache=True)``).
+    Returns ``{(value, H): dict(response, motion, x, y)}``,
     ``x`` and ``y`` the half-ranges (m) of disc 1 over the kept revolutions.
     """
 
@@ -665,7 +751,7 @@ def orbit_runs(name: str, chosen, speed: float = STUDY3_SPEED, clearance: float 
         for H in STUDIES[name]["loads"]:
             setting = {"clearance": clearance, name: int(v) if name == "n_balls" else v}
             resp = simulate(paper_rotor("table3", **setting), speed, H=H, revolutions=revolutions,
-                            discard=discard, record=["disc1"])
+                            discard=discard, record=["disc1"], cache=True)
             m = classify_response(resp, "disc1")
             x, y = resp.displacement("disc1", "x"), resp.displacement("disc1", "y")
             found[v, H] = dict(response=resp, motion=m, x=np.ptp(x) / 2, y=np.ptp(y) / 2)
@@ -758,13 +844,15 @@ def vc_ripple(load: float, contact_stiffness: float = 5e9, clearance: float = SM
 
 
 # ----------------------------------------------------------------------------- the physics reading
-def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0) -> float:
+def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0, *, cache: bool = True) -> float:
     """Speed at which two natural frequencies of the linear model add up to the rotation frequency.
 
     ``f_first(Omega) + f_second(Omega) = Omega / 2 pi`` (modes numbered from 1 as in
     :func:`rotorlab.campbell`, the ball bearings linearised about the static equilibrium);
     ``first == second`` is the principal parametric resonance ``2 f = f_r``. The crossing is
-    interpolated linearly between the two speeds of ``speeds`` that bracket it.
+    interpolated linearly between the two speeds of ``speeds`` that bracket it. The result is kept
+    in the cache (namespace ``"resonance"``; ``cache=False`` computes it afresh): the modal
+    analysis at every speed takes a tenth of a second per rotor, and the chapters ask for dozens.
 
     Examples
     --------
@@ -772,9 +860,16 @@ def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0) 
     >>> round(sum_resonance_speed(rotor, 2, 2, np.arange(1000.0, 1201.0, 25.0)))   # 2 f_2 = f_r
     1121
     """
+    speeds = np.asarray(speeds, dtype=float)
+    inputs = {"f": sum_resonance_speed, "code": _source_code(("figures/booktables.py",)), "rotor": rotor,
+              "first": int(first), "second": int(second), "speeds": speeds, "H": float(H)}
+    return float(cached("resonance", inputs, lambda: {"speed": np.array(_sum_resonance_speed(
+        rotor, first, second, speeds, H))}, expect={"speed": ()}, enabled=cache)["speed"])
+
+
+def _sum_resonance_speed(rotor, first, second, speeds, H):
     from ..modal import campbell
 
-    speeds = np.asarray(speeds, dtype=float)
     c = campbell(rotor, speeds, n_modes=max(first, second) + 1) if H == 0.0 else None
     if c is not None:
         f = c.frequencies_hz[:, first - 1] + c.frequencies_hz[:, second - 1]
