@@ -130,12 +130,14 @@ def setup():
     return rotor, eom, eq.q.copy(), np.zeros(rotor.n_dof), 2 * np.pi / SPEED / SPR
 
 
-def per_step(solver, eom, q0, v0, dt, revolutions, repeats):
-    """Median and best time per step, us."""
+def per_step(solver, eom, q0, v0, dt, revolutions, repeats, *, warmup=True):
+    """Median and best time per step, us. ``warmup`` runs the solver once untimed first (a compiled
+    solver compiles or loads its kernel then); a plain-numpy solver needs none."""
     plan = RecordPlan(n_steps=revolutions * SPR, start=0, decimate=1, steps_per_rev=SPR, first_rev=0,
                       dofs=(4, 5))
     run = lambda: solver(eom, q0, v0, 0.0, dt, plan)     # noqa: E731
-    run()                                                 # compile / warm up
+    if warmup:
+        run()                                             # compile / warm up
     times = np.array(timings(run, repeats)) / plan.n_steps * 1e6
     return float(np.median(times)), float(times.min())
 
