@@ -12,7 +12,7 @@ import pytest
 
 import rotorlab as rl
 from rotorlab import cache as cache_module
-from rotorlab import classify_rotor, elements, floquet, maneuvers, ode_reference
+from rotorlab import classify_rotor, elements, floquet, identification, maneuvers, ode_reference, paper_audit
 from rotorlab._checks import angles
 from rotorlab.assembly import rayleigh_coefficients
 from rotorlab.modal import contact_linearization
@@ -134,6 +134,20 @@ BOUNDARY = {
         ("web_explorer of an unknown kind", lambda: _web("nope"), "name"),
         ("web_explorer with a misspelt grid name", lambda: _web("modal", grid={"speeds": [1.0, 2.0]}), "grid key"),
         ("web_explorer with an empty grid", lambda: _web("modal", grid={"speed": []}), "grid['speed']"),
+    ],
+    "paper_audit": [
+        ("judge with a claim's key", lambda: paper_audit.judge(None, "F7-p1"), "claim"),
+        ("as_verdict of an unknown verdict", lambda: paper_audit.as_verdict(paper_audit.claims_of("Fig. 7")[0], "maybe",
+                                                                             ""), "verdict"),
+        ("claims_of an unknown figure", lambda: paper_audit.claims_of("Fig. 20"), "source"),
+    ],
+    "identification": [
+        ("setting_text of an unknown setting", lambda: identification.setting_text("speed", 1.0), "name"),
+        ("setting_text of NaN", lambda: identification.setting_text("gravity", float("nan")), "value"),
+        ("heldout_score of a table not held out", lambda: identification.heldout_score({"heldout": {}}, "x", "Table 5"),
+         "source"),
+        ("heldout_score of Table 7 at an unknown speed",
+         lambda: identification.heldout_score({"heldout": {}}, "x", "Table 7", speed=1200.0), "speed"),
     ],
     "_checks": [
         ("angles of shape (2, 2)", lambda: angles("cage_angles", np.zeros((2, 2)), 2), "cage_angles"),
