@@ -101,3 +101,18 @@ def test_transmitted_loads_carry_the_discs_by_the_lever_rule():
     np.testing.assert_allclose([m[1] for m in mean], lever, rtol=2e-3)
     assert all(abs(m[0]) < 1e-3 * abs(m[1]) for m in mean)         # no mean side load without a maneuver
     assert all(f.shape == (100 * 256, 2) for f in forces)          # revolutions 200-300, 256 steps each
+
+
+def test_sum_resonance_speed_is_kept_in_the_cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    rotor = bt.paper_rotor("table3", clearance=bt.SMALL)
+    speeds = np.arange(1000.0, 1201.0, 25.0)
+    calls = []
+    compute = bt._sum_resonance_speed
+    monkeypatch.setattr(bt, "_sum_resonance_speed", lambda *a: calls.append(a) or compute(*a))
+    first = bt.sum_resonance_speed(rotor, 2, 2, speeds)
+    again = bt.sum_resonance_speed(rotor, 2, 2, speeds)
+    assert first == again == bt.sum_resonance_speed(rotor, 2, 2, speeds, cache=False) and len(calls) == 2
+    # another rotor is another entry: 2 f_2 = f_r moves with the contact stiffness
+    stiffer = bt.paper_rotor("table3", clearance=bt.SMALL, contact_stiffness=8e9)
+    assert bt.sum_resonance_speed(stiffer, 2, 2, np.arange(1000.0, 1401.0, 25.0)) > first and len(calls) == 3

@@ -344,6 +344,39 @@ def transmitted_loads(rotor, speed: float, *, H: float = 0.0, revolutions: int =
     return forces
 
 
+#: The sweep families of the book, as the Performance appendix reports their cost.
+SWEEP_FAMILIES = ("Study 1 (speed)", "Study 2 (speed, load factor)", "Studies 3-5 (bearing parameters)",
+                  "Study 5 (second speed, stated clearance)")
+
+
+def sweep_costs(*, cache: bool = True) -> dict:
+    """What the book's sweeps cost when they were computed, per family (:data:`SWEEP_FAMILIES`).
+
+    ``{family: dict(sweeps, values, with_exponents, extended, seconds)}``: the number of sweeps and of
+    values, the values with Lyapunov exponents, the values run on while still settling
+    (``Bifurcation.settling_counts()["extended"]``), and the sum of ``Bifurcation.compute_seconds`` (one
+    core, measured when each value was computed). Reading the 21 sweeps from the cache takes seconds,
+    so the summary is kept in the cache too (namespace ``"sweep-costs"``), under a key that covers the
+    sweeps' code (the cache's fingerprint) and this module's source.
+    """
+    def compute():
+        alt, stated = study5_extra_sweeps()
+        families = dict(zip(SWEEP_FAMILIES, (study1_sweeps()[0], study2_sweeps()[0], study3_sweeps()[0],
+                                             {**{H: b for H, b in alt.items()}, "stated": stated})))
+        rows = np.array([[len(sweeps), sum(b.values.size for b in sweeps.values()),
+                          sum(b.values.size for b in sweeps.values() if b.settings["lyapunov"]),
+                          sum(b.settling_counts()["extended"] for b in sweeps.values()),
+                          sum(float(np.sum(b.compute_seconds)) for b in sweeps.values())]
+                         for sweeps in families.values()], dtype=float)
+        return {"rows": rows}
+
+    inputs = {"f": sweep_costs, "code": _source_code(("figures/booktables.py",)), "families": list(SWEEP_FAMILIES)}
+    rows = cached("sweep-costs", inputs, compute, expect={"rows": (len(SWEEP_FAMILIES), 5)}, enabled=cache)["rows"]
+    names = ("sweeps", "values", "with_exponents", "extended")
+    return {family: {**{k: int(v) for k, v in zip(names, row[:4])}, "seconds": float(row[4])}
+            for family, row in zip(SWEEP_FAMILIES, rows)}
+
+
 # --- Markdown building blocks --------------------------------------------------------------------
 
 def tab_set(items) -> str:
