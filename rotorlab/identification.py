@@ -5,11 +5,11 @@ The paper leaves out or contradicts six settings (:data:`SETTINGS`): the bearing
 (0.05 mm in its Table 3, while 5 µm fits its Fig. 7), the damping, the polar moment of the
 discs, the yaw rate of the turn, the gravity (9.8 or 10 m/s²) and the fixed speed of its
 bearing-parameter studies (1325 or 1000 rad/s). This module scores a setting by the paper's own
-claims, with the share rule of :func:`rotorlab.paper.compare`:
+claims, with the share rule of :func:`rotorlab.paper_rule.compare`:
 
 - the **training set** is the claims of Figs. 7 and 8 (Study 1: speed sweeps at H = 0 and
   0.4, 500-2500 rad/s, steps of 25 rad/s); the score of a setting is the mean share of those
-  claims (:func:`rotorlab.paper.figure_verdict`), with the counts of the verdicts;
+  claims (:func:`rotorlab.paper_rule.figure_verdict`), with the counts of the verdicts;
 - :func:`plan` fits the settings on it: the calibrated and the stated settings, then one
   setting at a time around the calibrated one (the sensitivity), then a grid over the two
   most influential settings (the score landscape), then one refinement next to the best;
@@ -17,13 +17,13 @@ claims, with the share rule of :func:`rotorlab.paper.compare`:
   12.5 rad/s; Table 7: the ball study at 1325 and at 1000 rad/s) are scored at the fitted,
   the calibrated and the stated settings.
 
-**Stored sweeps.** :func:`store` keeps of a sweep what :func:`rotorlab.paper.compare` reads:
+**Stored sweeps.** :func:`store` keeps of a sweep what :func:`rotorlab.paper_rule.compare` reads:
 the values, the motion of each value (:meth:`rotorlab.MotionClass.to_dict`), the orbit radius
 of disc 1, the settings ``revolutions`` and ``discard``, and the spectral lines of disc 1's x
 spectrum above 1 % of its largest line (order, level relative to the largest, amplitude), so
 that ``Spectrum.peaks(threshold)`` is answered exactly for any ``threshold >= 0.01``
 (:data:`PEAK_LEVEL`). :class:`StoredSweep` reads it back (checked for shape) and stands in for
-the :class:`rotorlab.Bifurcation` in :func:`rotorlab.paper.compare`, so that the book re-scores
+the :class:`rotorlab.Bifurcation` in :func:`rotorlab.paper_rule.compare`, so that the book re-scores
 the stored sweeps with the claims of the day, without running anything.
 
 The sweeps run through :func:`rotorlab.bifurcation` with Study 1's and Study 2's settings, in the
@@ -103,7 +103,7 @@ FORMAT = 1
 
 
 def training_claims() -> list:
-    """The claims of Figs. 7 and 8 that :func:`rotorlab.paper.compare` judges (trend claims left out)."""
+    """The claims of Figs. 7 and 8 that :func:`rotorlab.paper_rule.compare` judges (trend claims left out)."""
     return [c for s in ("Fig. 7", "Fig. 8") for c in paper.claims(source=s) if c.how != "trend"]
 
 
@@ -169,7 +169,7 @@ def ball_sweep(setting: dict, H: float, speed: float, *, n_jobs: int = 1, cache=
 # --- stored sweeps -------------------------------------------------------------------------------
 
 def store(bif, **labels) -> dict:
-    """What :func:`rotorlab.paper.compare` reads of a sweep, as plain JSON (module docstring).
+    """What :func:`rotorlab.paper_rule.compare` reads of a sweep, as plain JSON (module docstring).
 
     ``labels`` (e.g. ``H=0.4``, ``speed=1325.0``) are kept beside it.
     """
@@ -225,7 +225,7 @@ class StoredSpectrum:
 
 class StoredSweep:
     """A sweep read back from :func:`store`'s JSON, standing in for a :class:`rotorlab.Bifurcation`
-    in :func:`rotorlab.paper.compare` (``parameter``, ``values``, ``motion``, ``radius``,
+    in :func:`rotorlab.paper_rule.compare` (``parameter``, ``values``, ``motion``, ``radius``,
     ``settings``, ``spectrum_at``). The shapes are checked: one motion, radius and line list per value.
     """
 
@@ -280,10 +280,10 @@ class StoredSweep:
 
 def score(sweeps: dict, claims) -> dict:
     """Judge ``claims`` on ``sweeps`` (``{H: sweep}`` of one parameter; a claim whose ``H`` or
-    parameter no sweep has is left out) with :func:`rotorlab.paper.compare`.
+    parameter no sweep has is left out) with :func:`rotorlab.paper_rule.compare`.
 
-    Returns ``dict(mean, verdict, counts, verdicts, keys)``: :func:`rotorlab.paper.figure_verdict`
-    of the judged claims, their :class:`rotorlab.paper.Verdict` objects and keys.
+    Returns ``dict(mean, verdict, counts, verdicts, keys)``: :func:`rotorlab.paper_rule.figure_verdict`
+    of the judged claims, their :class:`rotorlab.paper_rule.Verdict` objects and keys.
 
     Examples
     --------

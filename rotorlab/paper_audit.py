@@ -169,8 +169,8 @@ def claim_text(claim: Claim) -> str:
     """A claim in the paper's terms, for a table cell: the book's words, the paper's printed text in
     quotation marks, and as notes the book's reading and whether it is an inference or in-sample.
 
-    >>> print(claim_text(claim("F7-doubling")))
-    multiple-period bifurcation (period doubling) at 1050-1150 rad/s — printed: “1050”; “1150” — *in-sample at 5 µm*
+    >>> claim_text(claim("F7-doubling")).split(" — ")
+    ['multiple-period bifurcation (period doubling) at 1050-1150 rad/s', 'printed: “1050”; “1150”', '*in-sample at 5 µm*']
     """
     c = _claim(claim)
     text = c.words
@@ -190,7 +190,8 @@ def undecided_reason(motion) -> str:
     """Why the classifier left a motion undecided, in a few words (:data:`UNDECIDED_REASONS`), or ``"other"``.
 
     >>> from rotorlab import MotionClass
-    >>> undecided_reason(MotionClass("indeterminate", reason="λ = 0.001 ± 0.002, consistent with 0, but no free line"))
+    >>> said = "λ = 0.001 ± 0.002, consistent with 0, but no free line"
+    >>> undecided_reason(MotionClass("indeterminate", reason=said))
     'λ within 2σ of 0, but no free line and no VC torus'
     """
     reason = getattr(motion, "reason", None) or ""

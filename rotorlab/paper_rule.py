@@ -26,14 +26,14 @@ judges a claim by the share of grid values that show it, and only by values the 
   property (the kind; the largest orbit within ten steps; a change of class to a neighbour);
   **partly** when only a neighbour within one grid step has it; **disagrees** otherwise. Its
   share is 1, 0.5 or 0.
-- a *change* counts only between the three classes a diagram tells apart (:func:`change_class`):
+- a *change* counts only between the three classes a diagram tells apart (:func:`~rotorlab.paper_claims.change_class`):
   period-1, a period of two or more, and a band (quasi-periodic or chaotic). A change to or
   from ``indeterminate`` or ``unsettled``, and a change between quasi-periodic and chaotic, do
   not count.
 - an *absent* claim ("no double periodic region") **agrees** when no core value has the kind;
   it **disagrees** when some do and form a region at the table's own resolution: where the
   paper's table reports one-value regions (Table 7's "[4]" and "[5]",
-  :data:`ONE_VALUE_SOURCES`) one value is a region, elsewhere a region is two neighbouring
+  :data:`~rotorlab.paper_claims.ONE_VALUE_SOURCES`) one value is a region, elsewhere a region is two neighbouring
   grid values; isolated values below that resolution give **partly**. Its share is 1, 0.5 or 0.
 - **under-resolved** (the fourth verdict): an interval claim whose interval holds fewer than 3
   grid values, and any claim the sweep does not cover (a stated edge, or a point, farther
@@ -205,7 +205,7 @@ def compare(bif, claim: Claim, scale: float = 1.0, rule: str = "share") -> Verdi
     bif : Bifurcation
         A sweep over ``claim.parameter`` (its ``values``, ``motion``, ``radius``, spectra).
     claim : Claim
-        Not a trend claim, and not its key (use :func:`claim`).
+        Not a trend claim, and not its key (use :func:`~rotorlab.paper_claims.claim`).
     scale : float
         Factor for the values in the reason text (1e6 for µm, 1e-9 for 10⁹ N/m^1.5).
     rule : str

@@ -330,7 +330,8 @@ def check_trend(claim: Claim, sweeps: dict) -> Verdict:
     Each check tests the paper's sentence (its claim's ``note`` says how it was read): trends over
     ``H`` rise or fall at every step (within one grid step where the quantity is a grid value) to
     agree, from first to last only for partly; value-by-value checks grade their share like a
-    region claim's core (:data:`AGREE_SHARE`, :data:`PARTLY_SHARE`). Returns a :class:`Verdict`
+    region claim's core (:data:`~rotorlab.paper_rule.AGREE_SHARE`, :data:`~rotorlab.paper_rule.PARTLY_SHARE`).
+    Returns a :class:`~rotorlab.paper_rule.Verdict`
     with ``found["share"]`` and ``found["n_values"]``.
 
     Raises

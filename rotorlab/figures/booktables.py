@@ -6,7 +6,7 @@ too (:func:`study1_sweeps`, :func:`study2_sweeps`, :func:`study3_sweeps`), with 
 the chapters state, so that the audit reads the same cached results the chapters computed.
 
 Every function returns data or Markdown text; the verdicts come from
-:func:`rotorlab.paper.compare` (claims on one sweep) or from the trend checks below (claims
+:func:`rotorlab.paper_rule.compare` (claims on one sweep) or from the trend checks below (claims
 across sweeps). This module sits on top of the package: nothing in rotorlab imports it.
 
 Examples
@@ -19,6 +19,7 @@ Examples
 from __future__ import annotations
 
 import hashlib
+import inspect
 import json
 import time
 from collections import Counter
@@ -243,13 +244,13 @@ def _audit_trend_sweeps_of(sweeps, clearance):
 
 
 def audit_verdicts(sweeps: dict, clearance: float, *, legacy: bool = False):
-    """Every claim of :data:`rotorlab.paper.CLAIMS` judged at one clearance on the book's sweeps
+    """Every claim of :data:`rotorlab.paper_claims.CLAIMS` judged at one clearance on the book's sweeps
     (:func:`audit_sweeps`): ``{key: Verdict}`` from :func:`rotorlab.paper_audit.judge_claims`.
 
     A claim of Figs. 7-8 and the conclusions is judged on Study 1's sweep at its ``H``, a row of
     Table 4 on Study 2's, a claim of Figs. 11-19 and Tables 5-7 on its bearing study's (at 50 µm the
     stiffness and ball studies of :data:`STATED_STUDIES`; the clearance study is one sweep for both);
-    the trend claims that :func:`rotorlab.paper.check_trend` does not decide take the verdicts of
+    the trend claims that :func:`rotorlab.paper_trends.check_trend` does not decide take the verdicts of
     :func:`load_factor_claims` and :func:`bearing_claims`. With ``legacy=True`` it returns
     ``(verdicts, old)``, ``old`` the verdict strings under the first rule
     (:func:`rotorlab.paper_audit.legacy_verdicts`).
@@ -302,7 +303,8 @@ def audit_judgement(*, cache: bool = True) -> dict:
         meta["old"] = old
         return {"n_claims": np.array(len(paper.CLAIMS))}, _plain(meta)
 
-    inputs = {"f": audit_judgement, "judging_code": _source_code(JUDGING_MODULES), "claims": [c.key for c in paper.CLAIMS],
+    inputs = {"f": audit_judgement, "judging_code": _source_code(JUDGING_MODULES),
+              "claims": [c.key for c in paper.CLAIMS],
               "clearances": [SMALL, STATED]}
     _, meta = cached("audit", inputs, compute, expect={"n_claims": ()}, meta=True, enabled=cache)
     out = {c: {k: paper.Verdict(paper.claim(k), verdict, reason, found) for k, (verdict, reason, found) in
@@ -495,7 +497,7 @@ def claims_table(claims, columns: dict) -> tuple:
     """Compare claims with sweeps: ``columns`` maps a column title to ``{H: Bifurcation}``.
 
     Returns ``(markdown, verdicts)`` with ``verdicts[title, claim.key]`` a
-    :class:`rotorlab.paper.Verdict`. A claim whose ``H`` a column lacks is skipped there.
+    :class:`rotorlab.paper_rule.Verdict`. A claim whose ``H`` a column lacks is skipped there.
     """
     verdicts, rows = {}, []
     for c in claims:
@@ -516,7 +518,7 @@ def claims_table(claims, columns: dict) -> tuple:
 
 def tallies(verdicts: dict) -> dict:
     """``{column title: {verdict: n}}`` of :func:`claims_table`'s verdicts, every one of
-    :data:`rotorlab.paper.VERDICTS` (``"under-resolved"`` included) counted, zeros too."""
+    :data:`rotorlab.paper_rule.VERDICTS` (``"under-resolved"`` included) counted, zeros too."""
     out = {}
     for (title, _), v in verdicts.items():
         out.setdefault(title, dict.fromkeys(paper.VERDICTS, 0))[v.verdict] += 1
@@ -894,7 +896,8 @@ def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0, 
     1121
     """
     speeds = np.asarray(speeds, dtype=float)
-    inputs = {"f": sum_resonance_speed, "code": _source_code(("figures/booktables.py",)), "rotor": rotor,
+    # the key: the model, the speeds and the code of the computation (modal.py is in the cache's fingerprint)
+    inputs = {"f": sum_resonance_speed, "code": inspect.getsource(_sum_resonance_speed), "rotor": rotor,
               "first": int(first), "second": int(second), "speeds": speeds, "H": float(H)}
     return float(cached("resonance", inputs, lambda: {"speed": np.array(_sum_resonance_speed(
         rotor, first, second, speeds, H))}, expect={"speed": ()}, enabled=cache)["speed"])
