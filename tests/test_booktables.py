@@ -116,3 +116,14 @@ def test_sum_resonance_speed_is_kept_in_the_cache(tmp_path, monkeypatch):
     # another rotor is another entry: 2 f_2 = f_r moves with the contact stiffness
     stiffer = bt.paper_rotor("table3", clearance=bt.SMALL, contact_stiffness=8e9)
     assert bt.sum_resonance_speed(stiffer, 2, 2, np.arange(1000.0, 1401.0, 25.0)) > first and len(calls) == 3
+
+
+def test_transmitted_loads_from_the_cache_are_the_computed_ones(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    rotor = bt.paper_rotor("table3", clearance=bt.SMALL)
+    fresh = bt.transmitted_loads(rotor, 600.0, revolutions=40, discard=20, cache=False)
+    stored = bt.transmitted_loads(rotor, 600.0, revolutions=40, discard=20)
+    again = bt.transmitted_loads(rotor, 600.0, revolutions=40, discard=20)
+    assert list((tmp_path / "transmitted-loads").glob("*.npz"))
+    for a, b, c in zip(fresh, stored, again):
+        assert np.array_equal(a, b) and np.array_equal(a, c)

@@ -318,14 +318,17 @@ def study1_sweep(clearance: float, H: float):
     return bifurcation(paper_rotor("table3", clearance=clearance), "speed", STUDY1_SPEEDS, H=H, **STUDY1_SWEEP)
 
 
-def transmitted_loads(rotor, speed: float, *, H: float = 0.0, revolutions: int = 300, discard: int = 200) -> list:
-    """The ball forces on the shaft at each ball bearing over the kept revolutions of a cached run (N).
+def transmitted_loads(rotor, speed: float, *, H: float = 0.0, revolutions: int = 300, discard: int = 200,
+                      cache: bool = True) -> list:
+    """The ball forces on the shaft at each ball bearing over the kept revolutions of a run (N).
 
     One ``(n_t, 2)`` array ``(F_x, F_y)`` per bearing of ``rotor.ball_bearings``: the sum over the
     balls of the Hertz loads (:func:`rotorlab.bearing.hertz_ball_loads`) at the journal's displacement
     relative to its ring, each along its ball's angle, with the sign of a force on the shaft
     (upwards when the shaft rests on its bottom balls). Study 1 reads from it the static load (the
-    mean) and the rotating part (the largest excursion from it) that each bearing passes on.
+    mean) and the rotating part (the largest excursion from it) that each bearing passes on. The
+    forces are kept in the cache (namespace ``"transmitted-loads"``; ``cache=False`` computes them
+    afresh), under a key that covers the run and the code of this computation.
 
     Examples
     --------
@@ -334,8 +337,18 @@ def transmitted_loads(rotor, speed: float, *, H: float = 0.0, revolutions: int =
     >>> f1.shape[1], bool(f1[:, 1].mean() > 0 and f2[:, 1].mean() > 0)     # both bearings carry the rotor
     (2, True)
     """
+    n = len(rotor.ball_bearings)
+    inputs = {"f": transmitted_loads, "code": inspect.getsource(_transmitted_loads), "rotor": rotor,
+              "speed": float(speed), "H": float(H), "revolutions": int(revolutions), "discard": int(discard)}
+    forces = cached("transmitted-loads", inputs, lambda: {f"bearing{k}": f for k, f in enumerate(
+        _transmitted_loads(rotor, speed, H, revolutions, discard), 1)},
+        expect={f"bearing{k}": (None, 2) for k in range(1, n + 1)}, enabled=cache)
+    return [forces[f"bearing{k}"] for k in range(1, n + 1)]
+
+
+def _transmitted_loads(rotor, speed, H, revolutions, discard):
     record = [name for k in range(1, len(rotor.ball_bearings) + 1) for name in (f"bearing{k}", f"ring{k}")]
-    resp = simulate(rotor, speed, H=H, revolutions=revolutions, discard=discard, record=record, cache=True)
+    resp = simulate(rotor, speed, H=H, revolutions=revolutions, discard=discard, record=record)
     forces = []
     for k, b in enumerate(rotor.ball_bearings, 1):
         x = resp.displacement(f"bearing{k}", "x") - resp.displacement(f"ring{k}", "x")
