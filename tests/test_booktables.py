@@ -83,3 +83,47 @@ def test_claims_table_and_tallies_count_every_verdict():
     claims = [paper.claim(k) for k in ("F8-qp", "F8-p1-high")]
     _, verdicts = bt.claims_table(claims, {"A": {0.4: sweep}})
     assert bt.tallies(verdicts) == {"A": {"agrees": 0, "partly": 0, "disagrees": 1, "under-resolved": 1}}
+
+
+def test_transmitted_loads_carry_the_discs_by_the_lever_rule():
+    # Two supports make the static loads statically determinate: each bearing carries the weight of
+    # each disc in proportion to the disc's distance from the other bearing (the shaft's own weight is
+    # not applied, shaft_weight=False). At 400 rad/s the unbalance turns round and averages out over
+    # the kept revolutions, so the mean vertical force is the static one.
+    rotor = bt.paper_rotor("table3", clearance=bt.SMALL)
+    assert rotor.shaft_weight is False
+    x = rotor.node_positions
+    x1, x2 = (x[b.node - 1] for b in rotor.ball_bearings)
+    lever = [sum(d.mass * rotor.gravity * (x2 - x[d.node - 1]) / (x2 - x1) for d in rotor.discs),
+             sum(d.mass * rotor.gravity * (x[d.node - 1] - x1) / (x2 - x1) for d in rotor.discs)]
+    forces = bt.transmitted_loads(rotor, 400.0)
+    mean = [f.mean(axis=0) for f in forces]
+    np.testing.assert_allclose([m[1] for m in mean], lever, rtol=2e-3)
+    assert all(abs(m[0]) < 1e-3 * abs(m[1]) for m in mean)         # no mean side load without a maneuver
+    assert all(f.shape == (100 * 256, 2) for f in forces)          # revolutions 200-300, 256 steps each
+
+
+def test_sum_resonance_speed_is_kept_in_the_cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    rotor = bt.paper_rotor("table3", clearance=bt.SMALL)
+    speeds = np.arange(1000.0, 1201.0, 25.0)
+    calls = []
+    compute = bt._sum_resonance_speed
+    monkeypatch.setattr(bt, "_sum_resonance_speed", lambda *a: calls.append(a) or compute(*a))
+    first = bt.sum_resonance_speed(rotor, 2, 2, speeds)
+    again = bt.sum_resonance_speed(rotor, 2, 2, speeds)
+    assert first == again == bt.sum_resonance_speed(rotor, 2, 2, speeds, cache=False) and len(calls) == 2
+    # another rotor is another entry: 2 f_2 = f_r moves with the contact stiffness
+    stiffer = bt.paper_rotor("table3", clearance=bt.SMALL, contact_stiffness=8e9)
+    assert bt.sum_resonance_speed(stiffer, 2, 2, np.arange(1000.0, 1401.0, 25.0)) > first and len(calls) == 3
+
+
+def test_transmitted_loads_from_the_cache_are_the_computed_ones(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROTORLAB_CACHE_DIR", str(tmp_path))
+    rotor = bt.paper_rotor("table3", clearance=bt.SMALL)
+    fresh = bt.transmitted_loads(rotor, 600.0, revolutions=40, discard=20, cache=False)
+    stored = bt.transmitted_loads(rotor, 600.0, revolutions=40, discard=20)
+    again = bt.transmitted_loads(rotor, 600.0, revolutions=40, discard=20)
+    assert list((tmp_path / "transmitted-loads").glob("*.npz"))
+    for a, b, c in zip(fresh, stored, again):
+        assert np.array_equal(a, b) and np.array_equal(a, c)

@@ -6,7 +6,7 @@ too (:func:`study1_sweeps`, :func:`study2_sweeps`, :func:`study3_sweeps`), with 
 the chapters state, so that the audit reads the same cached results the chapters computed.
 
 Every function returns data or Markdown text; the verdicts come from
-:func:`rotorlab.paper.compare` (claims on one sweep) or from the trend checks below (claims
+:func:`rotorlab.paper_rule.compare` (claims on one sweep) or from the trend checks below (claims
 across sweeps). This module sits on top of the package: nothing in rotorlab imports it.
 
 Examples
@@ -18,17 +18,23 @@ Examples
 """
 from __future__ import annotations
 
+import hashlib
+import inspect
+import json
 import time
 from collections import Counter
+from pathlib import Path
 
 import numpy as np
 
 from .. import paper
-from ..bearing import BallBearing
+from ..bearing import BallBearing, hertz_ball_loads
+from ..cache import cached
 from ..classify import Motion
 from ..classify_rotor import classify_response
 from ..operating_point import DEFAULT_STEPS_PER_REV
 from ..paper import paper_word
+from ..paper_audit import judge_claims, legacy_verdicts
 from ..presets import paper_rotor
 from ..simulate import simulate
 from ..spectrum import orbit
@@ -194,6 +200,198 @@ def longer_runs(clearance: float, H: float, speeds, revolutions: int = 1200, dis
     return out
 
 
+def audit_sweeps() -> dict:
+    """Every sweep the audit judges on, from the cache: ``{"study1", "study2", "study3", "study3_stated",
+    "resonance": {key: Bifurcation}}`` (:func:`study1_sweeps` and the others)."""
+    return {"study1": study1_sweeps()[0], "study2": study2_sweeps()[0], "study3": study3_sweeps()[0],
+            "study3_stated": study3_stated_sweeps()[0], "resonance": resonance_sweeps()[0]}
+
+
+def _audit_bearing_sweeps(sweeps, clearance, name):
+    # {H: Bifurcation} of one bearing study; the clearance study sweeps the clearance itself (one sweep).
+    source = sweeps["study3"] if clearance == SMALL or name == "clearance" else sweeps["study3_stated"]
+    return {H: source[name, H] for H in STUDIES[name]["loads"]}
+
+
+def _audit_sweep_of(sweeps, clearance):
+    def sweep_of(c):
+        if c.source in ("Fig. 7", "Fig. 8", "Conclusions"):
+            return sweeps["study1"][clearance, c.H]
+        if c.source == "Table 4":
+            return sweeps["study2"][clearance, c.H]
+        return _audit_bearing_sweeps(sweeps, clearance, c.parameter)[c.H]
+    return sweep_of
+
+
+def _audit_trend_sweeps_of(sweeps, clearance):
+    s1, s2 = sweeps["study1"], sweeps["study2"]
+
+    def trend_sweeps_of(c):
+        if c.key == "F8-stable-high":
+            return {H: s1[clearance, H] for H in STUDY1_LOADS}
+        if c.key == "F9-resonance":
+            return {**{H: s1[clearance, H] for H in STUDY1_LOADS},
+                    **{H: sweeps["resonance"][clearance, H] for H in RESONANCE_LOADS}}
+        if c.key == "F10-half":
+            return {0.0: s2[clearance, 0.0]}
+        if c.key == "F19-round":
+            runs = round_orbit_runs(clearance)
+            return {k: (r.displacement("disc1", "x"), r.displacement("disc1", "y")) for k, r in runs.items()}
+        if c.parameter == "speed":
+            return {H: s2[clearance, H] for H in STUDY2_LOADS}
+        return _audit_bearing_sweeps(sweeps, clearance, c.parameter)
+    return trend_sweeps_of
+
+
+def audit_verdicts(sweeps: dict, clearance: float, *, legacy: bool = False):
+    """Every claim of :data:`rotorlab.paper_claims.CLAIMS` judged at one clearance on the book's sweeps
+    (:func:`audit_sweeps`): ``{key: Verdict}`` from :func:`rotorlab.paper_audit.judge_claims`.
+
+    A claim of Figs. 7-8 and the conclusions is judged on Study 1's sweep at its ``H``, a row of
+    Table 4 on Study 2's, a claim of Figs. 11-19 and Tables 5-7 on its bearing study's (at 50 µm the
+    stiffness and ball studies of :data:`STATED_STUDIES`; the clearance study is one sweep for both);
+    the trend claims that :func:`rotorlab.paper_trends.check_trend` does not decide take the verdicts of
+    :func:`load_factor_claims` and :func:`bearing_claims`. With ``legacy=True`` it returns
+    ``(verdicts, old)``, ``old`` the verdict strings under the first rule
+    (:func:`rotorlab.paper_audit.legacy_verdicts`).
+    """
+    sweep_of = _audit_sweep_of(sweeps, clearance)
+    chapter = list(load_factor_claims({H: sweeps["study2"][clearance, H] for H in STUDY2_LOADS}))
+    for name in STUDIES:
+        chapter += [(key, found, v) for key, _, found, v in
+                    bearing_claims(name, _audit_bearing_sweeps(sweeps, clearance, name)) if key]
+    judged = judge_claims(sweep_of, _audit_trend_sweeps_of(sweeps, clearance), chapter)
+    return (judged, legacy_verdicts(judged, sweep_of)) if legacy else judged
+
+
+#: The modules whose code turns finished sweeps into the audit's verdicts. The cache's code
+#: fingerprint (:func:`rotorlab.cache.code_fingerprint`) covers the sweeps but leaves these out, so
+#: :func:`audit_judgement` puts their source into the key of its entry.
+JUDGING_MODULES = ("paper_claims.py", "paper_rule.py", "paper_trends.py", "paper_audit.py", "figures/booktables.py")
+
+
+def _source_code(names) -> str:
+    """SHA-256 of the source of the rotorlab modules ``names`` (paths below the package)."""
+    root = Path(__file__).resolve().parents[1]
+    h = hashlib.sha256()
+    for name in names:
+        h.update(name.encode())
+        h.update((root / name).read_bytes())
+    return h.hexdigest()
+
+
+def _plain(x):
+    # found values as JSON keeps them (tuples become lists), so that a hit and a miss return the same
+    return json.loads(json.dumps(x))
+
+
+def audit_judgement(*, cache: bool = True) -> dict:
+    """The audit's verdicts of every claim at both clearances, computed once and cached.
+
+    ``{SMALL: {key: Verdict}, STATED: {key: Verdict}, "old": {key: verdict}}``: :func:`audit_verdicts`
+    on :func:`audit_sweeps` at 5 µm (with the first rule's verdicts, ``"old"``) and at 50 µm. Loading
+    every sweep and judging 500 claims takes seconds; the verdicts are stored in the cache
+    (namespace ``"audit"``) under a key that covers the sweeps' code (the cache's fingerprint), the
+    judging code (:data:`JUDGING_MODULES`) and the claims, so that a change to any of them judges again.
+    """
+    def compute():
+        sweeps = audit_sweeps()
+        small, old = audit_verdicts(sweeps, SMALL, legacy=True)
+        stated = audit_verdicts(sweeps, STATED)
+        meta = {tag: {k: [v.verdict, v.reason, v.found] for k, v in judged.items()}
+                for tag, judged in (("small", small), ("stated", stated))}
+        meta["old"] = old
+        return {"n_claims": np.array(len(paper.CLAIMS))}, _plain(meta)
+
+    inputs = {"f": audit_judgement, "judging_code": _source_code(JUDGING_MODULES),
+              "claims": [c.key for c in paper.CLAIMS],
+              "clearances": [SMALL, STATED]}
+    _, meta = cached("audit", inputs, compute, expect={"n_claims": ()}, meta=True, enabled=cache)
+    out = {c: {k: paper.Verdict(paper.claim(k), verdict, reason, found) for k, (verdict, reason, found) in
+               meta[tag].items()} for c, tag in ((SMALL, "small"), (STATED, "stated"))}
+    out["old"] = dict(meta["old"])
+    return out
+
+
+def study1_sweep(clearance: float, H: float):
+    """One of Study 1's sweeps (:func:`study1_sweeps`), from the cache."""
+    return bifurcation(paper_rotor("table3", clearance=clearance), "speed", STUDY1_SPEEDS, H=H, **STUDY1_SWEEP)
+
+
+def transmitted_loads(rotor, speed: float, *, H: float = 0.0, revolutions: int = 300, discard: int = 200,
+                      cache: bool = True) -> list:
+    """The ball forces on the shaft at each ball bearing over the kept revolutions of a run (N).
+
+    One ``(n_t, 2)`` array ``(F_x, F_y)`` per bearing of ``rotor.ball_bearings``: the sum over the
+    balls of the Hertz loads (:func:`rotorlab.bearing.hertz_ball_loads`) at the journal's displacement
+    relative to its ring, each along its ball's angle, with the sign of a force on the shaft
+    (upwards when the shaft rests on its bottom balls). Study 1 reads from it the static load (the
+    mean) and the rotating part (the largest excursion from it) that each bearing passes on. The
+    forces are kept in the cache (namespace ``"transmitted-loads"``; ``cache=False`` computes them
+    afresh), under a key that covers the run and the code of this computation.
+
+    Examples
+    --------
+    >>> rotor = paper_rotor("table3", clearance=SMALL)
+    >>> f1, f2 = transmitted_loads(rotor, 400.0)
+    >>> f1.shape[1], bool(f1[:, 1].mean() > 0 and f2[:, 1].mean() > 0)     # both bearings carry the rotor
+    (2, True)
+    """
+    n = len(rotor.ball_bearings)
+    inputs = {"f": transmitted_loads, "code": inspect.getsource(_transmitted_loads), "rotor": rotor,
+              "speed": float(speed), "H": float(H), "revolutions": int(revolutions), "discard": int(discard)}
+    forces = cached("transmitted-loads", inputs, lambda: {f"bearing{k}": f for k, f in enumerate(
+        _transmitted_loads(rotor, speed, H, revolutions, discard), 1)},
+        expect={f"bearing{k}": (None, 2) for k in range(1, n + 1)}, enabled=cache)
+    return [forces[f"bearing{k}"] for k in range(1, n + 1)]
+
+
+def _transmitted_loads(rotor, speed, H, revolutions, discard):
+    record = [name for k in range(1, len(rotor.ball_bearings) + 1) for name in (f"bearing{k}", f"ring{k}")]
+    resp = simulate(rotor, speed, H=H, revolutions=revolutions, discard=discard, record=record)
+    forces = []
+    for k, b in enumerate(rotor.ball_bearings, 1):
+        x = resp.displacement(f"bearing{k}", "x") - resp.displacement(f"ring{k}", "x")
+        y = resp.displacement(f"bearing{k}", "y") - resp.displacement(f"ring{k}", "y")
+        theta = np.array(b.ball_angles(resp.t, speed)).T                 # (n_t, n_balls)
+        load = hertz_ball_loads(x[:, None], y[:, None], theta, b.contact_stiffness, b.clearance)
+        forces.append(-np.stack([(load * np.cos(theta)).sum(1), (load * np.sin(theta)).sum(1)], 1))
+    return forces
+
+
+#: The sweep families of the book, as the Performance appendix reports their cost.
+SWEEP_FAMILIES = ("Study 1 (speed)", "Study 2 (speed, load factor)", "Studies 3-5 (bearing parameters)",
+                  "Study 5 (second speed, stated clearance)")
+
+
+def sweep_costs(*, cache: bool = True) -> dict:
+    """What the book's sweeps cost when they were computed, per family (:data:`SWEEP_FAMILIES`).
+
+    ``{family: dict(sweeps, values, with_exponents, extended, seconds)}``: the number of sweeps and of
+    values, the values with Lyapunov exponents, the values run on while still settling
+    (``Bifurcation.settling_counts()["extended"]``), and the sum of ``Bifurcation.compute_seconds`` (one
+    core, measured when each value was computed). Reading the 21 sweeps from the cache takes seconds,
+    so the summary is kept in the cache too (namespace ``"sweep-costs"``), under a key that covers the
+    sweeps' code (the cache's fingerprint) and this module's source.
+    """
+    def compute():
+        alt, stated = study5_extra_sweeps()
+        families = dict(zip(SWEEP_FAMILIES, (study1_sweeps()[0], study2_sweeps()[0], study3_sweeps()[0],
+                                             {**{H: b for H, b in alt.items()}, "stated": stated})))
+        rows = np.array([[len(sweeps), sum(b.values.size for b in sweeps.values()),
+                          sum(b.values.size for b in sweeps.values() if b.settings["lyapunov"]),
+                          sum(b.settling_counts()["extended"] for b in sweeps.values()),
+                          sum(float(np.sum(b.compute_seconds)) for b in sweeps.values())]
+                         for sweeps in families.values()], dtype=float)
+        return {"rows": rows}
+
+    inputs = {"f": sweep_costs, "code": _source_code(("figures/booktables.py",)), "families": list(SWEEP_FAMILIES)}
+    rows = cached("sweep-costs", inputs, compute, expect={"rows": (len(SWEEP_FAMILIES), 5)}, enabled=cache)["rows"]
+    names = ("sweeps", "values", "with_exponents", "extended")
+    return {family: {**{k: int(v) for k, v in zip(names, row[:4])}, "seconds": float(row[4])}
+            for family, row in zip(SWEEP_FAMILIES, rows)}
+
+
 # --- Markdown building blocks --------------------------------------------------------------------
 
 def tab_set(items) -> str:
@@ -312,7 +510,7 @@ def claims_table(claims, columns: dict) -> tuple:
     """Compare claims with sweeps: ``columns`` maps a column title to ``{H: Bifurcation}``.
 
     Returns ``(markdown, verdicts)`` with ``verdicts[title, claim.key]`` a
-    :class:`rotorlab.paper.Verdict`. A claim whose ``H`` a column lacks is skipped there.
+    :class:`rotorlab.paper_rule.Verdict`. A claim whose ``H`` a column lacks is skipped there.
     """
     verdicts, rows = {}, []
     for c in claims:
@@ -333,7 +531,7 @@ def claims_table(claims, columns: dict) -> tuple:
 
 def tallies(verdicts: dict) -> dict:
     """``{column title: {verdict: n}}`` of :func:`claims_table`'s verdicts, every one of
-    :data:`rotorlab.paper.VERDICTS` (``"under-resolved"`` included) counted, zeros too."""
+    :data:`rotorlab.paper_rule.VERDICTS` (``"under-resolved"`` included) counted, zeros too."""
     out = {}
     for (title, _), v in verdicts.items():
         out.setdefault(title, dict.fromkeys(paper.VERDICTS, 0))[v.verdict] += 1
@@ -591,7 +789,8 @@ def orbit_runs(name: str, chosen, speed: float = STUDY3_SPEED, clearance: float 
                revolutions: int = 600, discard: int = 500) -> dict:
     """Runs of the rotor at three values of a bearing parameter, without and with the study's maneuver.
 
-    Each starts from the static equilibrium. Returns ``{(value, H): dict(response, motion, x, y)}``,
+    Each starts from the static equilibrium and is kept in the cache (``simulate(..., cache=True)``).
+    Returns ``{(value, H): dict(response, motion, x, y)}``,
     ``x`` and ``y`` the half-ranges (m) of disc 1 over the kept revolutions.
     """
 
@@ -600,7 +799,7 @@ def orbit_runs(name: str, chosen, speed: float = STUDY3_SPEED, clearance: float 
         for H in STUDIES[name]["loads"]:
             setting = {"clearance": clearance, name: int(v) if name == "n_balls" else v}
             resp = simulate(paper_rotor("table3", **setting), speed, H=H, revolutions=revolutions,
-                            discard=discard, record=["disc1"])
+                            discard=discard, record=["disc1"], cache=True)
             m = classify_response(resp, "disc1")
             x, y = resp.displacement("disc1", "x"), resp.displacement("disc1", "y")
             found[v, H] = dict(response=resp, motion=m, x=np.ptp(x) / 2, y=np.ptp(y) / 2)
@@ -693,13 +892,15 @@ def vc_ripple(load: float, contact_stiffness: float = 5e9, clearance: float = SM
 
 
 # ----------------------------------------------------------------------------- the physics reading
-def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0) -> float:
+def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0, *, cache: bool = True) -> float:
     """Speed at which two natural frequencies of the linear model add up to the rotation frequency.
 
     ``f_first(Omega) + f_second(Omega) = Omega / 2 pi`` (modes numbered from 1 as in
     :func:`rotorlab.campbell`, the ball bearings linearised about the static equilibrium);
     ``first == second`` is the principal parametric resonance ``2 f = f_r``. The crossing is
-    interpolated linearly between the two speeds of ``speeds`` that bracket it.
+    interpolated linearly between the two speeds of ``speeds`` that bracket it. The result is kept
+    in the cache (namespace ``"resonance"``; ``cache=False`` computes it afresh): the modal
+    analysis at every speed takes a tenth of a second per rotor, and the chapters ask for dozens.
 
     Examples
     --------
@@ -707,9 +908,17 @@ def sum_resonance_speed(rotor, first: int, second: int, speeds, H: float = 0.0) 
     >>> round(sum_resonance_speed(rotor, 2, 2, np.arange(1000.0, 1201.0, 25.0)))   # 2 f_2 = f_r
     1121
     """
+    speeds = np.asarray(speeds, dtype=float)
+    # the key: the model, the speeds and the code of the computation (modal.py is in the cache's fingerprint)
+    inputs = {"f": sum_resonance_speed, "code": inspect.getsource(_sum_resonance_speed), "rotor": rotor,
+              "first": int(first), "second": int(second), "speeds": speeds, "H": float(H)}
+    return float(cached("resonance", inputs, lambda: {"speed": np.array(_sum_resonance_speed(
+        rotor, first, second, speeds, H))}, expect={"speed": ()}, enabled=cache)["speed"])
+
+
+def _sum_resonance_speed(rotor, first, second, speeds, H):
     from ..modal import campbell
 
-    speeds = np.asarray(speeds, dtype=float)
     c = campbell(rotor, speeds, n_modes=max(first, second) + 1) if H == 0.0 else None
     if c is not None:
         f = c.frequencies_hz[:, first - 1] + c.frequencies_hz[:, second - 1]
