@@ -18,10 +18,12 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 all: test book
 
+# --no-compile: the packages' bytecode is written as Python first imports each module (only those
+# the book uses), not for all 11 000 files at install time (about half a minute of one core).
 $(STAMP): environment.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -r environment.txt
+	$(PY) -m pip install --quiet --no-compile -r environment.txt
 	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
@@ -74,12 +76,13 @@ VSTAMP := $(VVENV)/.installed
 $(VSTAMP): verify/requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VVENV)
 	$(VPY) -m pip install --quiet --upgrade pip
-	$(VPY) -m pip install --quiet -r verify/requirements.txt
+	$(VPY) -m pip install --quiet --no-compile -r verify/requirements.txt
 	$(VPY) -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $(VSTAMP)
 
+# (its own numba cache: CI runs it beside make test, and .venv-verify may pin another numba)
 verify: $(VSTAMP)
-	MPLBACKEND=Agg $(VPY) -m pytest verify -p no:cacheprovider
+	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/verify-$(KERNEL_SOURCES) MPLBACKEND=Agg $(VPY) -m pytest verify -p no:cacheprovider
 
 ## make verify-data: rewrite book/data/ross_table1.json from ROSS (commit the result)
 verify-data: $(VSTAMP)
