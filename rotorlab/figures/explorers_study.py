@@ -100,9 +100,6 @@ class StudyExplorer(LiveExplorer):
         What the figure draws (:func:`rotorlab.figures.explorers_states.study_view` of the run).
     update_seconds : float
         Wall time of the last update (simulation, classification, the figure's new data), s.
-    figure : None
-        The figure is Bokeh (``layout``); there is no matplotlib figure to close, and
-        ``plt.close(explorer.figure)`` does nothing.
 
     Examples
     --------
@@ -113,8 +110,6 @@ class StudyExplorer(LiveExplorer):
     >>> ex.motion.kind
     'chaotic'
     """
-
-    figure = None
 
     def __init__(self, speed: float = 1000.0, H: float = 0.0, clearance: float = 5e-6,
                  contact_stiffness: float = 5e9, n_balls: int = 9, revolutions: int = 300, discard: int = 200,
