@@ -18,12 +18,10 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 all: test book
 
-# --no-compile: the packages' bytecode is written as Python first imports each module (only those
-# the book uses), not for all 11 000 files at install time (about half a minute of one core).
 $(STAMP): environment.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet --no-compile -r environment.txt
+	$(PY) -m pip install --quiet -r environment.txt
 	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
@@ -76,7 +74,7 @@ VSTAMP := $(VVENV)/.installed
 $(VSTAMP): verify/requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VVENV)
 	$(VPY) -m pip install --quiet --upgrade pip
-	$(VPY) -m pip install --quiet --no-compile -r verify/requirements.txt
+	$(VPY) -m pip install --quiet -r verify/requirements.txt
 	$(VPY) -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $(VSTAMP)
 
