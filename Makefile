@@ -31,9 +31,18 @@ setup: $(STAMP)
 test: $(STAMP)
 	MPLBACKEND=Agg $(PY) -m pytest tests book --nbval-lax -p no:cacheprovider --durations=40
 
-## make book: build the HTML book into _build/html, failing on any warning
+## make book: build the HTML book into _build/html, failing on any warning. Every notebook is
+## executed afresh, BOOK_JOBS at a time (scripts/execute_book.py, into a new jupyter-cache in
+## _build/.jupyter_cache); jupyter-book then builds from _build/_config_book.yml, which is _config.yml
+## with execute_notebooks: cache, so it takes those outputs instead of running each notebook again.
+BOOK_JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+BOOK_CONFIG := _build/_config_book.yml
+JUPYTER_CACHE := $(CURDIR)/_build/.jupyter_cache
+
 book: $(STAMP)
-	$(VENV)/bin/jupyter-book build . -W -n --keep-going
+	$(PY) scripts/book_config.py $(BOOK_CONFIG) --execute cache --cache $(JUPYTER_CACHE)
+	$(PY) scripts/execute_book.py --jobs $(BOOK_JOBS) --cache $(JUPYTER_CACHE)
+	$(VENV)/bin/jupyter-book build . --config $(BOOK_CONFIG) --all -W -n --keep-going
 
 ## make book-student: the student edition, the book without the solutions (sphinx-exercise's
 ## hide_solutions), into _build/student (its HTML in _build/student/_build/html). Its config,
@@ -42,26 +51,9 @@ book: $(STAMP)
 STUDENT_CONFIG ?= _build/_config_student.yml
 STUDENT_EXECUTE ?=
 
-# _config.yml plus hide_solutions and the jupyter-cache path; the local extensions' paths are
-# rewritten relative to the new file, since jupyter-book reads them relative to its config file.
-define STUDENT_CONFIG_PY
-import os, sys, yaml
-execute, cache, out = sys.argv[1:]
-config = yaml.safe_load(open("_config.yml"))
-config["sphinx"]["config"]["hide_solutions"] = True
-config["execute"]["cache"] = cache
-if execute:
-    config["execute"]["execute_notebooks"] = execute
-here = os.path.dirname(os.path.abspath(out))
-for name, path in config["sphinx"].get("local_extensions", {}).items():
-    config["sphinx"]["local_extensions"][name] = os.path.relpath(os.path.abspath(path), here)
-yaml.safe_dump(config, open(out, "w"), sort_keys=False, allow_unicode=True)
-endef
-export STUDENT_CONFIG_PY
-
 student-config:
-	mkdir -p $(dir $(STUDENT_CONFIG))
-	$(PY) -c "$$STUDENT_CONFIG_PY" "$(STUDENT_EXECUTE)" "$(CURDIR)/_build/.jupyter_cache" $(STUDENT_CONFIG)
+	$(PY) scripts/book_config.py $(STUDENT_CONFIG) --hide-solutions --cache $(JUPYTER_CACHE) \
+	  $(if $(STUDENT_EXECUTE),--execute $(STUDENT_EXECUTE))
 
 book-student: $(STAMP) student-config
 	$(VENV)/bin/jupyter-book build . --config $(STUDENT_CONFIG) --path-output _build/student -W -n --keep-going

@@ -1,5 +1,7 @@
 # Jupyter Book 1.x configuration of the rotorlab book.
-# Build: `make book` (= jupyter-book build . -W -n --keep-going): every warning is an error.
+# Build: `make book`: scripts/execute_book.py runs the notebooks in parallel into _build/.jupyter_cache,
+# then jupyter-book build -W -n --keep-going reads them (_build/_config_book.yml: this file with
+# execute_notebooks: cache). Every warning is an error. `jupyter-book build .` alone executes here (force).
 title: "rotorlab: nonlinear rotor dynamics in maneuvering flight"
 author: The rotorlab authors
 copyright: "2026"

@@ -32,7 +32,18 @@ The package follows the book's table of contents:
   below imports it at module level (result objects import their ``.plot()`` lazily), and ``import rotorlab``
   loads only its matplotlib figures
 """
+import atexit as _atexit
+import gc as _gc
+
 from ._version import __version__
+
+# A process that has used rotorlab holds a few hundred thousand objects (numba's compiled kernels,
+# sympy, matplotlib), and Python's exit runs several full garbage collections over them: 0.3-0.7 s
+# at the end of every kernel, 26 kernels in each of the book's two executions. At exit, freezing
+# them (moving them out of the collector's reach) skips that work; only cyclic garbage left at exit
+# goes unfinalised, which Python does not promise to finalise anyway (the data model's note on
+# ``__del__``). tests/test_exit.py checks the behaviour.
+_atexit.register(_gc.freeze)
 
 from .assembly import DofMap, Rotor, rayleigh_coefficients
 from .bearing import BallBearing
