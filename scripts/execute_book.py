@@ -10,6 +10,9 @@ fresh jupyter-cache. ``jupyter-book build`` then runs with ``execute_notebooks: 
 (``scripts/book_config.py``) and finds every notebook there, keyed on its code cells. So the
 book is still computed in full at every ``make book``.
 
+Before the chapters, the study sweeps that several of them read are computed (or, with a warm
+cache, read) once, alone (:data:`SHARED_WORK`).
+
 A notebook that fails is not stored, and the script exits with status 1 after printing its
 traceback. (jupyter-book would execute it once more, and ``-W`` would fail on it there.)
 Anything a notebook writes to stderr stays in its outputs, where the build's
@@ -35,6 +38,15 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+
+#: Work that several chapters read from rotorlab's cache: every study sweep (Studies 1-5 and the
+#: audit's). It runs once, alone (its sweeps on every core), before the chapters run side by side,
+#: so that on a cold cache two kernels never compute the same sweep at once, and no chapter's
+#: cell waits for a sweep that another is computing. With a warm cache it only reads the entries
+#: (about 2 s).
+SHARED_WORK = ("from rotorlab.figures import booktables as bt\n"
+               "bt.audit_sweeps()\n"
+               "bt.study5_extra_sweeps()\n")
 
 
 def toc_notebooks(root: Path = ROOT) -> list[Path]:
@@ -74,6 +86,22 @@ def execute_one(path: str, timeout: int, allow_errors: bool):
     if result.err is not None:
         return path, None, result.time, result.exc_string or repr(result.err)
     return path, nbformat.writes(result.nb), result.time, None
+
+
+def prepare_shared_work(code: str = SHARED_WORK, log=print) -> float:
+    """Run ``code`` (:data:`SHARED_WORK`) in a fresh Python process; returns its wall time (s).
+
+    Raises ``RuntimeError`` with the process's output if it fails.
+    """
+    import subprocess
+
+    start = time.perf_counter()
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    if done.returncode != 0:
+        raise RuntimeError(f"the shared work failed (status {done.returncode}):\n{done.stdout}{done.stderr}")
+    elapsed = time.perf_counter() - start
+    log(f"shared work (the study sweeps, through rotorlab's cache): {elapsed:.1f} s")
+    return elapsed
 
 
 def execute_book(notebooks, cache_dir, *, jobs: int = 2, timeout: int = 300, allow_errors: bool = False,
@@ -121,9 +149,13 @@ def main(argv=None) -> int:
     parser.add_argument("notebooks", nargs="*")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--cache", default=str(ROOT / "_build" / ".jupyter_cache"))
+    parser.add_argument("--no-shared-work", action="store_true",
+                        help="skip the study sweeps computed before the chapters (SHARED_WORK)")
     args = parser.parse_args(argv)
     execute = yaml.safe_load((ROOT / "_config.yml").read_text()).get("execute", {})
     notebooks = args.notebooks or toc_notebooks()
+    if not args.no_shared_work and not args.notebooks and args.jobs > 1:
+        prepare_shared_work()
     report = execute_book(notebooks, args.cache, jobs=args.jobs, timeout=int(execute.get("timeout", 300)),
                           allow_errors=bool(execute.get("allow_errors", False)))
     for name, trace in report["failed"].items():

@@ -117,3 +117,22 @@ def test_the_build_shows_the_executed_outputs_and_executes_nothing(tmp_path):
     assert "Executing notebook" not in result.output
     assert "45" in (book / "_build" / "html" / "one.html").read_text()
     assert "5040" in (book / "_build" / "html" / "two.html").read_text()
+
+
+def test_the_shared_work_calls_the_study_sweeps_the_chapters_read():
+    import re
+
+    from rotorlab.figures import booktables as bt
+
+    called = re.findall(r"bt\.(\w+)\(", execute_book.SHARED_WORK)
+    assert called == ["audit_sweeps", "study5_extra_sweeps"]
+    assert all(callable(getattr(bt, name)) for name in called)
+    compile(execute_book.SHARED_WORK, "SHARED_WORK", "exec")
+
+
+def test_failing_shared_work_stops_with_its_output():
+    lines = []
+    assert execute_book.prepare_shared_work("print(2 + 3)", log=lines.append) > 0.0
+    assert lines and lines[0].startswith("shared work")
+    with pytest.raises(RuntimeError, match=r"status 1(.|\n)*ZeroDivisionError"):
+        execute_book.prepare_shared_work("print('before'); 1 / 0", log=lines.append)
