@@ -29,7 +29,7 @@ Examples
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import InitVar, dataclass, field, replace
 
 import numpy as np
 from scipy import linalg
@@ -212,6 +212,8 @@ class Rotor:
     rayleigh_beta: float = field(init=False, repr=False, compare=False)
     damping_fit_frequencies: tuple = field(init=False, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    # a rotor whose matrices this one shares (only with_parameter passes it; see _same_matrices_as)
+    _same_matrices_as: InitVar["Rotor"] = None
 
     def __new__(cls, *args, **kwargs):
         if "yaw_rate" in kwargs:
@@ -229,7 +231,7 @@ class Rotor:
             object.__setattr__(self, k, v)
 
     # ------------------------------------------------------------------ setup
-    def __post_init__(self):
+    def __post_init__(self, _same_matrices_as=None):
         self._check_parts()
         n_nodes = len(self.elements) + 1
         xi = tuple(self.damping_ratios) if isinstance(self.damping_ratios, (list, tuple, np.ndarray)) else None
@@ -281,7 +283,11 @@ class Rotor:
         part_nodes.update({b.name: b.node for b in list(lin) + list(ball) + list(film)})
         self._set(discs=discs, rings=rings, linear_bearings=lin, ball_bearings=ball, fluid_film_bearings=film,
                   dofs=DofMap(n_nodes, part_nodes, ring_names))
-        self._set(**self._assemble())
+        if _same_matrices_as is None:
+            self._set(**self._assemble())
+        else:                   # the same parts but for the ball bearings' contact law: copy its matrices
+            self._set(**{name: (np.array(value) if isinstance(value, np.ndarray) else value)
+                         for name, value in ((f, getattr(_same_matrices_as, f)) for f in self._ASSEMBLED)})
 
     #: Fields of each kind of part checked against ``rotorlab._checks.PLAUSIBLE``.
     _PLAUSIBLE_FIELDS = {
@@ -332,6 +338,10 @@ class Rotor:
         """A copy with some fields replaced (matrices are re-assembled)."""
         return replace(self, **changes)
 
+    #: The fields :meth:`_assemble` derives from the parts.
+    _ASSEMBLED = ("M", "M_rotor", "K_shaft", "K", "G", "C", "rayleigh_alpha", "rayleigh_beta",
+                  "damping_fit_frequencies")
+
     #: Parameters that :meth:`with_parameter` can change, and the parts they live in.
     PARAMETERS = {
         "contact_stiffness": "ball_bearings", "clearance": "ball_bearings", "n_balls": "ball_bearings",
@@ -365,7 +375,12 @@ class Rotor:
         if where == "ball_bearings":
             if not self.ball_bearings:
                 raise ValueError(f"{name} needs a rotor with ball bearings (this one has none)")
-            return replace(self, ball_bearings=tuple(replace(b, **{name: value}) for b in self.ball_bearings))
+            # The matrices do not depend on a ball bearing's contact law (its ring's support holds it in
+            # the Rayleigh fit), so the copy takes them from this rotor instead of assembling them again
+            # (a sweep over a bearing parameter makes one rotor per value; tests/test_assembly.py checks
+            # they equal a fresh assembly).
+            return replace(self, ball_bearings=tuple(replace(b, **{name: value}) for b in self.ball_bearings),
+                           _same_matrices_as=self)
         if where == "rings":
             if not self.rings:
                 raise ValueError("ring_mass needs a rotor with bearing outer rings (this one has none)")

@@ -87,3 +87,29 @@ def test_bad_overrides_raise_value_errors(override, match):
 def test_unknown_preset():
     with pytest.raises(ValueError, match="name"):
         rl.paper_rotor("table9")
+
+
+@pytest.mark.parametrize("name, value", [("contact_stiffness", 2.5e9), ("clearance", 1.25e-5), ("n_balls", 12),
+                                         ("inner_race_radius", 0.03), ("outer_race_radius", 0.05)])
+def test_a_ball_bearing_parameter_copies_the_matrices_a_fresh_assembly_would_build(name, value):
+    """with_parameter takes the matrices from the rotor it copies for a contact-law parameter: they must be
+    bitwise those of a rotor assembled from the same parts, in arrays of its own, with an empty cache."""
+    import dataclasses
+
+    base = rl.paper_rotor("table3")
+    base._cache["marker"] = "filled"                         # the original's per-rotor cache is not shared
+    fast = base.with_parameter(name, value)
+    fresh = dataclasses.replace(base, ball_bearings=fast.ball_bearings)
+    assert [getattr(b, name) for b in fast.ball_bearings] == [value] * len(base.ball_bearings)
+    for field_name in rl.Rotor._ASSEMBLED:
+        a, b = getattr(fast, field_name), getattr(fresh, field_name)
+        if isinstance(a, np.ndarray):
+            assert np.array_equal(a, b) and a is not getattr(base, field_name)
+        else:
+            assert a == b
+    assert fast._cache == {}
+    eq_fast, eq_fresh = rl.equations_of_motion(fast, 1000.0), rl.equations_of_motion(fresh, 1000.0)
+    assert np.array_equal(eq_fast.K, eq_fresh.K) and np.array_equal(eq_fast.C, eq_fresh.C)
+    assert eq_fast.contacts == eq_fresh.contacts
+    with pytest.raises(ValueError, match="clearance"):
+        base.with_parameter("clearance", -1e-6)
