@@ -153,6 +153,7 @@ def _make_newmark_kernel(tangents: bool):
         tdF = np.empty(m)
         Jt = np.empty((m, m))
         piv = np.zeros(m, dtype=np.int64)
+        tinv = np.empty(m)
         inv_speed = steps_per_rev * dt / (2.0 * math.pi)
         for k in range(nb):
             rot_c[k] = math.cos(cage_speed[k] * dt)
@@ -345,7 +346,8 @@ def _make_newmark_kernel(tangents: bool):
             # ---- tangent vectors: the same step linearised, K_c at Newton's root (the last evaluation)
             if tangents and n_tan > 0:
                 if nb > 0:
-                    # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting
+                    # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting (L below the diagonal,
+                    # unit diagonal implied; U on and above it; tinv = 1 / diag U)
                     for r_ in range(m):
                         for k in range(nb):
                             w0 = Wuu[r_, 2 * k]
@@ -353,7 +355,59 @@ def _make_newmark_kernel(tangents: bool):
                             Jt[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
                             Jt[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
                         Jt[r_, r_] += 1.0
-                    for k in range(m):
+                    exchanges = True
+                    if m == 4:
+                        # two bearings, in scalars: elimination without row exchanges, kept when no multiplier
+                        # exceeds 1 in size, which is exactly when partial pivoting exchanges no rows
+                        a00 = Jt[0, 0]
+                        a01 = Jt[0, 1]
+                        a02 = Jt[0, 2]
+                        a03 = Jt[0, 3]
+                        i0 = 1.0 / a00
+                        l10 = Jt[1, 0] * i0
+                        l20 = Jt[2, 0] * i0
+                        l30 = Jt[3, 0] * i0
+                        a11 = Jt[1, 1] - l10 * a01
+                        a12 = Jt[1, 2] - l10 * a02
+                        a13 = Jt[1, 3] - l10 * a03
+                        a21 = Jt[2, 1] - l20 * a01
+                        a22 = Jt[2, 2] - l20 * a02
+                        a23 = Jt[2, 3] - l20 * a03
+                        a31 = Jt[3, 1] - l30 * a01
+                        a32 = Jt[3, 2] - l30 * a02
+                        a33 = Jt[3, 3] - l30 * a03
+                        i1 = 1.0 / a11
+                        l21 = a21 * i1
+                        l31 = a31 * i1
+                        a22 -= l21 * a12
+                        a23 -= l21 * a13
+                        a32 -= l31 * a12
+                        a33 -= l31 * a13
+                        i2_ = 1.0 / a22
+                        l32 = a32 * i2_
+                        a33 -= l32 * a23
+                        if (abs(l10) <= 1.0 and abs(l20) <= 1.0 and abs(l30) <= 1.0 and abs(l21) <= 1.0
+                                and abs(l31) <= 1.0 and abs(l32) <= 1.0):
+                            exchanges = False
+                            Jt[1, 0] = l10
+                            Jt[2, 0] = l20
+                            Jt[3, 0] = l30
+                            Jt[1, 1] = a11
+                            Jt[1, 2] = a12
+                            Jt[1, 3] = a13
+                            Jt[2, 1] = l21
+                            Jt[3, 1] = l31
+                            Jt[2, 2] = a22
+                            Jt[2, 3] = a23
+                            Jt[3, 2] = l32
+                            Jt[3, 3] = a33
+                            tinv[0] = i0
+                            tinv[1] = i1
+                            tinv[2] = i2_
+                            tinv[3] = 1.0 / a33
+                            for k in range(m):
+                                piv[k] = k
+                    for k in range(m if exchanges else 0):
                         p = k
                         big = abs(Jt[k, k])
                         for i2 in range(k + 1, m):
@@ -367,6 +421,7 @@ def _make_newmark_kernel(tangents: bool):
                                 Jt[k, j] = Jt[p, j]
                                 Jt[p, j] = tmp
                         inv = 1.0 / Jt[k, k]
+                        tinv[k] = inv
                         for i2 in range(k + 1, m):
                             Jt[i2, k] *= inv
                             for j in range(k + 1, m):
@@ -457,6 +512,25 @@ def _make_newmark_kernel(tangents: bool):
                                 tmp = trhs[k]
                                 trhs[k] = trhs[p]
                                 trhs[p] = tmp
+                        if m == 4:                              # two bearings, in scalars: the solve, dF, and
+                            y0 = trhs[0]                        # the spread and corrector in one pass
+                            y1 = trhs[1] - Jt[1, 0] * y0
+                            y2 = trhs[2] - Jt[2, 0] * y0 - Jt[2, 1] * y1
+                            y3 = trhs[3] - Jt[3, 0] * y0 - Jt[3, 1] * y1 - Jt[3, 2] * y2
+                            d3 = y3 * tinv[3]
+                            d2 = (y2 - Jt[2, 3] * d3) * tinv[2]
+                            d1 = (y1 - Jt[1, 2] * d2 - Jt[1, 3] * d3) * tinv[1]
+                            d0 = (y0 - Jt[0, 1] * d1 - Jt[0, 2] * d2 - Jt[0, 3] * d3) * tinv[0]
+                            f0 = -(Kt[0, 0] * d0 + Kt[0, 1] * d1)
+                            f1 = -(Kt[0, 1] * d0 + Kt[0, 2] * d1)
+                            f2 = -(Kt[1, 0] * d2 + Kt[1, 1] * d3)
+                            f3 = -(Kt[1, 1] * d2 + Kt[1, 2] * d3)
+                            for i in range(n):
+                                ti = TAL[t, i] + W[0, i] * f0 + W[1, i] * f1 + W[2, i] * f2 + W[3, i] * f3
+                                Ta[t, i] = ti
+                                T[t, i] = TX[t, i] + bdt2 * ti
+                                T[t, n + i] = TX[t, n + i] + gdt * ti
+                            continue
                         for k in range(m):
                             for i2 in range(k + 1, m):
                                 trhs[i2] -= Jt[i2, k] * trhs[k]
