@@ -347,7 +347,7 @@ def _make_newmark_kernel(tangents: bool):
             if tangents and n_tan > 0:
                 if nb > 0:
                     # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting (L below the diagonal,
-                    # unit diagonal implied; U on and above it; tinv = 1 / diag U)
+                    # its unit diagonal implied, U on and above it)
                     for r_ in range(m):
                         for k in range(nb):
                             w0 = Wuu[r_, 2 * k]
@@ -355,18 +355,19 @@ def _make_newmark_kernel(tangents: bool):
                             Jt[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
                             Jt[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
                         Jt[r_, r_] += 1.0
-                    exchanges = True
+                    scalar4 = False
                     if m == 4:
                         # two bearings, in scalars: elimination without row exchanges, kept when no multiplier
                         # exceeds 1 in size, which is exactly when partial pivoting exchanges no rows
+                        # (tinv = 1 / diag U; else the loops below factor Jt with exchanges)
                         a00 = Jt[0, 0]
                         a01 = Jt[0, 1]
                         a02 = Jt[0, 2]
                         a03 = Jt[0, 3]
-                        i0 = 1.0 / a00
-                        l10 = Jt[1, 0] * i0
-                        l20 = Jt[2, 0] * i0
-                        l30 = Jt[3, 0] * i0
+                        inv0 = 1.0 / a00
+                        l10 = Jt[1, 0] * inv0
+                        l20 = Jt[2, 0] * inv0
+                        l30 = Jt[3, 0] * inv0
                         a11 = Jt[1, 1] - l10 * a01
                         a12 = Jt[1, 2] - l10 * a02
                         a13 = Jt[1, 3] - l10 * a03
@@ -376,19 +377,19 @@ def _make_newmark_kernel(tangents: bool):
                         a31 = Jt[3, 1] - l30 * a01
                         a32 = Jt[3, 2] - l30 * a02
                         a33 = Jt[3, 3] - l30 * a03
-                        i1 = 1.0 / a11
-                        l21 = a21 * i1
-                        l31 = a31 * i1
+                        inv1 = 1.0 / a11
+                        l21 = a21 * inv1
+                        l31 = a31 * inv1
                         a22 -= l21 * a12
                         a23 -= l21 * a13
                         a32 -= l31 * a12
                         a33 -= l31 * a13
-                        i2_ = 1.0 / a22
-                        l32 = a32 * i2_
+                        inv2 = 1.0 / a22
+                        l32 = a32 * inv2
                         a33 -= l32 * a23
                         if (abs(l10) <= 1.0 and abs(l20) <= 1.0 and abs(l30) <= 1.0 and abs(l21) <= 1.0
                                 and abs(l31) <= 1.0 and abs(l32) <= 1.0):
-                            exchanges = False
+                            scalar4 = True
                             Jt[1, 0] = l10
                             Jt[2, 0] = l20
                             Jt[3, 0] = l30
@@ -401,13 +402,11 @@ def _make_newmark_kernel(tangents: bool):
                             Jt[2, 3] = a23
                             Jt[3, 2] = l32
                             Jt[3, 3] = a33
-                            tinv[0] = i0
-                            tinv[1] = i1
-                            tinv[2] = i2_
+                            tinv[0] = inv0
+                            tinv[1] = inv1
+                            tinv[2] = inv2
                             tinv[3] = 1.0 / a33
-                            for k in range(m):
-                                piv[k] = k
-                    for k in range(m if exchanges else 0):
+                    for k in range(0 if scalar4 else m):
                         p = k
                         big = abs(Jt[k, k])
                         for i2 in range(k + 1, m):
@@ -421,7 +420,6 @@ def _make_newmark_kernel(tangents: bool):
                                 Jt[k, j] = Jt[p, j]
                                 Jt[p, j] = tmp
                         inv = 1.0 / Jt[k, k]
-                        tinv[k] = inv
                         for i2 in range(k + 1, m):
                             Jt[i2, k] *= inv
                             for j in range(k + 1, m):
@@ -506,13 +504,7 @@ def _make_newmark_kernel(tangents: bool):
                                 js = shaft[k, d]
                                 jr = ring[k, d]
                                 trhs[r_] = (TX[t, js] - TX[t, jr]) + bdt2 * (TAL[t, js] - TAL[t, jr])
-                        for k in range(m):
-                            p = piv[k]
-                            if p != k:
-                                tmp = trhs[k]
-                                trhs[k] = trhs[p]
-                                trhs[p] = tmp
-                        if m == 4:                              # two bearings, in scalars: the solve, dF, and
+                        if scalar4:                             # two bearings, in scalars: the solve, dF, and
                             y0 = trhs[0]                        # the spread and corrector in one pass
                             y1 = trhs[1] - Jt[1, 0] * y0
                             y2 = trhs[2] - Jt[2, 0] * y0 - Jt[2, 1] * y1
@@ -531,6 +523,12 @@ def _make_newmark_kernel(tangents: bool):
                                 T[t, i] = TX[t, i] + bdt2 * ti
                                 T[t, n + i] = TX[t, n + i] + gdt * ti
                             continue
+                        for k in range(m):
+                            p = piv[k]
+                            if p != k:
+                                tmp = trhs[k]
+                                trhs[k] = trhs[p]
+                                trhs[p] = tmp
                         for k in range(m):
                             for i2 in range(k + 1, m):
                                 trhs[i2] -= Jt[i2, k] * trhs[k]
