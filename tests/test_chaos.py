@@ -220,12 +220,18 @@ def test_rotor_lyapunov_names_an_unknown_estimator():
         rl.rotor_lyapunov(rl.paper_rotor("table1"), 800.0, revolutions=10, estimator="magic")
 
 
-def test_tangent_growth_of_one_revolution_is_the_finite_difference_of_the_run():
+@pytest.mark.parametrize("bearing_nodes", [None, (1, 4, 6)])
+def test_tangent_growth_of_one_revolution_is_the_finite_difference_of_the_run(bearing_nodes):
     """The tangent vector follows the derivative of the Newmark map: over one revolution its log
-    growth equals that of two nonlinear runs 1e-9 m apart (the finite difference), to 1e-4."""
+    growth equals that of two nonlinear runs 1e-9 m apart (the finite difference), to 1e-4. With the
+    paper's two bearings the kernel solves the contact part in scalars; with three, in its generic loops."""
     from rotorlab.newmark_fast import lyapunov_growth
 
-    resp = _settled(5e-6, 2200.0)
+    if bearing_nodes is None:
+        resp = _settled(5e-6, 2200.0)
+    else:
+        rotor = rl.paper_rotor("table3", clearance=5e-6, bearing_nodes=bearing_nodes)
+        resp = rl.simulate(rotor, 2200.0, revolutions=60, discard=59)
     point, st = resp.operating_point, resp.final_state
     eom = point.rotor.equations_at(point)
     n = eom.n_dof
