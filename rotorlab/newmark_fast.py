@@ -50,7 +50,15 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
    follows the linearisation of the very step the run takes (the condensed equation above with
    the contact tangent at Newton's root: one more ``n x 2n`` product and a 4 x 4 solve per
    vector and step, no Newton iteration), and is renormalised at the end of every revolution
-   (:func:`lyapunov_growth`). That is the two-trajectory estimate of
+   (:func:`lyapunov_growth`). The linear parts ``-S^-1 (K dq~ + C dv~)`` need no contact
+   tangent, so they are computed before Newton, two vectors at a time, and the processor
+   overlaps them with Newton's dependent steps; after Newton, one LU factorisation of
+   ``I + beta dt^2 (D W) K_c`` serves every vector. For the paper's two bearings (``m = 4``) the
+   factorisation, the solves and ``dF`` are written in scalars, and the spread ``S^-1 P dF`` and
+   the corrector are one pass over the DOFs per vector; elimination without row exchanges is
+   kept only when every multiplier is at most 1 in size (exactly when partial pivoting would
+   exchange no rows), else the generic loops, which serve any number of bearings, take the step.
+   Together these cut the tangent run's time by about a fifth (measured on 2026-12-20). That is the two-trajectory estimate of
    :func:`rotorlab.chaos.largest_lyapunov` for an infinitesimal separation, with no second
    nonlinear run and no Python work per revolution. The readable estimator, one
    :func:`rotorlab.simulate` call per revolution for each of two trajectories, stays as
@@ -255,6 +263,81 @@ def _make_newmark_kernel(tangents: bool):
             for i in range(n):
                 al[i] = g[i] + cw * uc[i] + sw * us[i] - al[i]
 
+            # ---- tangent vectors, the part that needs no contact tangent: predictors and linear parts (here,
+            #      before Newton, this arithmetic overlaps Newton's chain of dependent steps)
+            if tangents and n_tan > 0:
+                for t in range(n_tan):                          # predictors
+                    for i in range(n):
+                        TX[t, i] = T[t, i] + dt * T[t, n + i] + h1 * Ta[t, i]
+                        TX[t, n + i] = T[t, n + i] + h2 * Ta[t, i]
+                t = 0                                           # linear parts -S^-1 (K dq~ + C dv~): two vectors and
+                while t < n_tan:                                # seven rows at a time, each load of A serving both
+                    t2 = min(t + 1, n_tan - 1)
+                    i = 0
+                    while i + 7 <= n:
+                        a0 = 0.0
+                        a1 = 0.0
+                        a2 = 0.0
+                        a3 = 0.0
+                        a4 = 0.0
+                        a5 = 0.0
+                        a6 = 0.0
+                        b0 = 0.0
+                        b1 = 0.0
+                        b2 = 0.0
+                        b3 = 0.0
+                        b4 = 0.0
+                        b5 = 0.0
+                        b6 = 0.0
+                        for j in range(2 * n):
+                            xj = TX[t, j]
+                            yj = TX[t2, j]
+                            c0 = A[i, j]
+                            c1 = A[i + 1, j]
+                            c2 = A[i + 2, j]
+                            c3 = A[i + 3, j]
+                            c4 = A[i + 4, j]
+                            c5 = A[i + 5, j]
+                            c6 = A[i + 6, j]
+                            a0 += c0 * xj
+                            a1 += c1 * xj
+                            a2 += c2 * xj
+                            a3 += c3 * xj
+                            a4 += c4 * xj
+                            a5 += c5 * xj
+                            a6 += c6 * xj
+                            b0 += c0 * yj
+                            b1 += c1 * yj
+                            b2 += c2 * yj
+                            b3 += c3 * yj
+                            b4 += c4 * yj
+                            b5 += c5 * yj
+                            b6 += c6 * yj
+                        TAL[t, i] = -a0
+                        TAL[t, i + 1] = -a1
+                        TAL[t, i + 2] = -a2
+                        TAL[t, i + 3] = -a3
+                        TAL[t, i + 4] = -a4
+                        TAL[t, i + 5] = -a5
+                        TAL[t, i + 6] = -a6
+                        TAL[t2, i] = -b0
+                        TAL[t2, i + 1] = -b1
+                        TAL[t2, i + 2] = -b2
+                        TAL[t2, i + 3] = -b3
+                        TAL[t2, i + 4] = -b4
+                        TAL[t2, i + 5] = -b5
+                        TAL[t2, i + 6] = -b6
+                        i += 7
+                    while i < n:
+                        acc = 0.0
+                        acc2 = 0.0
+                        for j in range(2 * n):
+                            acc += A[i, j] * TX[t, j]
+                            acc2 += A[i, j] * TX[t2, j]
+                        TAL[t, i] = -acc
+                        TAL[t2, i] = -acc2
+                        i += 1
+                    t += 2
             # ---- Newton on the bearings' relative displacements: u = u~ + beta dt^2 (D a_lin + Wuu F(u))
             if nb > 0:
                 scale = clr
@@ -343,7 +426,8 @@ def _make_newmark_kernel(tangents: bool):
                     for i in range(n):
                         al[i] += W[c, i] * fc
 
-            # ---- tangent vectors: the same step linearised, K_c at Newton's root (the last evaluation)
+            # ---- tangent vectors, the contact part: the same step linearised, K_c at Newton's root (its last
+            #      evaluation), then the corrector
             if tangents and n_tan > 0:
                 if nb > 0:
                     # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting (L below the diagonal,
@@ -424,78 +508,6 @@ def _make_newmark_kernel(tangents: bool):
                             Jt[i2, k] *= inv
                             for j in range(k + 1, m):
                                 Jt[i2, j] -= Jt[i2, k] * Jt[k, j]
-                for t in range(n_tan):                          # predictors
-                    for i in range(n):
-                        TX[t, i] = T[t, i] + dt * T[t, n + i] + h1 * Ta[t, i]
-                        TX[t, n + i] = T[t, n + i] + h2 * Ta[t, i]
-                t = 0                                           # linear parts -S^-1 (K dq~ + C dv~): two vectors and
-                while t < n_tan:                                # seven rows at a time, each load of A serving both
-                    t2 = min(t + 1, n_tan - 1)
-                    i = 0
-                    while i + 7 <= n:
-                        a0 = 0.0
-                        a1 = 0.0
-                        a2 = 0.0
-                        a3 = 0.0
-                        a4 = 0.0
-                        a5 = 0.0
-                        a6 = 0.0
-                        b0 = 0.0
-                        b1 = 0.0
-                        b2 = 0.0
-                        b3 = 0.0
-                        b4 = 0.0
-                        b5 = 0.0
-                        b6 = 0.0
-                        for j in range(2 * n):
-                            xj = TX[t, j]
-                            yj = TX[t2, j]
-                            c0 = A[i, j]
-                            c1 = A[i + 1, j]
-                            c2 = A[i + 2, j]
-                            c3 = A[i + 3, j]
-                            c4 = A[i + 4, j]
-                            c5 = A[i + 5, j]
-                            c6 = A[i + 6, j]
-                            a0 += c0 * xj
-                            a1 += c1 * xj
-                            a2 += c2 * xj
-                            a3 += c3 * xj
-                            a4 += c4 * xj
-                            a5 += c5 * xj
-                            a6 += c6 * xj
-                            b0 += c0 * yj
-                            b1 += c1 * yj
-                            b2 += c2 * yj
-                            b3 += c3 * yj
-                            b4 += c4 * yj
-                            b5 += c5 * yj
-                            b6 += c6 * yj
-                        TAL[t, i] = -a0
-                        TAL[t, i + 1] = -a1
-                        TAL[t, i + 2] = -a2
-                        TAL[t, i + 3] = -a3
-                        TAL[t, i + 4] = -a4
-                        TAL[t, i + 5] = -a5
-                        TAL[t, i + 6] = -a6
-                        TAL[t2, i] = -b0
-                        TAL[t2, i + 1] = -b1
-                        TAL[t2, i + 2] = -b2
-                        TAL[t2, i + 3] = -b3
-                        TAL[t2, i + 4] = -b4
-                        TAL[t2, i + 5] = -b5
-                        TAL[t2, i + 6] = -b6
-                        i += 7
-                    while i < n:
-                        acc = 0.0
-                        acc2 = 0.0
-                        for j in range(2 * n):
-                            acc += A[i, j] * TX[t, j]
-                            acc2 += A[i, j] * TX[t2, j]
-                        TAL[t, i] = -acc
-                        TAL[t2, i] = -acc2
-                        i += 1
-                    t += 2
                 for t in range(n_tan):                          # contact part and corrector, in place in the rows
                     if nb > 0:                                  # (I + beta dt^2 Wuu K_c) du = D dq~ + beta dt^2 D tal
                         for k in range(nb):
