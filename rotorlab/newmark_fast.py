@@ -50,20 +50,22 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
    follows the linearisation of the very step the run takes (the condensed equation above with
    the contact tangent at Newton's root: one more ``n x 2n`` product and a 4 x 4 solve per
    vector and step, no Newton iteration), and is renormalised at the end of every revolution
-   (:func:`lyapunov_growth`). The linear parts ``-S^-1 (K dq~ + C dv~)`` need no contact
-   tangent, so they are computed before Newton, two vectors at a time, and the processor
-   overlaps them with Newton's dependent steps; after Newton, one LU factorisation of
-   ``I + beta dt^2 (D W) K_c`` serves every vector. For the paper's two bearings (``m = 4``) the
-   factorisation, the solves and ``dF`` are written in scalars, and the spread ``S^-1 P dF`` and
-   the corrector are one pass over the DOFs per vector; elimination without row exchanges is
-   kept only when every multiplier is at most 1 in size (exactly when partial pivoting would
-   exchange no rows), else the generic loops, which serve any number of bearings, take the step.
-   Together these cut the tangent run's time by about a fifth (measured on 2026-12-20). That is the two-trajectory estimate of
+   (:func:`lyapunov_growth`). That is the two-trajectory estimate of
    :func:`rotorlab.chaos.largest_lyapunov` for an infinitesimal separation, with no second
    nonlinear run and no Python work per revolution. The readable estimator, one
    :func:`rotorlab.simulate` call per revolution for each of two trajectories, stays as
    ``rotor_lyapunov(..., estimator="reference")``; the tests check that both give the same
-   exponent, and ``benchmarks/book_build.py`` times them.
+   exponent, and ``benchmarks/book_build.py`` times them. The tangent step is ordered for the
+   processor: the linear parts ``-S^-1 (K dq~ + C dv~)`` need no contact tangent, so they are
+   computed before Newton (two vectors at a time, each load of ``A`` serving both), where the
+   processor overlaps them with Newton's chain of dependent steps; after Newton, one LU
+   factorisation of ``I + beta dt^2 (D W) K_c`` serves every vector. For two bearings (``m = 4``,
+   the paper's rotor) the factorisation, the solves and ``dF`` are written in scalars, and the
+   spread ``S^-1 P dF`` and the corrector are one pass over the DOFs per vector. That
+   elimination exchanges no rows and is kept only when every multiplier is at most 1 in size,
+   which is exactly when partial pivoting would exchange none; otherwise the generic loops, which
+   serve any number of bearings, take the step. Together these cut the tangent run's CPU time by
+   about a sixth (0.60 -> 0.50 us a step with two vectors, 28 DOFs; measured on 2026-12-20).
 
 Examples
 --------
