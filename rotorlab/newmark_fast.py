@@ -55,7 +55,17 @@ What makes it fast (each measured in ``benchmarks/newmark.py``):
    nonlinear run and no Python work per revolution. The readable estimator, one
    :func:`rotorlab.simulate` call per revolution for each of two trajectories, stays as
    ``rotor_lyapunov(..., estimator="reference")``; the tests check that both give the same
-   exponent, and ``benchmarks/book_build.py`` times them.
+   exponent, and ``benchmarks/book_build.py`` times them. The tangent step is ordered for the
+   processor: the linear parts ``-S^-1 (K dq~ + C dv~)`` need no contact tangent, so they are
+   computed before Newton (two vectors at a time, each load of ``A`` serving both), where the
+   processor overlaps them with Newton's chain of dependent steps; after Newton, one LU
+   factorisation of ``I + beta dt^2 (D W) K_c`` serves every vector. For two bearings (``m = 4``,
+   the paper's rotor) the factorisation, the solves and ``dF`` are written in scalars, and the
+   spread ``S^-1 P dF`` and the corrector are one pass over the DOFs per vector. That
+   elimination exchanges no rows and is kept only when every multiplier is at most 1 in size,
+   which is exactly when partial pivoting would exchange none; otherwise the generic loops, which
+   serve any number of bearings, take the step. Together these cut the tangent run's CPU time by
+   about a sixth (0.60 -> 0.50 us a step with two vectors, 28 DOFs; measured on 2026-12-20).
 
 Examples
 --------
@@ -153,6 +163,7 @@ def _make_newmark_kernel(tangents: bool):
         tdF = np.empty(m)
         Jt = np.empty((m, m))
         piv = np.zeros(m, dtype=np.int64)
+        tinv = np.empty(m)
         inv_speed = steps_per_rev * dt / (2.0 * math.pi)
         for k in range(nb):
             rot_c[k] = math.cos(cage_speed[k] * dt)
@@ -254,6 +265,81 @@ def _make_newmark_kernel(tangents: bool):
             for i in range(n):
                 al[i] = g[i] + cw * uc[i] + sw * us[i] - al[i]
 
+            # ---- tangent vectors, the part that needs no contact tangent: predictors and linear parts (here,
+            #      before Newton, this arithmetic overlaps Newton's chain of dependent steps)
+            if tangents and n_tan > 0:
+                for t in range(n_tan):                          # predictors
+                    for i in range(n):
+                        TX[t, i] = T[t, i] + dt * T[t, n + i] + h1 * Ta[t, i]
+                        TX[t, n + i] = T[t, n + i] + h2 * Ta[t, i]
+                t = 0                                           # linear parts -S^-1 (K dq~ + C dv~): two vectors and
+                while t < n_tan:                                # seven rows at a time, each load of A serving both
+                    t2 = min(t + 1, n_tan - 1)
+                    i = 0
+                    while i + 7 <= n:
+                        a0 = 0.0
+                        a1 = 0.0
+                        a2 = 0.0
+                        a3 = 0.0
+                        a4 = 0.0
+                        a5 = 0.0
+                        a6 = 0.0
+                        b0 = 0.0
+                        b1 = 0.0
+                        b2 = 0.0
+                        b3 = 0.0
+                        b4 = 0.0
+                        b5 = 0.0
+                        b6 = 0.0
+                        for j in range(2 * n):
+                            xj = TX[t, j]
+                            yj = TX[t2, j]
+                            c0 = A[i, j]
+                            c1 = A[i + 1, j]
+                            c2 = A[i + 2, j]
+                            c3 = A[i + 3, j]
+                            c4 = A[i + 4, j]
+                            c5 = A[i + 5, j]
+                            c6 = A[i + 6, j]
+                            a0 += c0 * xj
+                            a1 += c1 * xj
+                            a2 += c2 * xj
+                            a3 += c3 * xj
+                            a4 += c4 * xj
+                            a5 += c5 * xj
+                            a6 += c6 * xj
+                            b0 += c0 * yj
+                            b1 += c1 * yj
+                            b2 += c2 * yj
+                            b3 += c3 * yj
+                            b4 += c4 * yj
+                            b5 += c5 * yj
+                            b6 += c6 * yj
+                        TAL[t, i] = -a0
+                        TAL[t, i + 1] = -a1
+                        TAL[t, i + 2] = -a2
+                        TAL[t, i + 3] = -a3
+                        TAL[t, i + 4] = -a4
+                        TAL[t, i + 5] = -a5
+                        TAL[t, i + 6] = -a6
+                        TAL[t2, i] = -b0
+                        TAL[t2, i + 1] = -b1
+                        TAL[t2, i + 2] = -b2
+                        TAL[t2, i + 3] = -b3
+                        TAL[t2, i + 4] = -b4
+                        TAL[t2, i + 5] = -b5
+                        TAL[t2, i + 6] = -b6
+                        i += 7
+                    while i < n:
+                        acc = 0.0
+                        acc2 = 0.0
+                        for j in range(2 * n):
+                            acc += A[i, j] * TX[t, j]
+                            acc2 += A[i, j] * TX[t2, j]
+                        TAL[t, i] = -acc
+                        TAL[t2, i] = -acc2
+                        i += 1
+                    t += 2
             # ---- Newton on the bearings' relative displacements: u = u~ + beta dt^2 (D a_lin + Wuu F(u))
             if nb > 0:
                 scale = clr
@@ -342,10 +428,12 @@ def _make_newmark_kernel(tangents: bool):
                     for i in range(n):
                         al[i] += W[c, i] * fc
 
-            # ---- tangent vectors: the same step linearised, K_c at Newton's root (the last evaluation)
+            # ---- tangent vectors, the contact part: the same step linearised, K_c at Newton's root (its last
+            #      evaluation), then the corrector
             if tangents and n_tan > 0:
                 if nb > 0:
-                    # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting
+                    # Jt = I + beta dt^2 Wuu K_c, LU-factored once with partial pivoting (L below the diagonal,
+                    # its unit diagonal implied, U on and above it)
                     for r_ in range(m):
                         for k in range(nb):
                             w0 = Wuu[r_, 2 * k]
@@ -353,7 +441,58 @@ def _make_newmark_kernel(tangents: bool):
                             Jt[r_, 2 * k] = bdt2 * (w0 * Kt[k, 0] + w1 * Kt[k, 1])
                             Jt[r_, 2 * k + 1] = bdt2 * (w0 * Kt[k, 1] + w1 * Kt[k, 2])
                         Jt[r_, r_] += 1.0
-                    for k in range(m):
+                    scalar4 = False
+                    if m == 4:
+                        # two bearings, in scalars: elimination without row exchanges, kept when no multiplier
+                        # exceeds 1 in size, which is exactly when partial pivoting exchanges no rows
+                        # (tinv = 1 / diag U; else the loops below factor Jt with exchanges)
+                        a00 = Jt[0, 0]
+                        a01 = Jt[0, 1]
+                        a02 = Jt[0, 2]
+                        a03 = Jt[0, 3]
+                        inv0 = 1.0 / a00
+                        l10 = Jt[1, 0] * inv0
+                        l20 = Jt[2, 0] * inv0
+                        l30 = Jt[3, 0] * inv0
+                        a11 = Jt[1, 1] - l10 * a01
+                        a12 = Jt[1, 2] - l10 * a02
+                        a13 = Jt[1, 3] - l10 * a03
+                        a21 = Jt[2, 1] - l20 * a01
+                        a22 = Jt[2, 2] - l20 * a02
+                        a23 = Jt[2, 3] - l20 * a03
+                        a31 = Jt[3, 1] - l30 * a01
+                        a32 = Jt[3, 2] - l30 * a02
+                        a33 = Jt[3, 3] - l30 * a03
+                        inv1 = 1.0 / a11
+                        l21 = a21 * inv1
+                        l31 = a31 * inv1
+                        a22 -= l21 * a12
+                        a23 -= l21 * a13
+                        a32 -= l31 * a12
+                        a33 -= l31 * a13
+                        inv2 = 1.0 / a22
+                        l32 = a32 * inv2
+                        a33 -= l32 * a23
+                        if (abs(l10) <= 1.0 and abs(l20) <= 1.0 and abs(l30) <= 1.0 and abs(l21) <= 1.0
+                                and abs(l31) <= 1.0 and abs(l32) <= 1.0):
+                            scalar4 = True
+                            Jt[1, 0] = l10
+                            Jt[2, 0] = l20
+                            Jt[3, 0] = l30
+                            Jt[1, 1] = a11
+                            Jt[1, 2] = a12
+                            Jt[1, 3] = a13
+                            Jt[2, 1] = l21
+                            Jt[3, 1] = l31
+                            Jt[2, 2] = a22
+                            Jt[2, 3] = a23
+                            Jt[3, 2] = l32
+                            Jt[3, 3] = a33
+                            tinv[0] = inv0
+                            tinv[1] = inv1
+                            tinv[2] = inv2
+                            tinv[3] = 1.0 / a33
+                    for k in range(0 if scalar4 else m):
                         p = k
                         big = abs(Jt[k, k])
                         for i2 in range(k + 1, m):
@@ -371,78 +510,6 @@ def _make_newmark_kernel(tangents: bool):
                             Jt[i2, k] *= inv
                             for j in range(k + 1, m):
                                 Jt[i2, j] -= Jt[i2, k] * Jt[k, j]
-                for t in range(n_tan):                          # predictors
-                    for i in range(n):
-                        TX[t, i] = T[t, i] + dt * T[t, n + i] + h1 * Ta[t, i]
-                        TX[t, n + i] = T[t, n + i] + h2 * Ta[t, i]
-                t = 0                                           # linear parts -S^-1 (K dq~ + C dv~): two vectors and
-                while t < n_tan:                                # seven rows at a time, each load of A serving both
-                    t2 = min(t + 1, n_tan - 1)
-                    i = 0
-                    while i + 7 <= n:
-                        a0 = 0.0
-                        a1 = 0.0
-                        a2 = 0.0
-                        a3 = 0.0
-                        a4 = 0.0
-                        a5 = 0.0
-                        a6 = 0.0
-                        b0 = 0.0
-                        b1 = 0.0
-                        b2 = 0.0
-                        b3 = 0.0
-                        b4 = 0.0
-                        b5 = 0.0
-                        b6 = 0.0
-                        for j in range(2 * n):
-                            xj = TX[t, j]
-                            yj = TX[t2, j]
-                            c0 = A[i, j]
-                            c1 = A[i + 1, j]
-                            c2 = A[i + 2, j]
-                            c3 = A[i + 3, j]
-                            c4 = A[i + 4, j]
-                            c5 = A[i + 5, j]
-                            c6 = A[i + 6, j]
-                            a0 += c0 * xj
-                            a1 += c1 * xj
-                            a2 += c2 * xj
-                            a3 += c3 * xj
-                            a4 += c4 * xj
-                            a5 += c5 * xj
-                            a6 += c6 * xj
-                            b0 += c0 * yj
-                            b1 += c1 * yj
-                            b2 += c2 * yj
-                            b3 += c3 * yj
-                            b4 += c4 * yj
-                            b5 += c5 * yj
-                            b6 += c6 * yj
-                        TAL[t, i] = -a0
-                        TAL[t, i + 1] = -a1
-                        TAL[t, i + 2] = -a2
-                        TAL[t, i + 3] = -a3
-                        TAL[t, i + 4] = -a4
-                        TAL[t, i + 5] = -a5
-                        TAL[t, i + 6] = -a6
-                        TAL[t2, i] = -b0
-                        TAL[t2, i + 1] = -b1
-                        TAL[t2, i + 2] = -b2
-                        TAL[t2, i + 3] = -b3
-                        TAL[t2, i + 4] = -b4
-                        TAL[t2, i + 5] = -b5
-                        TAL[t2, i + 6] = -b6
-                        i += 7
-                    while i < n:
-                        acc = 0.0
-                        acc2 = 0.0
-                        for j in range(2 * n):
-                            acc += A[i, j] * TX[t, j]
-                            acc2 += A[i, j] * TX[t2, j]
-                        TAL[t, i] = -acc
-                        TAL[t2, i] = -acc2
-                        i += 1
-                    t += 2
                 for t in range(n_tan):                          # contact part and corrector, in place in the rows
                     if nb > 0:                                  # (I + beta dt^2 Wuu K_c) du = D dq~ + beta dt^2 D tal
                         for k in range(nb):
@@ -451,6 +518,25 @@ def _make_newmark_kernel(tangents: bool):
                                 js = shaft[k, d]
                                 jr = ring[k, d]
                                 trhs[r_] = (TX[t, js] - TX[t, jr]) + bdt2 * (TAL[t, js] - TAL[t, jr])
+                        if scalar4:                             # two bearings, in scalars: the solve, dF, and
+                            y0 = trhs[0]                        # the spread and corrector in one pass
+                            y1 = trhs[1] - Jt[1, 0] * y0
+                            y2 = trhs[2] - Jt[2, 0] * y0 - Jt[2, 1] * y1
+                            y3 = trhs[3] - Jt[3, 0] * y0 - Jt[3, 1] * y1 - Jt[3, 2] * y2
+                            d3 = y3 * tinv[3]
+                            d2 = (y2 - Jt[2, 3] * d3) * tinv[2]
+                            d1 = (y1 - Jt[1, 2] * d2 - Jt[1, 3] * d3) * tinv[1]
+                            d0 = (y0 - Jt[0, 1] * d1 - Jt[0, 2] * d2 - Jt[0, 3] * d3) * tinv[0]
+                            f0 = -(Kt[0, 0] * d0 + Kt[0, 1] * d1)
+                            f1 = -(Kt[0, 1] * d0 + Kt[0, 2] * d1)
+                            f2 = -(Kt[1, 0] * d2 + Kt[1, 1] * d3)
+                            f3 = -(Kt[1, 1] * d2 + Kt[1, 2] * d3)
+                            for i in range(n):
+                                ti = TAL[t, i] + W[0, i] * f0 + W[1, i] * f1 + W[2, i] * f2 + W[3, i] * f3
+                                Ta[t, i] = ti
+                                T[t, i] = TX[t, i] + bdt2 * ti
+                                T[t, n + i] = TX[t, n + i] + gdt * ti
+                            continue
                         for k in range(m):
                             p = piv[k]
                             if p != k:
