@@ -12,7 +12,9 @@
   :mod:`rotorlab.figures.explorers_design`) redraw a matplotlib figure
   (:class:`rotorlab.figures.widgets.Explorer`); all share the controls of
   :mod:`rotorlab.figures.explorers_controls`;
-- :mod:`rotorlab.figures.booktables` - the study chapters' tables and claim checks.
+- :mod:`rotorlab.figures.booktables` - the study chapters' tables and claim checks;
+  :mod:`rotorlab.figures.study_sweeps` - the sweeps they read, defined once;
+  :mod:`rotorlab.figures.audit_tables` - the audit's verdicts on those sweeps.
 
 Nothing outside this sub-package imports it at module level (``tests/test_layers.py`` checks), so
 ``import rotorlab`` needs neither ipywidgets nor Bokeh, and the cache's code fingerprint

@@ -1,9 +1,9 @@
 """The tables, claim checks and figure helpers of the book's study chapters, in one place.
 
 The study chapters (Studies 1-5) and the reproducibility audit share them, so that one
-rule decides a verdict wherever the book prints it. The sweeps themselves are defined here
-too (:func:`study1_sweeps`, :func:`study2_sweeps`, :func:`study3_sweeps`), with the settings
-the chapters state, so that the audit reads the same cached results the chapters computed.
+rule decides a verdict wherever the book prints it. The sweeps are defined in
+:mod:`rotorlab.figures.study_sweeps` (imported here, so that a chapter calls ``bt.study1_sweeps()``),
+and the audit's verdicts are judged in :mod:`rotorlab.figures.audit_tables`.
 
 Every function returns data or Markdown text; the verdicts come from
 :func:`rotorlab.paper_rule.compare` (claims on one sweep) or from the trend checks below (claims
@@ -18,12 +18,8 @@ Examples
 """
 from __future__ import annotations
 
-import hashlib
 import inspect
-import json
-import time
 from collections import Counter
-from pathlib import Path
 
 import numpy as np
 
@@ -32,14 +28,19 @@ from ..bearing import BallBearing, hertz_ball_loads
 from ..cache import cached
 from ..classify import Motion
 from ..classify_rotor import classify_response
-from ..operating_point import DEFAULT_STEPS_PER_REV
 from ..paper import paper_word
-from ..paper_audit import judge_claims, legacy_verdicts
 from ..presets import paper_rotor
 from ..simulate import simulate
 from ..spectrum import orbit
-from ..sweeps import bifurcation
 from .plotting_nonlinear import KIND_COLORS, KIND_MARKERS
+
+# the sweeps the chapters read, defined in study_sweeps; the chapters reach them as bt.<name>
+from .study_sweeps import (RESONANCE_LOADS, RESONANCE_SPEEDS, ROUND_BALLS, SMALL, STATED, STATED_STUDIES,  # noqa: F401
+                           STUDIES, STUDY1_LOADS, STUDY1_SPEEDS, STUDY1_SWEEP, STUDY2_LOADS, STUDY2_LYAPUNOV,
+                           STUDY2_SPEEDS, STUDY2_SWEEP, STUDY3_ALT_SPEED, STUDY3_SPEED, STUDY3_SWEEP,
+                           SWEEP_FAMILIES, audit_sweeps, longer_runs, resonance_sweeps, round_orbit_runs,
+                           study1_sweep, study1_sweeps, study2_sweeps, study3_stated_sweeps, study3_sweeps,
+                           study5_extra_sweeps, sweep_costs)
 
 #: Columns of the kind-count tables, in the paper's words; other kinds get their own column.
 COLUMNS = ("period-1", "period-2", "other periodic", Motion.QUASI_PERIODIC.value, Motion.CHAOTIC.value,
@@ -47,275 +48,6 @@ COLUMNS = ("period-1", "period-2", "other periodic", Motion.QUASI_PERIODIC.value
 #: How the book prints a swept parameter: (factor from SI, unit).
 SCALES = {"speed": (1.0, "rad/s"), "contact_stiffness": (1e-9, "10⁹ N/m$^{1.5}$"), "clearance": (1e6, "µm"),
           "n_balls": (1.0, ""), "H": (1.0, "")}
-
-# --- the sweeps of the chapters ------------------------------------------------------------------
-
-STATED, SMALL = 5e-5, 5e-6          # Table 3's clearance, and the calibrated one (m)
-#: Study 1: per speed 300 revolutions of 256 steps, the first 200 discarded, Lyapunov exponents.
-STUDY1_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=DEFAULT_STEPS_PER_REV, parts=("disc1",), n_jobs=-1,
-                    cache=True, progress=False, lyapunov=True)
-STUDY1_SPEEDS = np.arange(500.0, 2501.0, 25.0)
-STUDY1_LOADS = (0.0, 0.4)
-#: Study 2: as Study 1, two chunks per sweep; Lyapunov exponents at the small clearance only.
-STUDY2_SWEEP = dict(revolutions=300, discard=200, steps_per_rev=DEFAULT_STEPS_PER_REV, parts=("disc1",), n_jobs=-1,
-                    chunk_size=42, cache=True, progress=False)
-#: Steps of 12.5 rad/s, so that each band of Table 4 holds at least three speeds; Table 4's narrowest
-#: half-open band, [1750, 1775) at H = 0, gets two more (1756.25, 1768.75).
-STUDY2_SPEEDS = np.union1d(np.arange(1000.0, 2001.0, 12.5), [1756.25, 1768.75])
-STUDY2_LOADS = (0.0, 0.4, 1.0, 1.5)
-STUDY2_LYAPUNOV = {STATED: False, SMALL: True}
-#: Studies 3-5: the fixed speed, the second speed of the ball study, and the three parameters.
-STUDY3_SPEED, STUDY3_ALT_SPEED = 1325.0, 1000.0
-STUDY3_SWEEP = STUDY1_SWEEP
-STUDIES = {
-    # Steps of 0.05e9, finer than the paper's printed 0.1e9 so that Table 5's [1, 1.1] holds three values.
-    "contact_stiffness": dict(values=np.round(np.arange(0.1e9, 8.001e9, 0.05e9), 3),
-                              loads=(0.0, 1.0), table3=5e9, symbol="$k_c$", table=5),
-    # Steps of 0.3125 µm (the paper prints about 0.3 µm), and of 0.078125 µm below 0.625 µm, so that
-    # Table 6's [0, 0.3] µm holds four values.
-    "clearance": dict(values=np.round(np.r_[np.arange(0.0, 0.62e-6, 0.078125e-6),
-                                            np.arange(0.625e-6, 2.001e-5, 0.3125e-6)], 12),
-                      loads=(0.0, 2.0), table3=STATED, symbol=r"$\delta_0$", table=6),
-    "n_balls": dict(values=np.arange(4.0, 31.0), loads=(0.0, 1.5), table3=9, symbol="$N_b$", table=7),
-}
-
-
-def _timed(seconds, key, call):
-    tic = time.perf_counter()
-    out = call()
-    seconds[key] = time.perf_counter() - tic
-    return out
-
-
-def study1_sweeps():
-    """Study 1's four speed sweeps ``{(clearance, H): Bifurcation}`` and their wall times (s)."""
-
-    sweeps, seconds = {}, {}
-    for c in (STATED, SMALL):
-        rotor = paper_rotor("table3", clearance=c)
-        for H in STUDY1_LOADS:
-            sweeps[c, H] = _timed(seconds, (c, H), lambda: bifurcation(rotor, "speed", STUDY1_SPEEDS, H=H,
-                                                                        **STUDY1_SWEEP))
-    return sweeps, seconds
-
-
-def study2_sweeps():
-    """Study 2's eight speed sweeps ``{(clearance, H): Bifurcation}`` and their wall times (s)."""
-
-    sweeps, seconds = {}, {}
-    for c in (STATED, SMALL):
-        rotor = paper_rotor("table3", clearance=c)
-        for H in STUDY2_LOADS:
-            sweeps[c, H] = _timed(seconds, (c, H), lambda: bifurcation(
-                rotor, "speed", STUDY2_SPEEDS, H=H, lyapunov=STUDY2_LYAPUNOV[c], **STUDY2_SWEEP))
-    return sweeps, seconds
-
-
-def study3_sweeps():
-    """The sweeps of Studies 3-5 ``{(name, H): Bifurcation}`` at 1325 rad/s and 5 µm, and wall times (s)."""
-
-    rotor = paper_rotor("table3", clearance=SMALL)
-    sweeps, seconds = {}, {}
-    for name, study in STUDIES.items():
-        for H in study["loads"]:
-            sweeps[name, H] = _timed(seconds, (name, H), lambda: bifurcation(
-                rotor, name, study["values"], speed=STUDY3_SPEED, H=H, **STUDY3_SWEEP))
-    return sweeps, seconds
-
-
-def study5_extra_sweeps():
-    """The ball study at 1000 rad/s (``{H: Bifurcation}``) and at 1325 rad/s with 50 µm, H = 0 (no exponents)."""
-
-    values = STUDIES["n_balls"]["values"]
-    rotor = paper_rotor("table3", clearance=SMALL)
-    alt = {H: bifurcation(rotor, "n_balls", values, speed=STUDY3_ALT_SPEED, H=H, **STUDY3_SWEEP)
-           for H in STUDIES["n_balls"]["loads"]}
-    stated = bifurcation(paper_rotor("table3", clearance=STATED), "n_balls", values, speed=STUDY3_SPEED, H=0.0,
-                         **{**STUDY3_SWEEP, "lyapunov": False})
-    return alt, stated
-
-
-#: The audit's sweeps of Studies 3 and 5 at Table 3's 50 µm: the stiffness at the paper's printed
-#: resolution, 0.1e9, with 1.05e9 added so that Table 5's [1, 1.1] holds three values; all the ball numbers.
-#: (The clearance study sweeps the clearance itself: it is the same sweep at either clearance.)
-STATED_STUDIES = {"contact_stiffness": np.union1d(np.round(np.arange(0.1e9, 8.001e9, 0.1e9), 3), [1.05e9]),
-                  "n_balls": STUDIES["n_balls"]["values"]}
-#: The audit's resonance sweeps: 500-1000 rad/s at Study 1's 25 rad/s, for the two loads Study 1 lacks.
-RESONANCE_SPEEDS = np.arange(500.0, 1001.0, 25.0)
-RESONANCE_LOADS = (1.0, 1.5)
-#: The audit's orbit runs for Fig. 19's "approximately circular with many balls": ball numbers, loads.
-ROUND_BALLS = (20, 25, 30)
-
-
-def study3_stated_sweeps():
-    """Studies 3 and 5 at 50 µm for the audit: ``{(name, H): Bifurcation}`` over :data:`STATED_STUDIES`
-    at 1325 rad/s (Lyapunov exponents on, as at 5 µm), and wall times (s)."""
-
-    rotor = paper_rotor("table3", clearance=STATED)
-    sweeps, seconds = {}, {}
-    for name, values in STATED_STUDIES.items():
-        for H in STUDIES[name]["loads"]:
-            sweeps[name, H] = _timed(seconds, (name, H), lambda: bifurcation(
-                rotor, name, values, speed=STUDY3_SPEED, H=H, **STUDY3_SWEEP))
-    return sweeps, seconds
-
-
-def resonance_sweeps():
-    """Speed sweeps ``{(clearance, H): Bifurcation}`` over :data:`RESONANCE_SPEEDS` at H = 1 and 1.5, both
-    clearances, without Lyapunov exponents (only the orbit size is read), and wall times (s).
-    With Study 1's H = 0 and 0.4 they give the primary resonance at the paper's four loads (Fig. 9)."""
-
-    sweeps, seconds = {}, {}
-    for c in (STATED, SMALL):
-        rotor = paper_rotor("table3", clearance=c)
-        for H in RESONANCE_LOADS:
-            sweeps[c, H] = _timed(seconds, (c, H), lambda: bifurcation(
-                rotor, "speed", RESONANCE_SPEEDS, H=H, **{**STUDY1_SWEEP, "lyapunov": False}))
-    return sweeps, seconds
-
-
-def round_orbit_runs(clearance: float = SMALL, speed: float = STUDY3_SPEED) -> dict:
-    """Cached runs (``simulate(..., cache=True)``, 300 revolutions, 200 discarded) of disc 1 at the ball
-    numbers :data:`ROUND_BALLS`, without and with the ball study's maneuver:
-    ``{(n_balls, H): TimeResponse}``."""
-
-    return {(n, H): simulate(paper_rotor("table3", clearance=clearance, n_balls=n), speed, H=H,
-                             revolutions=300, discard=200, record=["disc1"], cache=True)
-            for n in ROUND_BALLS for H in STUDIES["n_balls"]["loads"]}
-
-
-def longer_runs(clearance: float, H: float, speeds, revolutions: int = 1200, discard: int = 1100,
-                lyapunov_revolutions: int = 400) -> dict:
-    """Study 1's undecided speeds again, each a longer cached run from the static equilibrium
-    (``simulate(..., cache=True)``) and a Lyapunov estimate four times as long (its standard error
-    about half): ``{speed: MotionClass}`` of disc 1. A fresh start may settle on another
-    attractor than the sweep's continuation did."""
-
-    rotor = paper_rotor("table3", clearance=clearance)
-    out = {}
-    for w in speeds:
-        resp = simulate(rotor, float(w), H=H, revolutions=revolutions, discard=discard, record=["disc1"], cache=True)
-        out[float(w)] = classify_response(resp, "disc1", lyapunov=True, lyapunov_revolutions=lyapunov_revolutions,
-                                          cache=True)
-    return out
-
-
-def audit_sweeps() -> dict:
-    """Every sweep the audit judges on, from the cache: ``{"study1", "study2", "study3", "study3_stated",
-    "resonance": {key: Bifurcation}}`` (:func:`study1_sweeps` and the others)."""
-    return {"study1": study1_sweeps()[0], "study2": study2_sweeps()[0], "study3": study3_sweeps()[0],
-            "study3_stated": study3_stated_sweeps()[0], "resonance": resonance_sweeps()[0]}
-
-
-def _audit_bearing_sweeps(sweeps, clearance, name):
-    # {H: Bifurcation} of one bearing study; the clearance study sweeps the clearance itself (one sweep).
-    source = sweeps["study3"] if clearance == SMALL or name == "clearance" else sweeps["study3_stated"]
-    return {H: source[name, H] for H in STUDIES[name]["loads"]}
-
-
-def _audit_sweep_of(sweeps, clearance):
-    def sweep_of(c):
-        if c.source in ("Fig. 7", "Fig. 8", "Conclusions"):
-            return sweeps["study1"][clearance, c.H]
-        if c.source == "Table 4":
-            return sweeps["study2"][clearance, c.H]
-        return _audit_bearing_sweeps(sweeps, clearance, c.parameter)[c.H]
-    return sweep_of
-
-
-def _audit_trend_sweeps_of(sweeps, clearance):
-    s1, s2 = sweeps["study1"], sweeps["study2"]
-
-    def trend_sweeps_of(c):
-        if c.key == "F8-stable-high":
-            return {H: s1[clearance, H] for H in STUDY1_LOADS}
-        if c.key == "F9-resonance":
-            return {**{H: s1[clearance, H] for H in STUDY1_LOADS},
-                    **{H: sweeps["resonance"][clearance, H] for H in RESONANCE_LOADS}}
-        if c.key == "F10-half":
-            return {0.0: s2[clearance, 0.0]}
-        if c.key == "F19-round":
-            runs = round_orbit_runs(clearance)
-            return {k: (r.displacement("disc1", "x"), r.displacement("disc1", "y")) for k, r in runs.items()}
-        if c.parameter == "speed":
-            return {H: s2[clearance, H] for H in STUDY2_LOADS}
-        return _audit_bearing_sweeps(sweeps, clearance, c.parameter)
-    return trend_sweeps_of
-
-
-def audit_verdicts(sweeps: dict, clearance: float, *, legacy: bool = False):
-    """Every claim of :data:`rotorlab.paper_claims.CLAIMS` judged at one clearance on the book's sweeps
-    (:func:`audit_sweeps`): ``{key: Verdict}`` from :func:`rotorlab.paper_audit.judge_claims`.
-
-    A claim of Figs. 7-8 and the conclusions is judged on Study 1's sweep at its ``H``, a row of
-    Table 4 on Study 2's, a claim of Figs. 11-19 and Tables 5-7 on its bearing study's (at 50 µm the
-    stiffness and ball studies of :data:`STATED_STUDIES`; the clearance study is one sweep for both);
-    the trend claims that :func:`rotorlab.paper_trends.check_trend` does not decide take the verdicts of
-    :func:`load_factor_claims` and :func:`bearing_claims`. With ``legacy=True`` it returns
-    ``(verdicts, old)``, ``old`` the verdict strings under the first rule
-    (:func:`rotorlab.paper_audit.legacy_verdicts`).
-    """
-    sweep_of = _audit_sweep_of(sweeps, clearance)
-    chapter = list(load_factor_claims({H: sweeps["study2"][clearance, H] for H in STUDY2_LOADS}))
-    for name in STUDIES:
-        chapter += [(key, found, v) for key, _, found, v in
-                    bearing_claims(name, _audit_bearing_sweeps(sweeps, clearance, name)) if key]
-    judged = judge_claims(sweep_of, _audit_trend_sweeps_of(sweeps, clearance), chapter)
-    return (judged, legacy_verdicts(judged, sweep_of)) if legacy else judged
-
-
-#: The modules whose code turns finished sweeps into the audit's verdicts. The cache's code
-#: fingerprint (:func:`rotorlab.cache.code_fingerprint`) covers the sweeps but leaves these out, so
-#: :func:`audit_judgement` puts their source into the key of its entry.
-JUDGING_MODULES = ("paper_claims.py", "paper_rule.py", "paper_trends.py", "paper_audit.py", "figures/booktables.py")
-
-
-def _source_code(names) -> str:
-    """SHA-256 of the source of the rotorlab modules ``names`` (paths below the package)."""
-    root = Path(__file__).resolve().parents[1]
-    h = hashlib.sha256()
-    for name in names:
-        h.update(name.encode())
-        h.update((root / name).read_bytes())
-    return h.hexdigest()
-
-
-def _plain(x):
-    # found values as JSON keeps them (tuples become lists), so that a hit and a miss return the same
-    return json.loads(json.dumps(x))
-
-
-def audit_judgement(*, cache: bool = True) -> dict:
-    """The audit's verdicts of every claim at both clearances, computed once and cached.
-
-    ``{SMALL: {key: Verdict}, STATED: {key: Verdict}, "old": {key: verdict}}``: :func:`audit_verdicts`
-    on :func:`audit_sweeps` at 5 µm (with the first rule's verdicts, ``"old"``) and at 50 µm. Loading
-    every sweep and judging 500 claims takes seconds; the verdicts are stored in the cache
-    (namespace ``"audit"``) under a key that covers the sweeps' code (the cache's fingerprint), the
-    judging code (:data:`JUDGING_MODULES`) and the claims, so that a change to any of them judges again.
-    """
-    def compute():
-        sweeps = audit_sweeps()
-        small, old = audit_verdicts(sweeps, SMALL, legacy=True)
-        stated = audit_verdicts(sweeps, STATED)
-        meta = {tag: {k: [v.verdict, v.reason, v.found] for k, v in judged.items()}
-                for tag, judged in (("small", small), ("stated", stated))}
-        meta["old"] = old
-        return {"n_claims": np.array(len(paper.CLAIMS))}, _plain(meta)
-
-    inputs = {"f": audit_judgement, "judging_code": _source_code(JUDGING_MODULES),
-              "claims": [c.key for c in paper.CLAIMS],
-              "clearances": [SMALL, STATED]}
-    _, meta = cached("audit", inputs, compute, expect={"n_claims": ()}, meta=True, enabled=cache)
-    out = {c: {k: paper.Verdict(paper.claim(k), verdict, reason, found) for k, (verdict, reason, found) in
-               meta[tag].items()} for c, tag in ((SMALL, "small"), (STATED, "stated"))}
-    out["old"] = dict(meta["old"])
-    return out
-
-
-def study1_sweep(clearance: float, H: float):
-    """One of Study 1's sweeps (:func:`study1_sweeps`), from the cache."""
-    return bifurcation(paper_rotor("table3", clearance=clearance), "speed", STUDY1_SPEEDS, H=H, **STUDY1_SWEEP)
 
 
 def transmitted_loads(rotor, speed: float, *, H: float = 0.0, revolutions: int = 300, discard: int = 200,
@@ -357,39 +89,6 @@ def _transmitted_loads(rotor, speed, H, revolutions, discard):
         load = hertz_ball_loads(x[:, None], y[:, None], theta, b.contact_stiffness, b.clearance)
         forces.append(-np.stack([(load * np.cos(theta)).sum(1), (load * np.sin(theta)).sum(1)], 1))
     return forces
-
-
-#: The sweep families of the book, as the Performance appendix reports their cost.
-SWEEP_FAMILIES = ("Study 1 (speed)", "Study 2 (speed, load factor)", "Studies 3-5 (bearing parameters)",
-                  "Study 5 (second speed, stated clearance)")
-
-
-def sweep_costs(*, cache: bool = True) -> dict:
-    """What the book's sweeps cost when they were computed, per family (:data:`SWEEP_FAMILIES`).
-
-    ``{family: dict(sweeps, values, with_exponents, extended, seconds)}``: the number of sweeps and of
-    values, the values with Lyapunov exponents, the values run on while still settling
-    (``Bifurcation.settling_counts()["extended"]``), and the sum of ``Bifurcation.compute_seconds`` (one
-    core, measured when each value was computed). Reading the 21 sweeps from the cache takes seconds,
-    so the summary is kept in the cache too (namespace ``"sweep-costs"``), under a key that covers the
-    sweeps' code (the cache's fingerprint) and this module's source.
-    """
-    def compute():
-        alt, stated = study5_extra_sweeps()
-        families = dict(zip(SWEEP_FAMILIES, (study1_sweeps()[0], study2_sweeps()[0], study3_sweeps()[0],
-                                             {**{H: b for H, b in alt.items()}, "stated": stated})))
-        rows = np.array([[len(sweeps), sum(b.values.size for b in sweeps.values()),
-                          sum(b.values.size for b in sweeps.values() if b.settings["lyapunov"]),
-                          sum(b.settling_counts()["extended"] for b in sweeps.values()),
-                          sum(float(np.sum(b.compute_seconds)) for b in sweeps.values())]
-                         for sweeps in families.values()], dtype=float)
-        return {"rows": rows}
-
-    inputs = {"f": sweep_costs, "code": _source_code(("figures/booktables.py",)), "families": list(SWEEP_FAMILIES)}
-    rows = cached("sweep-costs", inputs, compute, expect={"rows": (len(SWEEP_FAMILIES), 5)}, enabled=cache)["rows"]
-    names = ("sweeps", "values", "with_exponents", "extended")
-    return {family: {**{k: int(v) for k, v in zip(names, row[:4])}, "seconds": float(row[4])}
-            for family, row in zip(SWEEP_FAMILIES, rows)}
 
 
 # --- Markdown building blocks --------------------------------------------------------------------
