@@ -212,7 +212,7 @@ class Rotor:
     rayleigh_beta: float = field(init=False, repr=False, compare=False)
     damping_fit_frequencies: tuple = field(init=False, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
-    # a rotor whose matrices this one shares (only with_parameter passes it; see _same_matrices_as)
+    # a rotor whose matrices this one copies instead of assembling them (only with_parameter passes it)
     _same_matrices_as: InitVar["Rotor"] = None
 
     def __new__(cls, *args, **kwargs):
@@ -377,7 +377,7 @@ class Rotor:
                 raise ValueError(f"{name} needs a rotor with ball bearings (this one has none)")
             # The matrices do not depend on a ball bearing's contact law (its ring's support holds it in
             # the Rayleigh fit), so the copy takes them from this rotor instead of assembling them again
-            # (a sweep over a bearing parameter makes one rotor per value; tests/test_assembly.py checks
+            # (a sweep over a bearing parameter makes one rotor per value; tests/test_presets.py checks
             # they equal a fresh assembly).
             return replace(self, ball_bearings=tuple(replace(b, **{name: value}) for b in self.ball_bearings),
                            _same_matrices_as=self)

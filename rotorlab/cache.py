@@ -178,20 +178,34 @@ def computing_modules(directory: Path = None) -> list:
     return sorted(f"{name}.py" for name in seen)
 
 
+def source_fingerprint(names) -> str:
+    """SHA-256 of the source files ``names`` of rotorlab (paths below the package folder), names included.
+
+    An entry whose result depends on code outside :func:`computing_modules` (the audit's judging
+    code, a table's own module) puts this into its key.
+
+    Examples
+    --------
+    >>> len(source_fingerprint(["cache.py"])), source_fingerprint(["cache.py"]) == source_fingerprint(["bearing.py"])
+    (64, False)
+    """
+    directory = Path(__file__).parent
+    h = hashlib.sha256()
+    for name in names:
+        h.update(name.encode())
+        h.update((directory / name).read_bytes())
+    return h.hexdigest()
+
+
 @functools.lru_cache(maxsize=1)
 def code_fingerprint() -> str:
-    """SHA-256 of rotorlab's computing modules (:func:`computing_modules`).
+    """SHA-256 of rotorlab's computing modules (:func:`computing_modules`, :func:`source_fingerprint`).
 
     It leaves out the :mod:`rotorlab.figures` sub-package (figures, tables, widgets) and every
     top-level module that no computation imports, such as :mod:`rotorlab.paper` (the paper's
     claims and the rule comparing finished sweeps with them): none changes what a sweep computes.
     """
-    directory = Path(__file__).parent
-    h = hashlib.sha256()
-    for name in computing_modules(directory):
-        h.update(name.encode())
-        h.update((directory / name).read_bytes())
-    return h.hexdigest()
+    return source_fingerprint(computing_modules())
 
 
 def _dumps(obj) -> str:

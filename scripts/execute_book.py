@@ -30,12 +30,17 @@ from __future__ import annotations
 import argparse
 import os
 import shutil
+import subprocess
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
+import nbformat
 import yaml
+from jupyter_cache import get_cache
+from jupyter_cache.base import CacheBundleIn
+from jupyter_cache.executors.utils import single_nb_execution
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -52,40 +57,25 @@ SHARED_WORK = ("from rotorlab.figures import booktables as bt\n"
 def toc_notebooks(root: Path = ROOT) -> list[Path]:
     """The ``.ipynb`` files that ``_toc.yml`` lists (its root and every chapter), in the order of the book."""
     toc = yaml.safe_load((root / "_toc.yml").read_text())
-    files = [toc["root"]]
-
-    def walk(entries):
-        for entry in entries or []:
-            if "file" in entry:
-                files.append(entry["file"])
-            walk(entry.get("sections"))
-
-    for part in toc.get("parts", []):
-        walk(part.get("chapters"))
-    walk(toc.get("chapters"))
+    files = [toc["root"]] + [c["file"] for part in toc.get("parts", []) for c in part["chapters"]]
     return [root / f"{f}.ipynb" for f in files if (root / f"{f}.ipynb").exists()]
 
 
 def _code_size(path: Path) -> int:
     """Characters of code in a notebook: the order of submission, largest first, so that the
     longest chapters do not start last and leave one core idle at the end."""
-    import nbformat
-
     nb = nbformat.read(path, as_version=4)
     return sum(len(c.source) for c in nb.cells if c.cell_type == "code")
 
 
 def execute_one(path: str, timeout: int, allow_errors: bool):
     """Run one notebook (in a worker process); returns ``(path, executed notebook or None, seconds, error)``."""
-    import nbformat
-    from jupyter_cache.executors.utils import single_nb_execution
-
     nb = nbformat.read(path, as_version=4)
     result = single_nb_execution(nb, cwd=str(Path(path).parent), timeout=timeout, allow_errors=allow_errors,
                                  meta_override=True)
     if result.err is not None:
         return path, None, result.time, result.exc_string or repr(result.err)
-    return path, nbformat.writes(result.nb), result.time, None
+    return path, result.nb, result.time, None
 
 
 def prepare_shared_work(code: str = SHARED_WORK, log=print) -> float:
@@ -93,8 +83,6 @@ def prepare_shared_work(code: str = SHARED_WORK, log=print) -> float:
 
     Raises ``RuntimeError`` with the process's output if it fails.
     """
-    import subprocess
-
     start = time.perf_counter()
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     if done.returncode != 0:
@@ -111,10 +99,6 @@ def execute_book(notebooks, cache_dir, *, jobs: int = 2, timeout: int = 300, all
     Returns ``{"seconds": {path: s}, "failed": {path: traceback}, "wall": s}``. An existing cache at
     ``cache_dir`` is removed first: every notebook runs again, whatever ran before.
     """
-    import nbformat
-    from jupyter_cache import get_cache
-    from jupyter_cache.base import CacheBundleIn
-
     if int(jobs) < 1:
         raise ValueError(f"jobs must be an integer >= 1, got {jobs!r}")
     notebooks = sorted((Path(p).resolve() for p in notebooks), key=_code_size, reverse=True)
@@ -127,15 +111,14 @@ def execute_book(notebooks, cache_dir, *, jobs: int = 2, timeout: int = 300, all
     with ProcessPoolExecutor(max_workers=int(jobs)) as pool:
         futures = [pool.submit(execute_one, str(p), timeout, allow_errors) for p in notebooks]
         for future in as_completed(futures):
-            path, text, elapsed, error = future.result()
+            path, nb, elapsed, error = future.result()
             name = os.path.relpath(path, ROOT)
             seconds[name] = elapsed
             if error is not None:
                 failed[name] = error
                 log(f"{name}: FAILED after {elapsed:.2f} s")
                 continue
-            cache.cache_notebook_bundle(CacheBundleIn(nbformat.reads(text, as_version=4), path,
-                                                      data={"execution_seconds": elapsed}),
+            cache.cache_notebook_bundle(CacheBundleIn(nb, path, data={"execution_seconds": elapsed}),
                                         check_validity=False, overwrite=True)
             log(f"{name}: executed in {elapsed:.2f} s")
     wall = time.perf_counter() - start

@@ -19,11 +19,11 @@ import json
 import numpy as np
 
 from .. import paper
-from ..cache import cached
+from ..cache import cached, source_fingerprint
 from ..paper_audit import judge_claims, legacy_verdicts
 from .booktables import bearing_claims, load_factor_claims
-from .study_sweeps import (RESONANCE_LOADS, SMALL, STATED, STUDIES, STUDY1_LOADS, STUDY2_LOADS, _source_code,
-                           audit_sweeps, round_orbit_runs)
+from .study_sweeps import (RESONANCE_LOADS, SMALL, STATED, STUDIES, STUDY1_LOADS, STUDY2_LOADS, audit_sweeps,
+                           round_orbit_runs)
 
 
 def _audit_bearing_sweeps(sweeps, clearance, name):
@@ -113,7 +113,7 @@ def audit_judgement(*, cache: bool = True) -> dict:
         meta["old"] = old
         return {"n_claims": np.array(len(paper.CLAIMS))}, _plain(meta)
 
-    inputs = {"f": audit_judgement, "judging_code": _source_code(JUDGING_MODULES),
+    inputs = {"f": audit_judgement, "judging_code": source_fingerprint(JUDGING_MODULES),
               "claims": [c.key for c in paper.CLAIMS],
               "clearances": [SMALL, STATED]}
     _, meta = cached("audit", inputs, compute, expect={"n_claims": ()}, meta=True, enabled=cache)

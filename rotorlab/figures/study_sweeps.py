@@ -15,13 +15,11 @@ Examples
 """
 from __future__ import annotations
 
-import hashlib
 import time
-from pathlib import Path
 
 import numpy as np
 
-from ..cache import cached
+from ..cache import cached, source_fingerprint
 from ..classify_rotor import classify_response
 from ..operating_point import DEFAULT_STEPS_PER_REV
 from ..presets import paper_rotor
@@ -190,16 +188,6 @@ def study1_sweep(clearance: float, H: float):
     return bifurcation(paper_rotor("table3", clearance=clearance), "speed", STUDY1_SPEEDS, H=H, **STUDY1_SWEEP)
 
 
-def _source_code(names) -> str:
-    """SHA-256 of the source of the rotorlab modules ``names`` (paths below the package)."""
-    root = Path(__file__).resolve().parents[1]
-    h = hashlib.sha256()
-    for name in names:
-        h.update(name.encode())
-        h.update((root / name).read_bytes())
-    return h.hexdigest()
-
-
 #: The sweep families of the book, as the Performance appendix reports their cost.
 SWEEP_FAMILIES = ("Study 1 (speed)", "Study 2 (speed, load factor)", "Studies 3-5 (bearing parameters)",
                   "Study 5 (second speed, stated clearance)")
@@ -226,7 +214,7 @@ def sweep_costs(*, cache: bool = True) -> dict:
                          for sweeps in families.values()], dtype=float)
         return {"rows": rows}
 
-    inputs = {"f": sweep_costs, "code": _source_code(("figures/study_sweeps.py",)), "families": list(SWEEP_FAMILIES)}
+    inputs = {"f": sweep_costs, "code": source_fingerprint(("figures/study_sweeps.py",)), "families": list(SWEEP_FAMILIES)}
     rows = cached("sweep-costs", inputs, compute, expect={"rows": (len(SWEEP_FAMILIES), 5)}, enabled=cache)["rows"]
     names = ("sweeps", "values", "with_exponents", "extended")
     return {family: {**{k: int(v) for k, v in zip(names, row[:4])}, "seconds": float(row[4])}
